@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.16)
+project(bayes_imitation)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp
+  rosbag
+  std_msgs
+  std_srvs
+  sensor_msgs
+  geometry_msgs
+  nav_msgs
+  visualization_msgs
+  tf2
+  tf2_ros
+)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(box2d REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES bayes_imitation_core
+  CATKIN_DEPENDS roscpp rosbag std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs
+                 visualization_msgs tf2 tf2_ros
+  DEPENDS EIGEN3 YAML_CPP
+)
+
+# One library per module; dependencies point one way: core <- hal <- sim, urg <- ros.
+# Only targets under src/ros and src/tools see catkin headers: the core links
+# nothing from catkin (test/core/no_ros_headers_test checks the sources too).
+# Each folder's targets live in its own CMakeLists.txt or *.cmake fragments.
+add_subdirectory(src/core)
+add_subdirectory(src/sim)
+add_subdirectory(src/urg)
+add_subdirectory(src/ros)
+add_subdirectory(src/tools)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  add_subdirectory(test)
+endif()
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY launch urdf robots worlds rviz
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)

@@ -1,0 +1,15 @@
+# bayes_imitation_core: features, CPT, policy, logs, model files.
+# C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
+add_library(bayes_imitation_core
+  feature_model_factory.cc
+  paper_feature_model.cc
+  scan_resampling.cc
+)
+target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+install(TARGETS bayes_imitation_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)

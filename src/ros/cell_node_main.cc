@@ -1,0 +1,46 @@
+// cell_node: publishes the feature cell of every scan, so a user can see in
+// `rostopic echo cell` which CPT cell the robot is in while teaching or debugging.
+//   subscribes: scan (sensor_msgs/LaserScan)
+//   publishes:  cell (std_msgs/Int32, -1 when the scan has no cell),
+//               cell_description (std_msgs/String, e.g. "D=3 A=15 (cones 3,0)")
+//   parameters: ~feature_model (string, default "paper")
+#include <memory>
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Int32.h>
+#include <std_msgs/String.h>
+
+#include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/ros/msg_conversion.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "cell_node");
+  ros::NodeHandle node;
+  ros::NodeHandle private_node("~");
+
+  const std::string model_name = private_node.param<std::string>("feature_model", "paper");
+  const std::unique_ptr<bayes_imitation::FeatureModelInterface> model =
+      bayes_imitation::CreateFeatureModel(model_name);
+  if (!model) {
+    ROS_FATAL("cell_node: unknown ~feature_model '%s' (known: paper)", model_name.c_str());
+    return 1;
+  }
+  ROS_INFO("cell_node: feature_model=%s (%d cells)", model_name.c_str(), model->CellCount());
+
+  ros::Publisher cell_pub = node.advertise<std_msgs::Int32>("cell", 10);
+  ros::Publisher description_pub = node.advertise<std_msgs::String>("cell_description", 10);
+  ros::Subscriber scan_sub = node.subscribe<sensor_msgs::LaserScan>(
+      "scan", 10, [&](const sensor_msgs::LaserScan::ConstPtr& msg) {
+        const std::optional<int> cell = model->Cell(bayes_imitation::ScanFromLaserScan(*msg));
+        std_msgs::Int32 cell_msg;
+        cell_msg.data = cell ? *cell : -1;
+        cell_pub.publish(cell_msg);
+        std_msgs::String description;
+        description.data = cell ? model->DescribeCell(*cell) : "no cell (too few valid readings)";
+        description_pub.publish(description);
+      });
+  ros::spin();
+  return 0;
+}
