@@ -1,9 +1,15 @@
 # bayes_imitation_core: features, CPT, policy, logs, model files.
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
 add_library(bayes_imitation_core
+  cell_table.cc
   feature_model_factory.cc
+  learner.cc
+  model_file.cc
   paper_feature_model.cc
+  policy.cc
+  scan_log.cc
   scan_resampling.cc
+  welford.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -1,0 +1,102 @@
+#ifndef BAYES_IMITATION_CORE_POLICY_H_
+#define BAYES_IMITATION_CORE_POLICY_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/scan.h"
+
+namespace bayes_imitation {
+
+// What the policy does when the scan's cell was never seen during learning.
+enum class FallbackMode {
+  kStop,     // stop the robot
+  kNearest,  // use the nearest seen cell (order: see NearestCellOrder)
+};
+
+struct PolicyOptions {
+  double max_trans_mm_s = 1000.0;  // |v| is clamped to this
+  double max_rot_deg_s = 100.0;    // |w| is clamped to this
+  FallbackMode fallback = FallbackMode::kNearest;
+  uint64_t seed = 0;  // same seed, table and scans: same decisions
+};
+
+// One control step of the policy: the velocities and why they were chosen.
+struct PolicyDecision {
+  enum class Source {
+    kCell,            // drawn from the scan's own cell
+    kNearestCell,     // scan's cell unseen; drawn from the nearest seen cell
+    kStopUnseenCell,  // scan's cell unseen and fallback stop (or no cell seen at all)
+    kStopNoCell,      // the scan has no cell (fewer than half the readings valid)
+  };
+  Source source = Source::kStopNoCell;
+  std::optional<int> scan_cell;  // the scan's cell, if it has one
+  std::optional<int> used_cell;  // the cell the velocities were drawn from
+  double trans_mm_s = 0.0;
+  double rot_deg_s = 0.0;
+};
+
+// The paper's inference: scan -> cell -> translation and rotation drawn from
+// that cell's Gaussians (mean, MLE variance M2 / n), clamped to the limits.
+// Not thread-safe (one random generator per policy).
+class Policy {
+ public:
+  // Throws std::invalid_argument when model is null, the table's cell count
+  // differs from the model's, or a limit is not finite and positive.
+  Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable table,
+         PolicyOptions options);
+
+  PolicyDecision Decide(const Scan& scan);
+
+  const FeatureModelInterface& model() const { return *model_; }
+  const CellTable& table() const { return table_; }
+  const PolicyOptions& options() const { return options_; }
+  // The seen cell the policy uses for `cell` (itself when seen), or nullopt
+  // when it stops. Throws std::out_of_range for a cell outside the model.
+  std::optional<int> CellUsedFor(int cell) const;
+
+ private:
+  struct CellGaussians {
+    double trans_mean, trans_sd, rot_mean, rot_sd;
+  };
+
+  std::shared_ptr<const FeatureModelInterface> model_;
+  CellTable table_;
+  PolicyOptions options_;
+  std::vector<int> used_cell_;  // per cell: seen cell used, -1 = stop
+  std::vector<CellGaussians> gaussians_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+// Candidate cells for the `nearest` fallback of `cell`, nearest first; the
+// policy uses the first one that was seen. It never contains `cell` itself.
+//
+// For the `paper` model (cell = 30 (D - 1) + A, A from the ordered cone pair
+// (a, b)), candidates are ordered by the key
+//   (|a' - a|, |b' - b|, |D' - D|, D', cell')
+// ascending: first the same Angle (same nearest and second-nearest cone) at
+// the nearest Distance, ties going to the smaller (more cautious) Distance;
+// then the same nearest cone a with the second cone b' closest to b (ties to
+// the smaller b', i.e. further right), each at every Distance as above; then
+// nearest cones a' ever further from a, ties to the smaller a'. Cones are
+// compared by index, i.e. by direction, right (0) to left (5).
+//
+// For any other feature model: cells by |cell' - cell|, ties to the smaller.
+std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell);
+
+// "cell", "nearest_cell", "stop_unseen_cell", "stop_no_cell".
+std::string ToString(PolicyDecision::Source source);
+// "stop" or "nearest"; throws std::invalid_argument naming the bad value.
+FallbackMode ParseFallbackMode(const std::string& name);
+std::string ToString(FallbackMode mode);
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_CORE_POLICY_H_
