@@ -2,6 +2,7 @@
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
 add_library(bayes_imitation_core
   cell_table.cc
+  drive_arbiter.cc
   feature_model_factory.cc
   learner.cc
   model_file.cc
@@ -9,6 +10,7 @@ add_library(bayes_imitation_core
   policy.cc
   scan_log.cc
   scan_resampling.cc
+  velocity_limiter.cc
   welford.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -1,0 +1,5 @@
+# Plain C++ units of the ROS application (no ROS): who drives, velocity limits.
+catkin_add_gtest(drive_arbiter_test ${CMAKE_CURRENT_LIST_DIR}/drive_arbiter_test.cpp)
+target_link_libraries(drive_arbiter_test bayes_imitation_core GTest::gtest_main)
+catkin_add_gtest(velocity_limiter_test ${CMAKE_CURRENT_LIST_DIR}/velocity_limiter_test.cpp)
+target_link_libraries(velocity_limiter_test bayes_imitation_core GTest::gtest_main)
