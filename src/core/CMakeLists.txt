@@ -8,6 +8,7 @@ add_library(bayes_imitation_core
   model_file.cc
   paper_feature_model.cc
   policy.cc
+  robot_params.cc
   scan_log.cc
   scan_resampling.cc
   velocity_limiter.cc

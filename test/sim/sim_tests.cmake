@@ -1,0 +1,17 @@
+# gtests of the simulator library (and of the robot params it reads).
+set(_sim_tests
+  diff_drive_test
+  laser_test
+  policy_loop_test
+  robot_params_test
+  simulator_test
+  velocity_script_test
+  world_test
+)
+foreach(_test ${_sim_tests})
+  catkin_add_gtest(sim_${_test} ${PROJECT_SOURCE_DIR}/test/sim/${_test}.cpp)
+  if(TARGET sim_${_test})
+    target_link_libraries(sim_${_test} bayes_imitation_sim bayes_imitation_hal GTest::gtest_main)
+    target_compile_definitions(sim_${_test} PRIVATE BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endforeach()

@@ -1,0 +1,206 @@
+#include "bayes_imitation/sim/simulator.h"
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace bayes_imitation {
+namespace sim {
+namespace {
+
+const std::string kSource = BAYES_IMITATION_SOURCE_DIR;
+
+WorldSpec BoxWorld() { return LoadWorld(kSource + "/worlds/box.yaml"); }
+
+TEST(SimulatorTest, StartsAtTheStartPoseWithAScan) {
+  Simulator sim(BoxWorld(), SimOptions());
+  EXPECT_EQ(sim.TruePose().x_mm, 2000);
+  EXPECT_EQ(sim.TruePose().y_mm, 1500);
+  EXPECT_EQ(sim.GetPose().x_mm, 2000);  // odometry starts at the start pose
+  ASSERT_TRUE(sim.LatestScan().has_value());
+  EXPECT_EQ(sim.LatestScan()->time_s, 0.0);
+  EXPECT_FALSE(sim.IsBumped());
+}
+
+TEST(SimulatorTest, LaserRunsAtTenHertz) {
+  Simulator sim(BoxWorld(), SimOptions());
+  sim.StepFor(1.0);
+  EXPECT_EQ(sim.scan_count(), 11);  // t = 0, 0.1, ..., 1.0
+  EXPECT_NEAR(sim.LatestScan()->time_s, 1.0, 1e-9);
+  sim.StepFor(0.05);
+  EXPECT_NEAR(sim.LatestScan()->time_s, 1.0, 1e-9);  // the next one is due at 1.1
+}
+
+TEST(SimulatorTest, CommandedArcEndsAtTheAnalyticPose) {
+  Simulator sim(BoxWorld(), SimOptions());
+  const double v = 200, w = 20;  // mm/s, deg/s: radius 573 mm, clear of the walls
+  sim.SetVel(v);
+  sim.SetRotVel(w);
+  sim.StepFor(1.5);  // 0.67 s to reach 200 mm/s, 0.2 s to reach 20 deg/s
+  EXPECT_NEAR(sim.GetVel(), v, 1e-3);
+  EXPECT_NEAR(sim.GetRotVel(), w, 1e-3);
+  const Pose2D p1 = sim.TruePose();
+  const double t = 6.0;
+  sim.StepFor(t);
+  // Constant twist: a circle of radius v / w about the turning centre.
+  const double r = v / (w * M_PI / 180), th1 = p1.theta_deg * M_PI / 180, th2 = th1 + w * t * M_PI / 180;
+  const double x2 = p1.x_mm + r * (std::sin(th2) - std::sin(th1));
+  const double y2 = p1.y_mm - r * (std::cos(th2) - std::cos(th1));
+  const Pose2D p2 = sim.TruePose();
+  EXPECT_NEAR(p2.x_mm, x2, 1.0);
+  EXPECT_NEAR(p2.y_mm, y2, 1.0);
+  EXPECT_NEAR(AngleDiffDeg(p2.theta_deg, p1.theta_deg + w * t), 0, 0.01);
+  // Odometry saw exactly the same motion.
+  EXPECT_NEAR(sim.GetPose().x_mm, p2.x_mm, 0.5);
+  EXPECT_NEAR(sim.GetPose().y_mm, p2.y_mm, 0.5);
+  EXPECT_FALSE(sim.IsBumped());
+}
+
+TEST(SimulatorTest, AccelerationLimitsAreRespected) {
+  Simulator sim(BoxWorld(), SimOptions());
+  sim.SetVel(1000);
+  const double dt = sim.time_step_s();
+  double previous = 0;
+  // Speeding up: at most 300 mm/s^2; from rest, v(t) = 300 t.
+  for (int i = 1; i <= 200; ++i) {
+    sim.Step();
+    EXPECT_LE(sim.GetVel() - previous, 300 * dt + 1e-3);
+    EXPECT_NEAR(sim.GetVel(), 300 * i * dt, 1e-3);
+    previous = sim.GetVel();
+  }
+  // At 600 mm/s stop: 600 mm/s^2 stops it in 1 s over 300 mm (v^2 / 2a).
+  const double x0 = sim.TruePose().x_mm;
+  sim.SetVel(0);
+  for (int i = 1; i <= 150; ++i) {
+    sim.Step();
+    EXPECT_GE(sim.GetVel() - previous, -600 * dt - 1e-3);
+    previous = sim.GetVel();
+  }
+  EXPECT_NEAR(sim.GetVel(), 0, 1e-6);
+  EXPECT_NEAR(sim.TruePose().x_mm - x0, 300, 3.5);  // per-step discretisation: v dt / 2
+  // Rotation: 100 deg/s^2 to 100 deg/s takes 1 s and turns 50 degrees.
+  const double th0 = sim.TruePose().theta_deg;
+  sim.SetRotVel(100);
+  sim.StepFor(1.0);
+  EXPECT_NEAR(sim.GetRotVel(), 100, 1e-3);
+  EXPECT_NEAR(AngleDiffDeg(sim.TruePose().theta_deg, th0), 50, 0.6);
+}
+
+TEST(SimulatorTest, DrivingIntoAWallBumpsAndDoesNotPassThrough) {
+  Simulator sim(BoxWorld(), SimOptions());
+  sim.SetVel(1000);
+  // Front at 2150 mm, wall at 4000: 1666.7 mm to reach 1000 mm/s (3.333 s),
+  // then 183.3 mm at 1000 mm/s: contact at about 3.517 s.
+  bool seen = false;
+  for (int i = 0; i < 600; ++i) {
+    sim.Step();
+    // Box2D keeps a 5 mm linear slop; the body must never get further.
+    ASSERT_LE(sim.TruePose().x_mm + 150, 4000 + 5.0) << "t=" << sim.time_s();
+    if (sim.IsBumped() && !seen) {
+      seen = true;
+      EXPECT_NEAR(sim.time_s(), 3.517, 0.03);
+    }
+  }
+  ASSERT_TRUE(seen);
+  ASSERT_EQ(sim.bumps().size(), 1u);
+  const BumpEvent& bump = sim.bumps()[0];
+  EXPECT_EQ(bump.obstacle, "wall_east");
+  EXPECT_NEAR(bump.time_s, 3.517, 0.03);
+  EXPECT_NEAR(bump.where.x_mm, 4000, 15);
+  EXPECT_NEAR(bump.where.y_mm, 1500, 151);
+  EXPECT_TRUE(sim.IsBumped());
+  EXPECT_TRUE(sim.IsStalled());  // wheels at 1000 mm/s, body still
+  EXPECT_NEAR(sim.GetVel(), 0, 20);
+  EXPECT_GT(sim.TruePose().x_mm + 150, 4000 - 15);  // it did reach the wall
+  // Backing off ends the contact.
+  sim.SetVel(-300);
+  sim.StepFor(2.0);
+  EXPECT_FALSE(sim.IsBumped());
+  EXPECT_FALSE(sim.IsStalled());
+}
+
+TEST(SimulatorTest, FastDiagonalHitOnAThinObstacleDoesNotTunnel) {
+  // 1000 mm/s at 45 degrees into a corner: still stopped by the walls.
+  Simulator sim(BoxWorld(), SimOptions());
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{3000, 2000, 45}));
+  sim.SetVel(1000);
+  sim.StepFor(5.0);
+  EXPECT_FALSE(sim.bumps().empty());
+  EXPECT_LT(sim.TruePose().x_mm, 4000);
+  EXPECT_LT(sim.TruePose().y_mm, 3000);
+}
+
+TEST(SimulatorTest, LiftAndReplaceMovesTheRobotButNotOdometry) {
+  Simulator sim(BoxWorld(), SimOptions());
+  sim.SetVel(500);
+  sim.StepFor(2.0);
+  const Pose2D odom = sim.GetPose();
+  EXPECT_TRUE(sim.PlaceRobot(Pose2D{1000, 1000, 90}));
+  EXPECT_EQ(sim.GetVel(), 0);
+  EXPECT_NEAR(sim.TruePose().x_mm, 1000, 1e-3);
+  EXPECT_NEAR(sim.TruePose().theta_deg, 90, 1e-4);
+  EXPECT_EQ(sim.GetPose().x_mm, odom.x_mm);
+  // The command was cleared: the robot stays put.
+  sim.StepFor(1.0);
+  EXPECT_NEAR(sim.TruePose().y_mm, 1000, 1e-3);
+  // Into a wall is refused and leaves the robot where it was.
+  EXPECT_FALSE(sim.PlaceRobot(Pose2D{50, 1000, 0}));
+  EXPECT_NEAR(sim.TruePose().x_mm, 1000, 1e-3);
+}
+
+TEST(SimulatorTest, SampledStartsAreFreeInsideTheRegionAndNotFacingAWall) {
+  const WorldSpec world = LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Simulator sim(world, SimOptions());
+  const StartRegion& region = world.start_regions[0];
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 50; ++i) {
+    const auto pose = sim.SampleStartPose(region, &rng);
+    ASSERT_TRUE(pose.has_value());
+    EXPECT_GE(pose->x_mm, region.x_mm.first);
+    EXPECT_LE(pose->x_mm, region.x_mm.second);
+    EXPECT_GE(pose->theta_deg, region.theta_deg.first);
+    EXPECT_LE(pose->theta_deg, region.theta_deg.second);
+    EXPECT_TRUE(sim.PoseIsFree(*pose));
+    ASSERT_TRUE(sim.PlaceRobot(*pose));
+    sim.StepFor(0.1);  // take a scan from there
+    EXPECT_GE(sim.LatestScan()->ranges_mm[80], 600 + 150 - 100 - 2);
+  }
+}
+
+// Runs a varied command sequence and records every step's pose bits and scans.
+std::vector<double> Trajectory(uint64_t seed) {
+  SimOptions options;
+  options.seed = seed;
+  options.noise_stddev_mm = 15;
+  options.dropout_probability = 0.05;
+  Simulator sim(LoadWorld(kSource + "/worlds/scenario1.yaml"), options);
+  std::vector<double> out;
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 150 == 0) {
+      sim.SetVel(100 + (i * 37) % 700);
+      sim.SetRotVel(-60 + (i * 13) % 120);
+    }
+    sim.Step();
+    const Pose2D p = sim.TruePose();
+    out.insert(out.end(), {p.x_mm, p.y_mm, p.theta_deg, sim.GetVel()});
+    if (i % 10 == 9) out.insert(out.end(), sim.LatestScan()->ranges_mm.begin(), sim.LatestScan()->ranges_mm.end());
+  }
+  out.push_back(static_cast<double>(sim.bumps().size()));
+  return out;
+}
+
+TEST(SimulatorTest, SameSeedGivesBitIdenticalRuns) {
+  const std::vector<double> a = Trajectory(11), b = Trajectory(11), c = Trajectory(12);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  ASSERT_EQ(a.size(), c.size());
+  EXPECT_NE(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);  // the noise differs
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace bayes_imitation

@@ -1,0 +1,138 @@
+#include "bayes_imitation/sim/world.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "bayes_imitation/sim/simulator.h"
+
+namespace bayes_imitation {
+namespace sim {
+namespace {
+
+const std::string kSource = BAYES_IMITATION_SOURCE_DIR;
+
+TEST(WorldTest, LoadsScenario1AsThePaperDescribesIt) {
+  const WorldSpec world = LoadWorld(kSource + "/worlds/scenario1.yaml");
+  EXPECT_EQ(world.name, "scenario1");
+  EXPECT_EQ(world.width_mm, 5100);  // paper: 5100 x 2100 mm^2
+  EXPECT_EQ(world.height_mm, 2100);
+  EXPECT_EQ(world.obstacles.size(), 2u);
+  const Pose2D q0 = StartPose(world, "q0");
+  // Upper-left corner heading south; qf lower-right heading south.
+  EXPECT_LT(q0.x_mm, world.width_mm / 4);
+  EXPECT_GT(q0.y_mm, world.height_mm / 2);
+  EXPECT_EQ(q0.theta_deg, -90);
+  EXPECT_GT(world.goal.pose.x_mm, 3 * world.width_mm / 4);
+  EXPECT_LT(world.goal.pose.y_mm, world.height_mm / 2);
+  EXPECT_EQ(world.goal.pose.theta_deg, -90);
+  EXPECT_EQ(world.robot.length_mm, 300);
+  EXPECT_EQ(world.robot.max_trans_mm_s, 1000);
+  EXPECT_EQ(world.physics.time_step_s, 0.01);
+  ASSERT_EQ(world.start_regions.size(), 1u);
+  // Box obstacle: four corners, counter-clockwise, centred at (1700, 1500).
+  const Obstacle& first = world.obstacles[0];
+  ASSERT_EQ(first.vertices.size(), 4u);
+  EXPECT_DOUBLE_EQ(first.vertices[0].x_mm, 1500);
+  EXPECT_DOUBLE_EQ(first.vertices[0].y_mm, 900);
+  EXPECT_DOUBLE_EQ(first.vertices[2].x_mm, 1900);
+  EXPECT_DOUBLE_EQ(first.vertices[2].y_mm, 2100);
+}
+
+TEST(WorldTest, LoadsScenario2And3) {
+  const WorldSpec two = LoadWorld(kSource + "/worlds/scenario2.yaml");
+  EXPECT_EQ(two.obstacles.size(), 1u);
+  EXPECT_EQ(StartPose(two, "q0").theta_deg, 0);     // heading east
+  EXPECT_EQ(two.goal.pose.theta_deg, 90);           // heading north
+  const WorldSpec three = LoadWorld(kSource + "/worlds/scenario3.yaml");
+  EXPECT_TRUE(three.obstacles.empty());
+  const Pose2D q0 = StartPose(three, "q0");
+  EXPECT_EQ(q0.x_mm, three.goal.pose.x_mm);  // starts and ends at q0
+  EXPECT_EQ(q0.y_mm, three.goal.pose.y_mm);
+  EXPECT_GT(three.goal.min_travel_mm, 0);
+}
+
+TEST(WorldTest, ResolvesNamesAndPaths) {
+  EXPECT_EQ(ResolveWorldPath("scenario1", "/w"), "/w/scenario1.yaml");
+  EXPECT_EQ(ResolveWorldPath("my/world.yaml", "/w"), "my/world.yaml");
+  EXPECT_EQ(ResolveWorldPath("x.yaml", "/w"), "x.yaml");
+}
+
+TEST(WorldTest, UnknownStartPoseNamesTheChoices) {
+  const WorldSpec world = LoadWorld(kSource + "/worlds/scenario1.yaml");
+  try {
+    StartPose(world, "nowhere");
+    FAIL() << "expected WorldError";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("have: q0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorldTest, GoalToleranceAndAngleWrap) {
+  Goal goal;
+  goal.pose = Pose2D{1000, 1000, 170};
+  goal.position_tolerance_mm = 100;
+  goal.heading_tolerance_deg = 20;
+  EXPECT_TRUE(WithinGoal(goal, Pose2D{1060, 1080, -175}));   // 100 mm away, 15 deg across +-180
+  EXPECT_FALSE(WithinGoal(goal, Pose2D{1061, 1080, 170}));   // 100.6 mm away
+  EXPECT_FALSE(WithinGoal(goal, Pose2D{1000, 1000, -169}));  // 21 deg
+  EXPECT_DOUBLE_EQ(AngleDiffDeg(-170, 170), 20);
+  EXPECT_DOUBLE_EQ(AngleDiffDeg(170, -170), -20);
+  EXPECT_DOUBLE_EQ(AngleDiffDeg(540, 0), 180);
+}
+
+struct InvalidCase {
+  const char* file;
+  const char* expected;  // substring of what(): "FILE:LINE: FIELD: message"
+};
+
+class InvalidWorldTest : public ::testing::TestWithParam<InvalidCase> {};
+
+TEST_P(InvalidWorldTest, NamesFileLineAndField) {
+  const std::string path = kSource + "/test/sim/invalid_worlds/" + GetParam().file;
+  try {
+    LoadWorld(path);
+    FAIL() << "expected WorldError for " << path;
+  } catch (const WorldError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
+    EXPECT_NE(what.find(GetParam().expected), std::string::npos) << what;
+  }
+}
+
+// Line numbers are those of the broken lines in the fixtures (1-based).
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, InvalidWorldTest,
+    ::testing::Values(
+        InvalidCase{"unknown_top_key.yaml", ":10: colour: unknown key"},
+        InvalidCase{"unknown_nested_key.yaml", ":8: goal.pose.z_mm: unknown key"},
+        InvalidCase{"missing_goal.yaml", ":1: goal: missing"},
+        InvalidCase{"missing_tolerance.yaml", ":7: goal.heading_tolerance_deg: missing"},
+        InvalidCase{"bad_number.yaml", ":4: arena.width_mm: expected a number, got 'wide'"},
+        InvalidCase{"obstacle_outside.yaml", ":6: obstacles[0].box: obstacle 'too_far' leaves the arena"},
+        InvalidCase{"concave_polygon.yaml", ":6: obstacles[0].polygon_mm: polygon must be convex"},
+        InvalidCase{"box_and_polygon.yaml", ":5: obstacles[0].box: give exactly one of box or polygon_mm"},
+        InvalidCase{"missing_robot_file.yaml", ":2: robot: robot file: "},
+        InvalidCase{"syntax_error.yaml", ": (syntax): "},
+        InvalidCase{"reversed_range.yaml", ":9: start_regions[0].y_mm: min must not exceed max"},
+        InvalidCase{"bad_time_step.yaml", ":11: physics.time_step_s: laser period 1/10 s is not a multiple"},
+        InvalidCase{"tolerance_out_of_range.yaml", ":9: goal.heading_tolerance_deg: must be in [0, 180], got 270"}));
+
+TEST(InvalidWorldTest, MissingFileIsAnError) {
+  EXPECT_THROW(LoadWorld(kSource + "/test/sim/invalid_worlds/does_not_exist.yaml"), WorldError);
+}
+
+TEST(InvalidWorldTest, StartInsideAnObstacleIsRefusedBySimulator) {
+  const WorldSpec world = LoadWorld(kSource + "/test/sim/invalid_worlds/start_in_obstacle.yaml");
+  try {
+    Simulator sim(world, SimOptions());
+    FAIL() << "expected WorldError";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("start_poses.q0: robot footprint overlaps"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace bayes_imitation
