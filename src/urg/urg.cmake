@@ -1,0 +1,30 @@
+# bayes_imitation_urg: Hokuyo URG driver (SCIP 2.0 codec, termios serial port,
+# session, reconnecting driver). Core + POSIX only: no catkin include or library.
+find_package(Threads REQUIRED)
+add_library(bayes_imitation_urg
+  ${PROJECT_SOURCE_DIR}/src/urg/clock_sync.cc
+  ${PROJECT_SOURCE_DIR}/src/urg/scip_codec.cc
+  ${PROJECT_SOURCE_DIR}/src/urg/serial_port.cc
+  ${PROJECT_SOURCE_DIR}/src/urg/urg_driver.cc
+  ${PROJECT_SOURCE_DIR}/src/urg/urg_session.cc
+)
+target_include_directories(bayes_imitation_urg PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bayes_imitation_urg PUBLIC bayes_imitation_core Threads::Threads)
+
+# The emulated URG-04LX on a pseudo-terminal, for tests and for trying the
+# driver without hardware.
+add_library(bayes_imitation_urg_emulator
+  ${PROJECT_SOURCE_DIR}/src/urg/urg_emulator.cc
+)
+target_include_directories(bayes_imitation_urg_emulator PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bayes_imitation_urg_emulator PUBLIC bayes_imitation_urg Threads::Threads)
+
+add_executable(urg_emulator ${PROJECT_SOURCE_DIR}/src/urg/urg_emulator_main.cc)
+target_link_libraries(urg_emulator bayes_imitation_urg_emulator)
+
+install(TARGETS bayes_imitation_urg bayes_imitation_urg_emulator
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS urg_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
