@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 #include <utility>
 
@@ -339,6 +340,29 @@ const BeamTrig& Trig() {
   return trig;
 }
 
+// Of the 9 integer points around the beam's end point (r cos, r sin), the
+// one whose distance from the origin is at or just beyond r. Reading back
+// then gives r' in [r, r + 1): valid readings stay valid, 3995 stays 3995
+// (the reader clamps) and D of an integer reading is unchanged, which
+// round-to-nearest would break (450 mm at +80 deg reads 449.8, D 4 not 5).
+void IntegerEndPoint(double r, double cos, double sin, long long* x, long long* y) {
+  const long long x0 = std::llround(r * cos);
+  const long long y0 = std::llround(r * sin);
+  double best_excess = std::numeric_limits<double>::infinity();
+  for (long long dx = -1; dx <= 1; ++dx) {
+    for (long long dy = -1; dy <= 1; ++dy) {
+      const double cx = static_cast<double>(x0 + dx);
+      const double cy = static_cast<double>(y0 + dy);
+      const double excess = std::sqrt(cx * cx + cy * cy) - r;  // as the reader computes it
+      if (excess >= 0.0 && excess < best_excess) {
+        best_excess = excess;
+        *x = x0 + dx;
+        *y = y0 + dy;
+      }
+    }
+  }
+}
+
 void AppendDouble(double value, std::string* out) {
   char buffer[32];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
@@ -399,10 +423,7 @@ void ScanLogWriter::Write(const ScanLogRecord& record) {
   for (int i = 0; i < kScanBeams; ++i) {
     const std::optional<double> r = ValidReadingMm(record.scan.ranges_mm[static_cast<size_t>(i)]);
     long long x = 0, y = 0;
-    if (r) {
-      x = std::llround(*r * trig.cos[static_cast<size_t>(i)]);
-      y = std::llround(*r * trig.sin[static_cast<size_t>(i)]);
-    }
+    if (r) IntegerEndPoint(*r, trig.cos[static_cast<size_t>(i)], trig.sin[static_cast<size_t>(i)], &x, &y);
     buffer_.push_back(' ');
     AppendInt(x, &buffer_);
     buffer_.push_back(' ');

@@ -95,9 +95,12 @@ class ScanLogReader : public RecordSourceInterface {
 // Writes scan logs the reader (and the paper's tools) read. Each reading
 // becomes an integer XY pair in mm at its beam angle; an invalid reading
 // (below 20 mm, NaN, -inf) is written "0 0" and a reading above 3995 (or
-// +inf) as 3995, so the reader sees the same validity. Rounding to integers
-// moves a reading by at most ~0.7 mm. Other numbers are written in the
-// shortest form that reads back to the same double.
+// +inf) as 3995, so the reader sees the same validity. Of the integer points
+// around the beam's end point the writer takes the one at or just beyond the
+// reading, so a reading reads back in [r, r + 1) mm: 3995 stays 3995 and the
+// Distance of integer readings is kept; exact ties between readings of
+// different cones may not survive. Other numbers are written in the shortest
+// form that reads back to the same double.
 class ScanLogWriter {
  public:
   // Creates (truncates) the file; throws std::runtime_error naming the path

@@ -1,0 +1,53 @@
+// CellTable: per-cell accumulators, bounds, merge.
+#include "bayes_imitation/core/cell_table.h"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace bayes_imitation {
+namespace {
+
+TEST(CellTableTest, AddGoesToItsCell) {
+  CellTable table(180);
+  EXPECT_EQ(table.CellCount(), 180);
+  EXPECT_EQ(table.SeenCells(), 0);
+  table.Add(75, 100.0, -10.0);
+  table.Add(75, 300.0, 10.0);
+  table.Add(0, 50.0, 5.0);
+  EXPECT_EQ(table.SeenCells(), 2);
+  const CellStats& stats = table.At(75);
+  EXPECT_EQ(stats.translation_mm_s.n(), 2);
+  EXPECT_DOUBLE_EQ(stats.translation_mm_s.mean(), 200.0);
+  EXPECT_DOUBLE_EQ(stats.translation_mm_s.Variance(), 10000.0);  // MLE: (100^2 + 100^2) / 2
+  EXPECT_DOUBLE_EQ(stats.rotation_deg_s.mean(), 0.0);
+  EXPECT_DOUBLE_EQ(stats.rotation_deg_s.Variance(), 100.0);
+  EXPECT_EQ(table.At(1).translation_mm_s.n(), 0);
+}
+
+TEST(CellTableTest, OutOfRangeThrows) {
+  CellTable table(180);
+  EXPECT_THROW(table.Add(180, 0, 0), std::out_of_range);
+  EXPECT_THROW(table.Add(-1, 0, 0), std::out_of_range);
+  EXPECT_THROW(table.At(180), std::out_of_range);
+  EXPECT_THROW(table.Mutable(-1), std::out_of_range);
+  EXPECT_THROW(CellTable(-1), std::invalid_argument);
+  EXPECT_EQ(CellTable(0).CellCount(), 0);
+}
+
+TEST(CellTableTest, MergeCellByCell) {
+  CellTable a(4), b(4);
+  a.Add(1, 1.0, 10.0);
+  b.Add(1, 3.0, 30.0);
+  b.Add(3, 7.0, 70.0);
+  a.Merge(b);
+  EXPECT_EQ(a.SeenCells(), 2);
+  EXPECT_EQ(a.At(1).translation_mm_s.n(), 2);
+  EXPECT_DOUBLE_EQ(a.At(1).translation_mm_s.mean(), 2.0);
+  EXPECT_DOUBLE_EQ(a.At(1).rotation_deg_s.m2(), 200.0);
+  EXPECT_DOUBLE_EQ(a.At(3).rotation_deg_s.mean(), 70.0);
+  EXPECT_THROW(a.Merge(CellTable(5)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bayes_imitation

@@ -1,0 +1,19 @@
+# Tests of bayes_imitation_core (no ROS): one gtest per unit.
+foreach(unit
+    cell_table
+    learner
+    model_file
+    paper_feature_model
+    policy
+    scan_log
+    scan_resampling
+    welford)
+  catkin_add_gtest(${unit}_test ${CMAKE_CURRENT_LIST_DIR}/${unit}_test.cpp)
+  target_link_libraries(${unit}_test bayes_imitation_core gtest_main)
+endforeach()
+
+# The core, HAL, sim and URG sources must never include a ROS header.
+catkin_add_gtest(no_ros_headers_test ${CMAKE_CURRENT_LIST_DIR}/no_ros_headers_test.cpp)
+target_compile_definitions(no_ros_headers_test PRIVATE
+  BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(no_ros_headers_test gtest_main)
