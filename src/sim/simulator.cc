@@ -85,6 +85,7 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
     : spec_(world),
       time_step_s_(world.physics.time_step_s),
       steps_per_scan_(static_cast<int>(std::lround(1.0 / (world.robot.laser.rate_hz * time_step_s_)))),
+      laser_enabled_(options.laser_enabled),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       drive_(world.robot) {
   // Walls and obstacles are fixtures of one static body, tagged by index.
@@ -136,7 +137,7 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
     throw WorldError(spec_.file + ":0: start_poses." + start + ": robot footprint overlaps a wall or obstacle");
   }
   odometry_ = pose;
-  TakeScan();
+  if (laser_enabled_) TakeScan();
 }
 
 Simulator::~Simulator() {
@@ -218,7 +219,7 @@ void Simulator::Step() {
       std::remainder(odometry_.theta_deg + (robot_->GetAngle() - before_angle) / kDegToRad, 360.0);
   travelled_mm_ += std::hypot(dx, dy);
 
-  if (steps_ % steps_per_scan_ == 0) TakeScan();
+  if (laser_enabled_ && steps_ % steps_per_scan_ == 0) TakeScan();
 }
 
 void Simulator::StepFor(double seconds) {
@@ -253,10 +254,10 @@ void Simulator::SetRotVel(double deg_per_s) {
 double Simulator::GetVel() const {
   const b2Vec2 v = robot_->GetLinearVelocity();
   const float a = robot_->GetAngle();
-  return 1000.0 * (std::cos(a) * v.x + std::sin(a) * v.y);
+  return 1000.0 * (std::cos(a) * v.x + std::sin(a) * v.y) + 0.0;  // + 0.0: no "-0" in logs
 }
 
-double Simulator::GetRotVel() const { return robot_->GetAngularVelocity() / kDegToRad; }
+double Simulator::GetRotVel() const { return robot_->GetAngularVelocity() / kDegToRad + 0.0; }
 
 bool Simulator::IsBumped() const { return contacts_->touching() > 0; }
 

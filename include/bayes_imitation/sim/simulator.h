@@ -27,6 +27,7 @@ struct SimOptions {
   std::optional<double> noise_stddev_mm;
   std::optional<double> dropout_probability;
   std::optional<std::string> start_pose;  // name; default: the world's first start pose
+  bool laser_enabled = true;  // false: no scans at all (to time physics alone)
 };
 
 // The robot touched a wall or obstacle: when (sim time), where (world mm, the
@@ -90,6 +91,8 @@ class Simulator : public RobotBaseInterface, public RangeDeviceInterface {
   double GetVel() const override;
   double GetRotVel() const override;
   Pose2D GetPose() const override { return odometry_; }
+  // Sets the odometry pose without moving the robot (ARIA's moveTo).
+  void MoveOdometryTo(const Pose2D& pose) { odometry_ = pose; }
   bool IsBumped() const override;
   bool IsStalled() const override;
 
@@ -107,6 +110,7 @@ class Simulator : public RobotBaseInterface, public RangeDeviceInterface {
   const WorldSpec spec_;
   const double time_step_s_;
   const int steps_per_scan_;
+  const bool laser_enabled_;
   std::unique_ptr<b2World> world_;
   std::unique_ptr<RobotContactListener> contacts_;
   std::vector<std::string> obstacle_names_;

@@ -1,0 +1,7 @@
+# simulate: headless simulator runs (no ROS master) from a model or a script.
+add_executable(simulate ${PROJECT_SOURCE_DIR}/src/tools/simulate.cc)
+target_link_libraries(simulate bayes_imitation_sim bayes_imitation_hal)
+target_compile_definitions(simulate PRIVATE
+  BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BAYES_IMITATION_SHARE_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
+install(TARGETS simulate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
