@@ -1,0 +1,55 @@
+#ifndef BAYES_IMITATION_SRC_ROS_IMITATION_MARKERS_H_
+#define BAYES_IMITATION_SRC_ROS_IMITATION_MARKERS_H_
+
+#include <optional>
+#include <string>
+
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/policy.h"
+
+namespace bayes_imitation {
+
+// What the rviz view shows for one scan.
+struct ImitationMarkerInput {
+  ros::Time stamp;
+  std::string laser_frame = "laser";    // cones are drawn in the scan's frame
+  std::string base_frame = "base_link";  // text and command arrow
+  // The paper model's cone minima and chosen cones; nullopt: the scan has no cell.
+  std::optional<PaperFeatureModel::Features> features;
+  // The cell the text describes and its description (any feature model).
+  std::optional<int> cell;
+  std::string cell_description;
+  // Statistics shown for the cell (the used cell in run mode), if any.
+  std::optional<CellStats> stats;
+  // Run mode: the policy's decision; nullopt in learn mode.
+  std::optional<PolicyDecision> decision;
+  Driver driver = Driver::kOperator;
+  // The command sent to the base (or the operator's), mm/s and deg/s.
+  double command_trans_mm_s = 0.0;
+  double command_rot_deg_s = 0.0;
+};
+
+// Namespaces of the markers, for rviz configs and tests.
+constexpr char kConeNamespace[] = "cones";
+constexpr char kChosenConeNamespace[] = "chosen_cones";
+constexpr char kCellTextNamespace[] = "cell_text";
+constexpr char kCommandNamespace[] = "command";
+
+// Builds the imitation view: six cones (triangle fans from the laser out to
+// each cone's nearest reading, coloured red near to green far), outlines of the
+// two chosen cones (a thick, b thin), a text with the cell, its statistics, the
+// fallback and who drives, and an arrow of the command (the chord of the arc
+// driven in one second). Starts with a DELETEALL so nothing stale remains.
+visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput& input);
+
+// The text of the cell marker (also logged by tools and tests).
+std::string CellText(const ImitationMarkerInput& input);
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_SRC_ROS_IMITATION_MARKERS_H_

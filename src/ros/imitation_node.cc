@@ -1,0 +1,250 @@
+#include "src/ros/imitation_node.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <visualization_msgs/MarkerArray.h>
+
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/ros/msg_conversion.h"
+#include "src/ros/imitation_markers.h"
+
+namespace bayes_imitation {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+double YawDeg(const geometry_msgs::Quaternion& q) {
+  return kRadToDeg * std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+}  // namespace
+
+ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle node_handle)
+    : options_(options),
+      node_handle_(node_handle),
+      arbiter_(options.arbiter),
+      limiter_(options.limits) {
+  const bool run = options_.mode == ImitationMode::kRun;
+  if (run) {
+    Model model = LoadModel(options_.model_path);  // throws ModelFileError naming file and line
+    std::shared_ptr<FeatureModelInterface> feature_model = CreateFeatureModel(model.feature_model);
+    if (!feature_model) {
+      throw std::runtime_error(options_.model_path + ": feature_model: unknown model '" +
+                               model.feature_model + "'");
+    }
+    feature_model_ = feature_model;
+    policy_ = std::make_unique<Policy>(feature_model_, model.table, options_.policy);
+    ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen", options_.model_path.c_str(),
+             model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount());
+  } else {
+    feature_model_ = std::make_shared<PaperFeatureModel>();
+    live_learner_ = std::make_unique<Learner>(feature_model_);
+  }
+  paper_model_ = dynamic_cast<const PaperFeatureModel*>(feature_model_.get());
+  log_ = std::make_unique<ScanLogWriter>(options_.log_path);  // throws naming the path
+
+  const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
+  cmd_vel_publisher_ = node_handle_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  if (options_.publish_markers) {
+    marker_publisher_ = node_handle_.advertise<visualization_msgs::MarkerArray>("imitation/markers", 2);
+  }
+  scan_subscriber_ =
+      node_handle_.subscribe("scan", 5, &ImitationNode::HandleScan, this, no_delay);
+  operator_subscriber_ = node_handle_.subscribe("teleop/cmd_vel", 10,
+                                                &ImitationNode::HandleOperatorCommand, this, no_delay);
+  odom_subscriber_ = node_handle_.subscribe("odom", 10, &ImitationNode::HandleOdometry, this, no_delay);
+  if (run) {
+    set_autonomy_server_ = node_handle_.advertiseService("imitation/set_autonomy",
+                                                         &ImitationNode::HandleSetAutonomy, this);
+    resume_server_ =
+        node_handle_.advertiseService("imitation/resume", &ImitationNode::HandleResume, this);
+    watchdog_timer_ = node_handle_.createTimer(ros::Duration(1.0 / options_.watchdog_rate_hz),
+                                               &ImitationNode::HandleWatchdog, this);
+  }
+}
+
+void ImitationNode::HandleOdometry(const nav_msgs::Odometry::ConstPtr& msg) { last_odom_ = *msg; }
+
+void ImitationNode::HandleOperatorCommand(const geometry_msgs::Twist::ConstPtr& msg) {
+  double trans = 0.0, rot = 0.0;
+  TwistToMmDeg(*msg, &trans, &rot);
+  if (options_.mode == ImitationMode::kRun) {
+    if (arbiter_.CurrentDriver(ros::Time::now().toSec()) != Driver::kOperator) {
+      ROS_INFO("Operator takes over");
+    }
+    arbiter_.OnOperatorCommand(ros::Time::now().toSec());
+  }
+  limiter_.Clamp(trans, rot, &trans, &rot);
+  PublishCommand(trans, rot);
+}
+
+void ImitationNode::HandleScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  const ros::Time now = ros::Time::now();
+  const Scan scan = ScanFromLaserScan(*msg);
+  std::optional<PolicyDecision> decision;
+  Driver driver = Driver::kOperator;
+  if (options_.mode == ImitationMode::kRun) {
+    decision.emplace();
+    driver = RunStep(scan, now, &*decision);
+    if (driver == Driver::kOperator) Record(scan, msg->header.stamp);  // correction data
+  } else {
+    Record(scan, msg->header.stamp);
+  }
+  // After the command went out: the view is not on the scan -> cmd_vel path.
+  if (options_.publish_markers && marker_publisher_.getNumSubscribers() > 0) {
+    PublishMarkers(scan, *msg, decision, driver);
+  }
+}
+
+Driver ImitationNode::RunStep(const Scan& scan, const ros::Time& now, PolicyDecision* decision) {
+  *decision = policy_->Decide(scan);
+  if (decision->scan_cell) arbiter_.OnValidScan(now.toSec());
+  const Driver driver = arbiter_.CurrentDriver(now.toSec());
+  if (driver == Driver::kPaused) {
+    PublishStop();
+  } else if (driver == Driver::kRobot) {
+    if (decision->source == PolicyDecision::Source::kStopNoCell) {
+      ROS_WARN_THROTTLE(1.0, "Scan has no cell (too few valid readings): stopping");
+      PublishStop();
+    } else {
+      // Ramp towards the sample; dt is capped so a long stop does not allow a jump.
+      double dt = options_.arbiter.scan_timeout_s;
+      if (last_command_time_) dt = std::min(dt, (now - *last_command_time_).toSec());
+      double trans = 0.0, rot = 0.0;
+      limiter_.Limit(decision->trans_mm_s, decision->rot_deg_s, dt, &trans, &rot);
+      PublishCommand(trans, rot);
+    }
+  }
+  return driver;
+}
+
+void ImitationNode::HandleWatchdog(const ros::TimerEvent&) {
+  const double now = ros::Time::now().toSec();
+  if (stopped_ || arbiter_.CurrentDriver(now) != Driver::kRobot) return;
+  if (arbiter_.ScanWatchdogExpired(now)) {
+    ROS_WARN("No valid scan for %.2f s: stopping", options_.arbiter.scan_timeout_s);
+    PublishStop();
+  }
+}
+
+bool ImitationNode::HandleSetAutonomy(std_srvs::SetBool::Request& request,
+                                      std_srvs::SetBool::Response& response) {
+  arbiter_.SetAutonomyEnabled(request.data);
+  if (!request.data) PublishStop();
+  response.success = true;
+  response.message = request.data ? "autonomy resumed" : "autonomy paused";
+  ROS_INFO("%s", response.message.c_str());
+  return true;
+}
+
+bool ImitationNode::HandleResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  arbiter_.SetAutonomyEnabled(true);
+  response.success = true;
+  response.message = "autonomy resumed";
+  ROS_INFO("%s", response.message.c_str());
+  return true;
+}
+
+void ImitationNode::PublishCommand(double trans_mm_s, double rot_deg_s) {
+  cmd_vel_publisher_.publish(TwistFromMmDeg(trans_mm_s, rot_deg_s));
+  last_command_time_ = ros::Time::now();
+  stopped_ = trans_mm_s == 0.0 && rot_deg_s == 0.0;
+}
+
+void ImitationNode::PublishStop() {
+  limiter_.Reset();
+  PublishCommand(0.0, 0.0);
+}
+
+void ImitationNode::StopRobot() { PublishStop(); }
+
+void ImitationNode::Record(const Scan& scan, const ros::Time& stamp) {
+  ScanLogRecord record;
+  if (options_.velocity_source == VelocitySource::kOdometry) {
+    if (last_odom_) {
+      TwistToMmDeg(last_odom_->twist.twist, &record.trans_mm_s, &record.rot_deg_s);
+    } else {
+      ROS_WARN_THROTTLE(5.0, "No odometry on %s yet: recording velocities 0",
+                        odom_subscriber_.getTopic().c_str());
+    }
+  } else {
+    record.trans_mm_s = limiter_.last_trans_mm_s();
+    record.rot_deg_s = limiter_.last_rot_deg_s();
+  }
+  if (!std::isfinite(record.trans_mm_s) || !std::isfinite(record.rot_deg_s)) {
+    ROS_WARN_THROTTLE(1.0, "Non-finite velocity (%g mm/s, %g deg/s): scan not recorded",
+                      record.trans_mm_s, record.rot_deg_s);
+    return;
+  }
+  if (last_odom_) {
+    const geometry_msgs::Pose& pose = last_odom_->pose.pose;
+    record.robot_global.x_mm = 1000.0 * pose.position.x;
+    record.robot_global.y_mm = 1000.0 * pose.position.y;
+    record.robot_global.theta_deg = YawDeg(pose.orientation);
+  }
+  const ros::Time time = stamp.isZero() ? ros::Time::now() : stamp;
+  if (!log_start_) log_start_ = time;
+  record.scan_id = next_scan_id_++;
+  record.time_s = (time - *log_start_).toSec();
+  record.scan = scan;
+  record.scan.time_s = record.time_s;
+  log_->Write(record);  // flushed: Ctrl-C or a crash loses nothing written
+  ++records_written_;
+  if (live_learner_) live_learner_->Add(record.scan, record.trans_mm_s, record.rot_deg_s);
+}
+
+void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserScan& msg,
+                                   const std::optional<PolicyDecision>& decision, Driver driver) {
+  ImitationMarkerInput input;
+  input.stamp = msg.header.stamp;
+  if (!msg.header.frame_id.empty()) input.laser_frame = msg.header.frame_id;
+  if (paper_model_) input.features = paper_model_->Compute(scan);
+  input.cell = decision ? decision->scan_cell : feature_model_->Cell(scan);
+  if (input.cell) input.cell_description = feature_model_->DescribeCell(*input.cell);
+  const CellTable& table = policy_ ? policy_->table() : live_learner_->table();
+  const std::optional<int> shown = decision ? decision->used_cell : input.cell;
+  if (shown && table.At(*shown).translation_mm_s.n() > 0) input.stats = table.At(*shown);
+  input.decision = decision;
+  input.driver = driver;
+  input.command_trans_mm_s = limiter_.last_trans_mm_s();
+  input.command_rot_deg_s = limiter_.last_rot_deg_s();
+  marker_publisher_.publish(BuildImitationMarkers(input));
+}
+
+bool ImitationNode::LearnOnExit() {
+  if (options_.mode != ImitationMode::kLearn || !options_.learn_on_exit) return true;
+  if (records_written_ == 0) {
+    ROS_ERROR("learn_on_exit: no scan was recorded in %s; %s not written",
+              options_.log_path.c_str(), options_.model_path.c_str());
+    return false;
+  }
+  try {
+    // Learn from the log as written (integer XY pairs), exactly as the learn
+    // tool would from the same file.
+    ScanLogReader reader(options_.log_path);
+    Learner learner(feature_model_);
+    ScanLogRecord record;
+    while (reader.Next(&record)) learner.Add(record.scan, record.trans_mm_s, record.rot_deg_s);
+    Model model;
+    model.feature_model = feature_model_->Name();
+    model.table = learner.table();
+    ModelInput input;
+    input.path = options_.log_path;
+    input.bytes = reader.Bytes();
+    input.records = reader.records_read();
+    input.skipped_no_cell = learner.skipped_no_cell();
+    model.inputs.push_back(input);
+    SaveModel(options_.model_path, model);
+    ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen",
+             options_.model_path.c_str(), static_cast<long long>(input.records),
+             static_cast<long long>(input.skipped_no_cell), model.table.SeenCells());
+    return true;
+  } catch (const std::exception& e) {
+    ROS_ERROR("learn_on_exit failed: %s", e.what());
+    return false;
+  }
+}
+
+}  // namespace bayes_imitation

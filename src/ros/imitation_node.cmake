@@ -1,0 +1,24 @@
+# imitation_node: teleop learning, autonomous run with takeover, rviz markers.
+add_library(bayes_imitation_imitation_node
+  ${CMAKE_CURRENT_LIST_DIR}/imitation_markers.cc
+  ${CMAKE_CURRENT_LIST_DIR}/imitation_node.cc
+  ${CMAKE_CURRENT_LIST_DIR}/imitation_options.cc
+)
+target_include_directories(bayes_imitation_imitation_node PUBLIC
+  ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+target_link_libraries(bayes_imitation_imitation_node PUBLIC
+  bayes_imitation_ros_conversion bayes_imitation_core ${catkin_LIBRARIES})
+add_dependencies(bayes_imitation_imitation_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(imitation_node ${CMAKE_CURRENT_LIST_DIR}/imitation_node_main.cc)
+target_link_libraries(imitation_node bayes_imitation_imitation_node)
+install(TARGETS bayes_imitation_imitation_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS imitation_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The operator's keyboard (teleop_twist_keyboard keys), on teleop/cmd_vel.
+catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/teleop_keyboard
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,94 @@
+#ifndef BAYES_IMITATION_SRC_ROS_IMITATION_NODE_H_
+#define BAYES_IMITATION_SRC_ROS_IMITATION_NODE_H_
+
+#include <memory>
+#include <optional>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+
+#include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/velocity_limiter.h"
+#include "src/ros/imitation_options.h"
+
+namespace bayes_imitation {
+
+// The ROS side of teaching and running: converts scans, odometry and operator
+// commands, hands them to the core (log writer, policy, drive arbiter,
+// velocity limiter) and publishes cmd_vel and the rviz markers.
+//
+// Topics: scan, odom, teleop/cmd_vel in; cmd_vel, imitation/markers out.
+// Services: imitation/set_autonomy (SetBool: pause / resume),
+// imitation/resume (Trigger: end the operator's takeover now).
+class ImitationNode {
+ public:
+  // Opens the log and, in run mode, loads the model. Throws std::runtime_error
+  // (ModelFileError, ...) with the file and reason when that fails.
+  ImitationNode(const ImitationOptions& options, ros::NodeHandle node_handle);
+  ImitationNode(const ImitationNode&) = delete;
+  ImitationNode& operator=(const ImitationNode&) = delete;
+
+  // Sends a last zero command. Call before ros::shutdown().
+  void StopRobot();
+  // Learns options.model_path from the log when learn_on_exit is set (learn
+  // mode). Needs no ROS. Returns false (after logging why) on failure.
+  bool LearnOnExit();
+
+  int64_t records_written() const { return records_written_; }
+
+ private:
+  void HandleScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void HandleOperatorCommand(const geometry_msgs::Twist::ConstPtr& msg);
+  void HandleOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  bool HandleSetAutonomy(std_srvs::SetBool::Request& request,
+                         std_srvs::SetBool::Response& response);
+  bool HandleResume(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  void HandleWatchdog(const ros::TimerEvent& event);
+
+  // Decides and publishes for one run-mode scan; returns who drove.
+  Driver RunStep(const Scan& scan, const ros::Time& now, PolicyDecision* decision);
+  void PublishCommand(double trans_mm_s, double rot_deg_s);
+  void PublishStop();
+  // Appends one record: the scan and the velocities of the chosen source.
+  void Record(const Scan& scan, const ros::Time& stamp);
+  void PublishMarkers(const Scan& scan, const sensor_msgs::LaserScan& msg,
+                      const std::optional<PolicyDecision>& decision, Driver driver);
+
+  const ImitationOptions options_;
+  ros::NodeHandle node_handle_;
+  std::shared_ptr<const FeatureModelInterface> feature_model_;
+  const PaperFeatureModel* paper_model_ = nullptr;  // for the cones; null for other models
+  std::unique_ptr<Policy> policy_;                  // run mode only
+  std::unique_ptr<Learner> live_learner_;           // learn mode: statistics shown in rviz
+  std::unique_ptr<ScanLogWriter> log_;
+  DriveArbiter arbiter_;
+  VelocityLimiter limiter_;
+
+  ros::Publisher cmd_vel_publisher_;
+  ros::Publisher marker_publisher_;
+  ros::Subscriber scan_subscriber_;
+  ros::Subscriber operator_subscriber_;
+  ros::Subscriber odom_subscriber_;
+  ros::ServiceServer set_autonomy_server_;
+  ros::ServiceServer resume_server_;
+  ros::Timer watchdog_timer_;
+
+  std::optional<nav_msgs::Odometry> last_odom_;
+  std::optional<ros::Time> log_start_;
+  std::optional<ros::Time> last_command_time_;
+  bool stopped_ = true;  // the last command sent was a stop (or none was sent)
+  int64_t records_written_ = 0;
+  int64_t next_scan_id_ = 1;
+};
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_SRC_ROS_IMITATION_NODE_H_

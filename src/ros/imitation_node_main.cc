@@ -1,0 +1,79 @@
+// imitation_node: learn (teleop + recording) or run (policy + takeover) mode.
+// Parameters: see src/ros/imitation_options.h and the README.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include "src/ros/imitation_node.h"
+#include "src/ros/imitation_options.h"
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+// Our own handler instead of roscpp's: the node must still publish a last zero
+// command after Ctrl-C, which roscpp's handler (shutdown at once) forbids.
+void RequestStop(int) { g_stop_requested = true; }
+
+constexpr char kUsage[] =
+    "usage: rosrun bayes_imitation imitation_node [_mode:=learn|run] [_log:=FILE] "
+    "[_model:=FILE] [_learn_on_exit:=true] [_velocity_source:=odom|command] ...\n"
+    "Teaches (learn) or runs (run) the paper's imitation policy.\n"
+    "Topics: scan, odom, teleop/cmd_vel -> cmd_vel, imitation/markers.\n"
+    "Services (run): imitation/set_autonomy (std_srvs/SetBool), imitation/resume "
+    "(std_srvs/Trigger).\n"
+    "All parameters are listed in the README (section \"Teach and run\").\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  ros::init(argc, argv, "imitation_node", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGTERM, RequestStop);
+
+  // Kept for the whole run: when the last NodeHandle dies roscpp shuts down,
+  // and rosconsole with it (later errors would vanish).
+  ros::NodeHandle private_node_handle("~");
+  bayes_imitation::ImitationOptions options;
+  try {
+    options = bayes_imitation::ReadImitationOptions(private_node_handle);
+  } catch (const std::exception& e) {
+    ROS_FATAL("imitation_node: %s", e.what());
+    return 2;
+  }
+  ROS_INFO_STREAM("imitation_node options:\n" << bayes_imitation::ToString(options));
+
+  std::unique_ptr<bayes_imitation::ImitationNode> node;
+  try {
+    node = std::make_unique<bayes_imitation::ImitationNode>(options, ros::NodeHandle());
+  } catch (const std::exception& e) {
+    ROS_FATAL("imitation_node: %s", e.what());
+    return 1;
+  }
+
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  while (ros::ok() && !g_stop_requested) {
+    // Wakes at once when a message arrives; the timeout only bounds how long
+    // a stop request waits.
+    queue->callAvailable(ros::WallDuration(0.05));
+  }
+  node->StopRobot();
+  ros::WallDuration(0.1).sleep();  // let the zero command leave before the sockets close
+  ROS_INFO("imitation_node: %lld records in %s", static_cast<long long>(node->records_written()),
+           options.log_path.c_str());
+  // Before ros::shutdown(), which also ends rosconsole.
+  const bool learned = node->LearnOnExit();
+  ros::shutdown();
+  return learned ? 0 : 1;
+}

@@ -1,0 +1,159 @@
+#include "src/ros/imitation_options.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "bayes_imitation/core/robot_params.h"
+
+namespace bayes_imitation {
+namespace {
+
+constexpr double kMmPerM = 1000.0;
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// Reads ~name if it is set; throws when it is set with the wrong type.
+template <typename T>
+bool ReadIfSet(const ros::NodeHandle& nh, const std::string& name, const char* type, T* value) {
+  if (!nh.hasParam(name)) return false;
+  if (!nh.getParam(name, *value)) {
+    throw ImitationOptionsError("parameter " + nh.resolveName(name) + ": expected " + type);
+  }
+  return true;
+}
+
+std::string ReadString(const ros::NodeHandle& nh, const std::string& name,
+                       const std::string& fallback) {
+  std::string value = fallback;
+  ReadIfSet(nh, name, "a string", &value);
+  return value;
+}
+
+bool ReadBool(const ros::NodeHandle& nh, const std::string& name, bool fallback) {
+  bool value = fallback;
+  ReadIfSet(nh, name, "true or false", &value);
+  return value;
+}
+
+// A finite number; `positive`: > 0, otherwise >= 0.
+double ReadNumber(const ros::NodeHandle& nh, const std::string& name, double fallback,
+                  bool positive) {
+  double value = fallback;
+  if (!ReadIfSet(nh, name, "a number", &value)) return value;
+  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+    std::ostringstream message;
+    message << "parameter " << nh.resolveName(name) << ": " << value << " must be "
+            << (positive ? "> 0" : ">= 0");
+    throw ImitationOptionsError(message.str());
+  }
+  return value;
+}
+
+ImitationMode ParseMode(const ros::NodeHandle& nh, const std::string& name) {
+  if (name == "learn") return ImitationMode::kLearn;
+  if (name == "run") return ImitationMode::kRun;
+  throw ImitationOptionsError("parameter " + nh.resolveName("mode") + ": '" + name +
+                              "' is not learn or run");
+}
+
+VelocitySource ParseVelocitySource(const ros::NodeHandle& nh, const std::string& name) {
+  if (name == "odom") return VelocitySource::kOdometry;
+  if (name == "command") return VelocitySource::kCommand;
+  throw ImitationOptionsError("parameter " + nh.resolveName("velocity_source") + ": '" + name +
+                              "' is not odom or command");
+}
+
+}  // namespace
+
+std::string ToString(ImitationMode mode) { return mode == ImitationMode::kLearn ? "learn" : "run"; }
+
+std::string ToString(VelocitySource source) {
+  return source == VelocitySource::kOdometry ? "odom" : "command";
+}
+
+ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
+  ImitationOptions options;
+  options.mode = ParseMode(nh, ReadString(nh, "mode", "learn"));
+  const bool learn = options.mode == ImitationMode::kLearn;
+  options.log_path =
+      ReadString(nh, "log", learn ? "imitation_learn.log" : "imitation_corrections.log");
+  if (options.log_path.empty()) {
+    throw ImitationOptionsError("parameter " + nh.resolveName("log") + ": must not be empty");
+  }
+  options.velocity_source = ParseVelocitySource(nh, ReadString(nh, "velocity_source", "odom"));
+  options.learn_on_exit = ReadBool(nh, "learn_on_exit", false);
+  options.model_path = ReadString(nh, "model", "");
+  if (options.model_path.empty() && (!learn || options.learn_on_exit)) {
+    throw ImitationOptionsError("parameter " + nh.resolveName("model") + ": required " +
+                                (learn ? "with learn_on_exit" : "in run mode"));
+  }
+
+  // Limits: the robot file first, then single parameters in ROS units.
+  options.robot_file = ReadString(nh, "robot_file", "");
+  RobotParams robot;
+  if (!options.robot_file.empty()) {
+    try {
+      robot = LoadRobotParams(options.robot_file);
+    } catch (const std::exception& e) {
+      throw ImitationOptionsError("parameter " + nh.resolveName("robot_file") + ": " + e.what());
+    }
+  }
+  VelocityLimits& limits = options.limits;
+  limits.max_trans_mm_s =
+      kMmPerM * ReadNumber(nh, "max_linear_speed", robot.max_trans_mm_s / kMmPerM, true);
+  limits.max_rot_deg_s =
+      kDegPerRad * ReadNumber(nh, "max_angular_speed", robot.max_rot_deg_s / kDegPerRad, true);
+  limits.trans_accel_mm_s2 =
+      kMmPerM * ReadNumber(nh, "linear_accel", robot.trans_accel_mm_s2 / kMmPerM, false);
+  limits.trans_decel_mm_s2 =
+      kMmPerM * ReadNumber(nh, "linear_decel", robot.trans_decel_mm_s2 / kMmPerM, false);
+  limits.rot_accel_deg_s2 =
+      kDegPerRad * ReadNumber(nh, "angular_accel", robot.rot_accel_deg_s2 / kDegPerRad, false);
+  limits.rot_decel_deg_s2 =
+      kDegPerRad * ReadNumber(nh, "angular_decel", robot.rot_decel_deg_s2 / kDegPerRad, false);
+
+  options.policy.max_trans_mm_s = limits.max_trans_mm_s;
+  options.policy.max_rot_deg_s = limits.max_rot_deg_s;
+  const std::string fallback = ReadString(nh, "fallback", ToString(options.policy.fallback));
+  try {
+    options.policy.fallback = ParseFallbackMode(fallback);
+  } catch (const std::exception& e) {
+    throw ImitationOptionsError("parameter " + nh.resolveName("fallback") + ": " + e.what());
+  }
+  int seed = 0;
+  if (ReadIfSet(nh, "seed", "an integer", &seed) && seed < 0) {
+    throw ImitationOptionsError("parameter " + nh.resolveName("seed") + ": must be >= 0");
+  }
+  options.policy.seed = static_cast<uint64_t>(seed);
+
+  options.arbiter.scan_timeout_s = ReadNumber(nh, "scan_timeout", 0.5, true);
+  options.arbiter.takeover_quiet_s = ReadNumber(nh, "takeover_quiet_time", 2.0, false);
+  options.arbiter.start_paused = ReadBool(nh, "start_paused", false);
+  options.watchdog_rate_hz = ReadNumber(nh, "watchdog_rate", 20.0, true);
+  options.publish_markers = ReadBool(nh, "publish_markers", true);
+  return options;
+}
+
+std::string ToString(const ImitationOptions& o) {
+  std::ostringstream out;
+  out << "mode: " << ToString(o.mode) << "\n"
+      << "log: " << o.log_path << "\n"
+      << "velocity_source: " << ToString(o.velocity_source) << "\n"
+      << "model: " << (o.model_path.empty() ? "(none)" : o.model_path) << "\n"
+      << "learn_on_exit: " << (o.learn_on_exit ? "true" : "false") << "\n"
+      << "robot_file: " << (o.robot_file.empty() ? "(built-in p3dx defaults)" : o.robot_file)
+      << "\n"
+      << "max speed: " << o.limits.max_trans_mm_s << " mm/s, " << o.limits.max_rot_deg_s
+      << " deg/s\n"
+      << "accel / decel: " << o.limits.trans_accel_mm_s2 << " / " << o.limits.trans_decel_mm_s2
+      << " mm/s^2, " << o.limits.rot_accel_deg_s2 << " / " << o.limits.rot_decel_deg_s2
+      << " deg/s^2 (0 = unlimited)\n"
+      << "fallback: " << ToString(o.policy.fallback) << ", seed: " << o.policy.seed << "\n"
+      << "scan_timeout: " << o.arbiter.scan_timeout_s << " s, takeover_quiet_time: "
+      << o.arbiter.takeover_quiet_s << " s (0 = until resumed), start_paused: "
+      << (o.arbiter.start_paused ? "true" : "false") << "\n"
+      << "watchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: "
+      << (o.publish_markers ? "true" : "false");
+  return out.str();
+}
+
+}  // namespace bayes_imitation

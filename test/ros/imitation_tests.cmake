@@ -1,0 +1,19 @@
+# imitation_node: rostests of the real node binary (run and learn mode) and a
+# plain gtest of the rviz marker builder.
+foreach(mode run learn)
+  add_rostest_gtest(imitation_${mode}_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_${mode}.test
+    ${PROJECT_SOURCE_DIR}/test/ros/imitation_${mode}_test.cpp)
+  target_include_directories(imitation_${mode}_test PRIVATE ${PROJECT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
+  target_link_libraries(imitation_${mode}_test bayes_imitation_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(imitation_${mode}_test PRIVATE
+    IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>")
+  add_dependencies(imitation_${mode}_test imitation_node)
+endforeach()
+
+catkin_add_gtest(imitation_markers_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_markers_test.cpp)
+target_link_libraries(imitation_markers_test bayes_imitation_imitation_node GTest::gtest_main)
+
+# The rosbag reader of `learn --bag` (writes its bags itself, needs no master).
+catkin_add_gtest(imitation_bag_record_source_test
+  ${PROJECT_SOURCE_DIR}/test/ros/imitation_bag_record_source_test.cpp)
+target_link_libraries(imitation_bag_record_source_test bayes_imitation_bag GTest::gtest_main)
