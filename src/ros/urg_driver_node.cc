@@ -1,0 +1,166 @@
+#include "urg_driver_node.h"
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <diagnostic_msgs/KeyValue.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace bayes_imitation {
+namespace {
+
+diagnostic_msgs::KeyValue Entry(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  kv.value = value;
+  return kv;
+}
+
+template <typename T>
+diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
+  std::ostringstream text;
+  text << value;
+  return Entry(key, text.str());
+}
+
+}  // namespace
+
+std::string ReadUrgNodeOptions(const ros::NodeHandle& pnh, UrgNodeOptions* options) {
+  UrgNodeOptions o;
+  urg::UrgDriverOptions& d = o.driver;
+  pnh.param("serial_port", d.serial_port, d.serial_port);
+  pnh.param("serial_baud", d.serial_baud, d.serial_baud);
+  pnh.param("frame_id", o.frame_id, o.frame_id);
+  pnh.param("angle_min", d.angle_min_rad, d.angle_min_rad);
+  pnh.param("angle_max", d.angle_max_rad, d.angle_max_rad);
+  pnh.param("cluster", d.cluster, d.cluster);
+  pnh.param("skip", d.skip, d.skip);
+  pnh.param("time_offset", d.time_offset_s, d.time_offset_s);
+  pnh.param("error_limit", d.error_limit, d.error_limit);
+  pnh.param("read_timeout", d.read_timeout_s, d.read_timeout_s);
+  pnh.param("reconnect_max", d.reconnect_max_s, d.reconnect_max_s);
+  pnh.param("diagnostics_period", o.diagnostics_period_s, o.diagnostics_period_s);
+  d.reconnect_max_s = std::max(d.reconnect_max_s, d.reconnect_initial_s);
+  std::string error = urg::ValidateOptions(d);
+  if (error.empty() && o.frame_id.empty()) error = "frame_id is empty";
+  if (error.empty() && !(o.diagnostics_period_s > 0)) error = "diagnostics_period must be positive";
+  if (!error.empty()) return pnh.getNamespace() + ": " + error;
+  *options = o;
+  return "";
+}
+
+sensor_msgs::LaserScan ToLaserScan(const urg::FullScan& scan, const std::string& frame_id) {
+  sensor_msgs::LaserScan msg;
+  msg.header.stamp = ros::Time(scan.stamp_s);
+  msg.header.frame_id = frame_id;
+  msg.angle_min = static_cast<float>(scan.angle_min_rad);
+  msg.angle_max = static_cast<float>(scan.angle_max_rad);
+  msg.angle_increment = static_cast<float>(scan.angle_increment_rad);
+  msg.time_increment = static_cast<float>(scan.time_increment_s);
+  msg.scan_time = static_cast<float>(scan.scan_time_s);
+  msg.range_min = static_cast<float>(scan.range_min_m);
+  msg.range_max = static_cast<float>(scan.range_max_m);
+  msg.ranges.reserve(scan.ranges_mm.size());
+  const double min_mm = scan.range_min_m * 1000.0;
+  for (uint32_t mm : scan.ranges_mm) {
+    msg.ranges.push_back(mm < min_mm ? std::numeric_limits<float>::quiet_NaN()
+                                     : static_cast<float>(mm * 1e-3));
+  }
+  return msg;
+}
+
+diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const urg::UrgDiagnostics& now,
+                                                     const urg::UrgDiagnostics& previous,
+                                                     double expected_hz) {
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "urg_driver_node: Hokuyo URG";
+  status.hardware_id = now.version.serial.empty() ? now.port : now.version.serial;
+  const int64_t dropped = (now.dropped_checksum + now.dropped_malformed + now.device_errors) -
+                          (previous.dropped_checksum + previous.dropped_malformed +
+                           previous.device_errors);
+  if (now.state != urg::UrgDriverState::kStreaming) {
+    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    status.message = std::string("Not streaming: ") + urg::ToString(now.state) +
+                     (now.last_error.empty() ? "" : " (" + now.last_error + ")");
+  } else if (dropped > 0) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "Streaming, " + std::to_string(dropped) + " scan(s) dropped: " + now.last_error;
+  } else if (now.scan_rate_hz > 0 && now.scan_rate_hz < 0.8 * expected_hz) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    std::ostringstream text;
+    text << "Streaming below the expected rate (" << now.scan_rate_hz << " of " << expected_hz
+         << " Hz)";
+    status.message = text.str();
+  } else {
+    status.level = diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = "Streaming";
+  }
+  status.values = {
+      Entry("Port", now.port),
+      Entry("State", urg::ToString(now.state)),
+      Entry("Vendor Name", now.version.vendor),
+      Entry("Product Name", now.version.product),
+      Entry("Firmware Version", now.version.firmware),
+      Entry("Protocol", now.version.protocol),
+      Entry("Hardware ID", now.version.serial),
+      Entry("Model", now.parameters.model),
+      Entry("Switched from SCIP 1.1", now.switched_from_scip1 ? "true" : "false"),
+      Entry("Scan Rate (Hz)", now.scan_rate_hz),
+      Entry("Expected Scan Rate (Hz)", expected_hz),
+      Entry("Scans", now.scans),
+      Entry("Dropped (checksum)", now.dropped_checksum),
+      Entry("Dropped (malformed)", now.dropped_malformed),
+      Entry("Device Errors", now.device_errors),
+      Entry("Timeouts", now.timeouts),
+      Entry("I/O Errors", now.io_errors),
+      Entry("Connects", now.connects),
+      Entry("Connect Failures", now.connect_failures),
+      Entry("Consecutive Errors", now.consecutive_errors),
+      Entry("Seconds Since Last Scan", now.seconds_since_last_scan),
+      Entry("Last Error", now.last_error),
+  };
+  return status;
+}
+
+UrgDriverNode::UrgDriverNode(ros::NodeHandle nh, UrgNodeOptions options)
+    : options_(std::move(options)), nh_(nh) {
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
+  diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  const std::string frame_id = options_.frame_id;
+  ros::Publisher scan_pub = scan_pub_;
+  driver_ = std::make_unique<urg::UrgDriver>(
+      options_.driver,
+      [scan_pub, frame_id](const urg::FullScan& scan) {
+        scan_pub.publish(ToLaserScan(scan, frame_id));  // Publisher::publish is thread-safe
+      });
+  driver_->Start();
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(options_.diagnostics_period_s),
+                                           &UrgDriverNode::PublishDiagnostics, this);
+}
+
+UrgDriverNode::~UrgDriverNode() {
+  diagnostics_timer_.stop();
+  driver_->Stop();
+}
+
+void UrgDriverNode::PublishDiagnostics(const ros::WallTimerEvent&) {
+  const urg::UrgDiagnostics now = driver_->Diagnostics();
+  // 600 rpm and every (skip + 1)-th scan; before PP arrives assume a URG-04LX.
+  const double rpm = now.parameters.scan_rpm > 0 ? now.parameters.scan_rpm : 600.0;
+  const double expected_hz = rpm / 60.0 / (options_.driver.skip + 1);
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(ToDiagnosticStatus(now, previous_, expected_hz));
+  diagnostics_pub_.publish(array);
+  if (now.connects != previous_.connects && now.connects > 1) {
+    ROS_WARN("urg_driver_node: reconnected to %s (connection %ld)", now.port.c_str(),
+             static_cast<long>(now.connects));
+  }
+  if (now.last_error != previous_.last_error && !now.last_error.empty()) {
+    ROS_WARN("urg_driver_node: %s", now.last_error.c_str());
+  }
+  previous_ = now;
+}
+
+}  // namespace bayes_imitation
