@@ -4,6 +4,7 @@ add_library(bayes_imitation_core
   cell_table.cc
   drive_arbiter.cc
   feature_model_factory.cc
+  learn_from_source.cc
   learner.cc
   model_file.cc
   paper_feature_model.cc

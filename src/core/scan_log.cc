@@ -2,7 +2,9 @@
 
 #include <array>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <system_error>
@@ -170,7 +172,9 @@ ScanLogReader::ScanLogReader(const std::string& path, ScanLogReaderOptions optio
     throw ScanLogError(path_, 0, "file", "is a directory, not a scan log");
   }
   in_.open(path, std::ios::binary);
-  if (!in_) throw ScanLogError(path_, 0, "file", "cannot open for reading");
+  if (!in_) {
+    throw ScanLogError(path_, 0, "file", std::string("cannot open for reading: ") + std::strerror(errno));
+  }
   const uintmax_t size = std::filesystem::file_size(path, ec);
   bytes_ = ec ? 0 : static_cast<uint64_t>(size);
 }
@@ -183,6 +187,7 @@ bool ScanLogReader::ReadLine() {
   }
   ++line_number_;
   last_line_unterminated_ = in_.eof();
+  bytes_read_ += line_.size() + (last_line_unterminated_ ? 0 : 1);
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   return true;
 }

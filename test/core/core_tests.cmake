@@ -1,6 +1,7 @@
 # Tests of bayes_imitation_core (no ROS): one gtest per unit.
 foreach(unit
     cell_table
+    learn_from_source
     learner
     model_file
     paper_feature_model
@@ -17,3 +18,13 @@ catkin_add_gtest(no_ros_headers_test ${CMAKE_CURRENT_LIST_DIR}/no_ros_headers_te
 target_compile_definitions(no_ros_headers_test PRIVATE
   BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(no_ros_headers_test gtest_main)
+
+# The command-line tools, run as the user runs them.
+catkin_add_gtest(core_tools_test ${CMAKE_CURRENT_LIST_DIR}/core_tools_test.cpp)
+target_link_libraries(core_tools_test bayes_imitation_core gtest_main)
+add_dependencies(core_tools_test learn inspect cells merge)
+target_compile_definitions(core_tools_test PRIVATE
+  LEARN_EXE="$<TARGET_FILE:learn>"
+  INSPECT_EXE="$<TARGET_FILE:inspect>"
+  CELLS_EXE="$<TARGET_FILE:cells>"
+  MERGE_EXE="$<TARGET_FILE:merge>")

@@ -23,6 +23,8 @@ class RecordSourceInterface {
   virtual std::string Description() const = 0;
   // Size of the input in bytes (0 when unknown).
   virtual uint64_t Bytes() const = 0;
+  // Bytes consumed so far, for progress lines (0 when unknown).
+  virtual uint64_t BytesRead() const { return 0; }
   // Good records returned so far.
   virtual int64_t records_read() const = 0;
   // Bad records dropped so far (only when the source was asked to skip them).

@@ -66,6 +66,7 @@ class ScanLogReader : public RecordSourceInterface {
 
   std::string Description() const override { return path_; }
   uint64_t Bytes() const override { return bytes_; }
+  uint64_t BytesRead() const override { return bytes_read_; }
   // Good records returned so far.
   int64_t records_read() const override { return records_read_; }
   int64_t bad_records_skipped() const override { return bad_records_skipped_; }
@@ -82,6 +83,7 @@ class ScanLogReader : public RecordSourceInterface {
   ScanLogReaderOptions options_;
   std::ifstream in_;
   uint64_t bytes_ = 0;
+  uint64_t bytes_read_ = 0;
   std::string line_;
   int64_t line_number_ = 0;
   bool have_pending_line_ = false;  // line_ holds a scanIId: line not yet consumed

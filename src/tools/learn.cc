@@ -1,0 +1,119 @@
+// learn: builds a model file (the CPT) from scan logs of a teleoperated run.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/record_source.h"
+#include "bayes_imitation/core/scan_log.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+constexpr uint64_t kBigInputBytes = 16ull << 20;  // progress lines above 16 MiB
+constexpr int kMaxBadMessages = 10;               // bad records listed by name
+
+const ToolSpec kSpec{
+    "learn",
+    "Usage: learn LOG... -o MODEL [--feature-model paper] [--skip-bad-records]\n"
+    "\n"
+    "Learns the CPT of the paper from ARIA-style scan logs: every record's scan\n"
+    "gives a cell, and the record's translation (mm/s) and rotation (deg/s)\n"
+    "velocities go into that cell's Welford accumulators. Writes MODEL (YAML,\n"
+    "atomically) and prints a summary: records, skipped records, cells seen.\n"
+    "\n"
+    "  -o MODEL                 model file to write (required)\n"
+    "  --feature-model NAME     feature model (default: paper)\n"
+    "  --skip-bad-records       drop malformed records (counted and reported)\n"
+    "                           instead of stopping at the first one\n"
+    "  -h, --help               this help\n"
+    "\n"
+    "Exit status: 0 on success, 1 on a bad input, 2 on a wrong command line.\n",
+    {"-o", "--feature-model"},
+    {"--skip-bad-records"},
+    1,
+    static_cast<size_t>(-1),
+    "LOG"};
+
+// One line per second on stderr while a big input is read.
+class ProgressPrinter {
+ public:
+  void operator()(const RecordSourceInterface& source) {
+    if (source.Bytes() < kBigInputBytes) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(1)) return;
+    last_ = now;
+    const double percent = 100.0 * static_cast<double>(source.BytesRead()) /
+                           static_cast<double>(source.Bytes());
+    std::fprintf(stderr, "learn: %s: %.0f%% (%lld records)\n", source.Description().c_str(),
+                 percent, static_cast<long long>(source.records_read()));
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Every input of the command line as a record source. A rosbag source is
+// added here beside the log source.
+std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs& args) {
+  ScanLogReaderOptions options;
+  options.skip_bad_records = args.Has("--skip-bad-records");
+  std::vector<std::unique_ptr<RecordSourceInterface>> sources;
+  for (const std::string& path : args.positional) {
+    sources.push_back(std::make_unique<ScanLogReader>(path, options));
+  }
+  return sources;
+}
+
+int Learn(const ParsedArgs& args) {
+  const std::optional<std::string> output = args.Value("-o");
+  if (!output) throw UsageError("missing -o MODEL");
+  Model model;
+  model.feature_model = args.ValueOr("--feature-model", "paper");
+  Learner learner(FeatureModelByName(model.feature_model));
+
+  ProgressPrinter progress;
+  int64_t bad = 0;
+  for (const auto& source : OpenSources(args)) {
+    model.inputs.push_back(LearnFromSource(source.get(), &learner, std::ref(progress)));
+    const std::vector<std::string>& messages = source->bad_record_messages();
+    for (size_t i = 0; i < messages.size() && i < static_cast<size_t>(kMaxBadMessages); ++i) {
+      std::cerr << "learn: skipped bad record: " << messages[i] << "\n";
+    }
+    if (messages.size() > static_cast<size_t>(kMaxBadMessages)) {
+      std::cerr << "learn: ... and " << messages.size() - kMaxBadMessages
+                << " more bad records in " << source->Description() << "\n";
+    }
+    bad += source->bad_records_skipped();
+  }
+  model.table = learner.table();
+  SaveModel(*output, model);
+
+  const int64_t records = learner.added() + learner.skipped_no_cell();
+  std::cout << "learn: wrote " << *output << "\n"
+            << "  inputs:  " << model.inputs.size() << " file(s)\n"
+            << "  records: " << records << " read, " << learner.added() << " learned\n"
+            << "  skipped: " << learner.skipped_no_cell()
+            << " without a cell (fewer than half the readings valid), " << bad
+            << " bad records\n"
+            << "  cells:   " << model.table.SeenCells() << " of " << model.table.CellCount()
+            << " seen\n";
+  if (learner.added() == 0) std::cerr << "learn: warning: no record was learned\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace tools
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  using namespace bayes_imitation::tools;
+  return RunTool(kSpec, argc, argv, Learn);
+}

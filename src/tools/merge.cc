@@ -1,0 +1,61 @@
+// merge: combines models learned separately, exactly (Chan et al.).
+#include <iostream>
+#include <string>
+
+#include "bayes_imitation/core/model_file.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+const ToolSpec kSpec{
+    "merge",
+    "Usage: merge MODEL... -o MODEL\n"
+    "\n"
+    "Merges model files of the same feature model into one, cell by cell, with\n"
+    "the exact parallel formula for count, mean and M2: the result is the model\n"
+    "learn would build from all their logs together. The inputs of all models\n"
+    "are kept. The output is written atomically and may be one of the inputs.\n"
+    "\n"
+    "  -o MODEL     model file to write (required)\n"
+    "  -h, --help   this help\n"
+    "\n"
+    "Exit status: 0 on success, 1 on a bad model file, 2 on a wrong command line.\n",
+    {"-o"},
+    {},
+    1,
+    static_cast<size_t>(-1),
+    "MODEL"};
+
+int Merge(const ParsedArgs& args) {
+  const std::optional<std::string> output = args.Value("-o");
+  if (!output) throw UsageError("missing -o MODEL");
+  LoadedModel merged = LoadModelFile(args.positional[0]);
+  for (size_t i = 1; i < args.positional.size(); ++i) {
+    const std::string& path = args.positional[i];
+    const LoadedModel next = LoadModelFile(path);
+    if (next.model.feature_model != merged.model.feature_model) {
+      throw std::runtime_error(path + ": feature model '" + next.model.feature_model +
+                               "' differs from '" + merged.model.feature_model + "' of " +
+                               args.positional[0] + "; only models of one feature model merge");
+    }
+    merged.model.table.Merge(next.model.table);
+    merged.model.inputs.insert(merged.model.inputs.end(), next.model.inputs.begin(),
+                               next.model.inputs.end());
+  }
+  SaveModel(*output, merged.model);
+  std::cout << "merge: wrote " << *output << " from " << args.positional.size() << " model(s), "
+            << merged.model.table.SeenCells() << " of " << merged.model.table.CellCount()
+            << " cells seen\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace tools
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  using namespace bayes_imitation::tools;
+  return RunTool(kSpec, argc, argv, Merge);
+}
