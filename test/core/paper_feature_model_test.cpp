@@ -1,13 +1,18 @@
 // The spec's worked examples and every edge case of shared/spec/features.md.
 #include "bayes_imitation/core/paper_feature_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/reading.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {
@@ -172,6 +177,66 @@ TEST(PaperFeatureModelTest, HalfValidRule) {
   Scan none;
   none.ranges_mm.fill(std::numeric_limits<double>::quiet_NaN());
   EXPECT_FALSE(model.Cell(none).has_value());
+}
+
+// The spec read literally, written independently of the (vectorised) model:
+// returns {D, a, b, cell} or D = -1 for no cell.
+std::vector<int> ReferenceFeatures(const Scan& scan) {
+  double m[6] = {3995, 3995, 3995, 3995, 3995, 3995};
+  int valid = 0;
+  for (int i = 0; i < 161; ++i) {
+    const std::optional<double> r = ValidReadingMm(scan.ranges_mm[static_cast<size_t>(i)]);
+    if (!r) continue;
+    ++valid;
+    const int cone = std::min(5, static_cast<int>(std::floor(6.0 * i / 160.0)));
+    m[cone] = std::min(m[cone], *r);
+  }
+  if (valid * 2 < 161) return {-1, -1, -1, -1};
+  std::vector<std::pair<double, int>> order;
+  for (int k = 0; k < 6; ++k) order.push_back({m[k], k});
+  std::sort(order.begin(), order.end());
+  const int a = order[0].second, b = order[1].second;
+  const double nearest = std::min(order[0].first, 600.0);
+  const int d = std::max(1, static_cast<int>(std::floor(nearest / 100.0 + 0.5)));
+  const int angle = 5 * a + (b < a ? b : b - 1);
+  return {d, a, b, 30 * (d - 1) + angle};
+}
+
+// 200000 random scans mixing walls, ties, exact boundaries (20, 3995, x50)
+// and every kind of invalid reading agree with the literal reading.
+TEST(PaperFeatureModelTest, AgreesWithLiteralSpecOnRandomScans) {
+  std::mt19937_64 rng(11);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double specials[] = {nan, inf, -inf, 0.0, -1.0, 19.999, 20.0, 49.999, 50.0, 149.999, 150.0,
+                             250.0, 450.0, 549.0, 550.0, 600.0, 649.0, 3995.0, 3995.5, 5000.0};
+  std::uniform_real_distribution<double> range(0.0, 4500.0);
+  const PaperFeatureModel model;
+  int with_cell = 0;
+  for (int n = 0; n < 200000; ++n) {
+    Scan scan;
+    const int invalid_percent = static_cast<int>(rng() % 80);
+    const double wall = std::round(range(rng));
+    for (int i = 0; i < 161; ++i) {
+      const int roll = static_cast<int>(rng() % 100);
+      double r = roll < 40 ? wall : std::round(range(rng));
+      if (roll % 7 == 0) r = specials[rng() % (sizeof(specials) / sizeof(specials[0]))];
+      if (static_cast<int>(rng() % 100) < invalid_percent) r = (rng() % 2) ? nan : 5.0;
+      scan.ranges_mm[static_cast<size_t>(i)] = r;
+    }
+    const std::vector<int> expected = ReferenceFeatures(scan);
+    const auto f = model.Compute(scan);
+    if (expected[0] < 0) {
+      ASSERT_FALSE(f.has_value()) << "scan " << n;
+      continue;
+    }
+    ++with_cell;
+    ASSERT_TRUE(f.has_value()) << "scan " << n;
+    ASSERT_EQ(std::vector<int>({f->distance, f->first_cone, f->second_cone, f->cell}), expected)
+        << "scan " << n;
+  }
+  EXPECT_GT(with_cell, 50000);
+  EXPECT_LT(with_cell, 190000);
 }
 
 TEST(PaperFeatureModelTest, AngleIsABijectionOfOrderedConePairs) {
