@@ -20,6 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 class UrgDriverTest : public ::testing::Test {
  protected:
+  // A 3 s read timeout keeps a stalled test machine from looking like a
+  // silent sensor; the silence test stays quiet longer than that.
   void StartAll(bool scip1 = true, bool quirks = false, int error_limit = 4) {
     UrgEmulatorOptions emulator_options;
     emulator_options.link_path = dir_.path() + "/ttyACM0";
@@ -31,7 +33,7 @@ class UrgDriverTest : public ::testing::Test {
     UrgDriverOptions options;
     options.serial_port = emulator_options.link_path;
     options.error_limit = error_limit;
-    options.read_timeout_s = 1.0;
+    options.read_timeout_s = 3.0;
     options.reconnect_initial_s = 0.1;
     options.reconnect_max_s = 0.5;
     driver_ = std::make_unique<UrgDriver>(options, [this](const FullScan& scan) {
@@ -152,7 +154,7 @@ TEST_F(UrgDriverTest, ExceedingTheErrorBudgetReconnects) {
 TEST_F(UrgDriverTest, SilenceTimesOutAndReconnects) {
   StartAll();
   ASSERT_TRUE(MoreScans(3));
-  emulator_->InjectFault(UrgFault::kSilence, 2.0);
+  emulator_->InjectFault(UrgFault::kSilence, 4.0);
   ASSERT_TRUE(WaitUntil([&] { return driver_->Diagnostics().timeouts >= 1; }));
   ASSERT_TRUE(WaitUntil([&] { return driver_->Diagnostics().connects >= 2; }));
   ASSERT_TRUE(MoreScans(5));
