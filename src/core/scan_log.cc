@@ -166,7 +166,7 @@ ScanLogError::ScanLogError(const std::string& file, int64_t line, const std::str
       field_(field) {}
 
 ScanLogReader::ScanLogReader(const std::string& path, ScanLogReaderOptions options)
-    : path_(path), options_(options) {
+    : path_(path), options_(options), line_buffer_(kMaxLineBytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ScanLogError(path_, 0, "file", "is a directory, not a scan log");
@@ -181,15 +181,37 @@ ScanLogReader::ScanLogReader(const std::string& path, ScanLogReaderOptions optio
 
 bool ScanLogReader::ReadLine() {
   if (eof_) return false;
-  if (!std::getline(in_, line_)) {
-    eof_ = true;
-    return false;
+  // istream::getline into a fixed buffer, not std::getline into a string: a
+  // file without newlines (not a log) must not be read into memory whole.
+  in_.getline(line_buffer_.data(), static_cast<std::streamsize>(line_buffer_.size()));
+  const std::streamsize extracted = in_.gcount();
+  if (in_.bad()) throw ScanLogError(path_, line_number_ + 1, "file", "read error");
+  if (in_.eof()) {
+    if (extracted == 0) {
+      eof_ = true;
+      return false;
+    }
+    last_line_unterminated_ = true;
+    line_.assign(line_buffer_.data(), static_cast<size_t>(extracted));
+  } else if (in_.fail()) {
+    throw ScanLogError(path_, line_number_ + 1, "line",
+                       "longer than " + std::to_string(kMaxLineBytes - 1) +
+                           " bytes: not a scan log?");
+  } else {
+    last_line_unterminated_ = false;
+    line_.assign(line_buffer_.data(), static_cast<size_t>(extracted - 1));  // without '\n'
   }
   ++line_number_;
-  last_line_unterminated_ = in_.eof();
-  bytes_read_ += line_.size() + (last_line_unterminated_ ? 0 : 1);
+  bytes_read_ += static_cast<uint64_t>(extracted);
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   return true;
+}
+
+void ScanLogReader::SkipBadRecord(const std::string& message) {
+  ++bad_records_skipped_;
+  if (bad_record_messages_.size() < kMaxKeptBadRecordMessages) {
+    bad_record_messages_.push_back(message);
+  }
 }
 
 bool ScanLogReader::Next(ScanLogRecord* record) {
@@ -213,8 +235,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         if (!options_.skip_bad_records) {
           throw ScanLogError(path_, error.line, error.field, error.message);
         }
-        ++bad_records_skipped_;
-        bad_record_messages_.push_back(FormatError(path_, error.line, error.field, error.message));
+        SkipBadRecord(FormatError(path_, error.line, error.field, error.message));
         continue;
       }
       if (key == kScanId) {
@@ -225,8 +246,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         if (!options_.skip_bad_records) {
           throw ScanLogError(path_, error.line, error.field, error.message);
         }
-        ++bad_records_skipped_;
-        bad_record_messages_.push_back(FormatError(path_, error.line, error.field, error.message));
+        SkipBadRecord(FormatError(path_, error.line, error.field, error.message));
       }
       // locationTypes: and unknown keys are skipped.
     }
@@ -241,8 +261,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         message += " (the file does not end with a newline: truncated?)";
       }
       if (!options_.skip_bad_records) throw ScanLogError(path_, error.line, error.field, message);
-      ++bad_records_skipped_;
-      bad_record_messages_.push_back(FormatError(path_, error.line, error.field, message));
+      SkipBadRecord(FormatError(path_, error.line, error.field, message));
       // Resynchronise at the next scanIId: line.
       while (!have_pending_line_ && ReadLine()) {
         std::string_view key, value;

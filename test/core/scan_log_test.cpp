@@ -260,6 +260,27 @@ TEST_F(ScanLogTest, SkipBadRecordsCountsAndKeepsNoPartialRecord) {
   EXPECT_EQ(reader.bad_record_messages()[1].rfind(path + ":18: time:", 0), 0u);
 }
 
+// Memory stays bounded: an endless line is refused, and only the first
+// kMaxKeptBadRecordMessages messages are kept while all are counted.
+TEST_F(ScanLogTest, BoundedMemoryOnGarbage) {
+  std::string path = Write(kHeader + Record(1) + "junk: " + std::string(3 << 20, 'x') + "\n");
+  EXPECT_EQ(ReadError(path).rfind(path + ":7: line: longer than", 0), 0u) << ReadError(path).substr(0, 200);
+  EXPECT_EQ(ReadError(path, {true}).rfind(path + ":7: line: longer than", 0), 0u);
+  std::string text = kHeader;
+  const int bad = static_cast<int>(ScanLogReader::kMaxKeptBadRecordMessages) + 500;
+  for (int i = 0; i < bad; ++i) text += "scanIId: " + std::to_string(i) + "\n";
+  text += Record(9999);
+  path = Write(text);
+  ScanLogReader reader(path, ScanLogReaderOptions{true});
+  ScanLogRecord r;
+  ASSERT_TRUE(reader.Next(&r));
+  EXPECT_EQ(r.scan_id, 9999);
+  EXPECT_FALSE(reader.Next(&r));
+  EXPECT_EQ(reader.bad_records_skipped(), bad);
+  EXPECT_EQ(reader.bad_record_messages().size(), ScanLogReader::kMaxKeptBadRecordMessages);
+  EXPECT_EQ(reader.bad_record_messages()[0], path + ":2: time: missing in the record starting at line 2");
+}
+
 TEST_F(ScanLogTest, WriterReaderRoundTrip) {
   const std::string path = dir_.File("out.log");
   const double nan = std::numeric_limits<double>::quiet_NaN();

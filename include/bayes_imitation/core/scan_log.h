@@ -56,6 +56,12 @@ struct ScanLogReaderOptions {
 // is ever returned.
 class ScanLogReader : public RecordSourceInterface {
  public:
+  // A longer line is an error, even when skipping bad records (a scanI:
+  // line is about 2 KB): memory stays bounded for a file that is not a log.
+  static constexpr size_t kMaxLineBytes = 1 << 20;
+  // bad_record_messages() keeps the first ones; bad_records_skipped() counts all.
+  static constexpr size_t kMaxKeptBadRecordMessages = 1000;
+
   // Throws ScanLogError when the file cannot be opened.
   explicit ScanLogReader(const std::string& path, ScanLogReaderOptions options = {});
 
@@ -70,7 +76,8 @@ class ScanLogReader : public RecordSourceInterface {
   // Good records returned so far.
   int64_t records_read() const override { return records_read_; }
   int64_t bad_records_skipped() const override { return bad_records_skipped_; }
-  // "FILE:LINE: FIELD: message" of every skipped record, in file order.
+  // "FILE:LINE: FIELD: message" of the first kMaxKeptBadRecordMessages
+  // skipped records, in file order.
   const std::vector<std::string>& bad_record_messages() const override {
     return bad_record_messages_;
   }
@@ -78,12 +85,14 @@ class ScanLogReader : public RecordSourceInterface {
  private:
   bool ReadLine();
   bool ParseRecord(ScanLogRecord* record);
+  void SkipBadRecord(const std::string& message);
 
   std::string path_;
   ScanLogReaderOptions options_;
   std::ifstream in_;
   uint64_t bytes_ = 0;
   uint64_t bytes_read_ = 0;
+  std::vector<char> line_buffer_;
   std::string line_;
   int64_t line_number_ = 0;
   bool have_pending_line_ = false;  // line_ holds a scanIId: line not yet consumed
