@@ -1,5 +1,4 @@
 // learn: builds a model file (the CPT) from scan logs of a teleoperated run.
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -42,22 +41,25 @@ const ToolSpec kSpec{
     static_cast<size_t>(-1),
     "LOG"};
 
-// One line per second on stderr while a big input is read.
+// On a big input, one line on stderr each time another tenth is read.
 class ProgressPrinter {
  public:
   void operator()(const RecordSourceInterface& source) {
     if (source.Bytes() < kBigInputBytes) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::seconds(1)) return;
-    last_ = now;
-    const double percent = 100.0 * static_cast<double>(source.BytesRead()) /
-                           static_cast<double>(source.Bytes());
-    std::fprintf(stderr, "learn: %s: %.0f%% (%lld records)\n", source.Description().c_str(),
-                 percent, static_cast<long long>(source.records_read()));
+    if (source.Description() != current_) {
+      current_ = source.Description();
+      printed_tenths_ = 0;
+    }
+    const int tenths = static_cast<int>(10 * source.BytesRead() / source.Bytes());
+    if (tenths <= printed_tenths_) return;
+    printed_tenths_ = tenths;
+    std::fprintf(stderr, "learn: %s: %d%% (%lld records)\n", current_.c_str(), 10 * tenths,
+                 static_cast<long long>(source.records_read()));
   }
 
  private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::string current_;
+  int printed_tenths_ = 0;
 };
 
 // Every input of the command line as a record source. A rosbag source is

@@ -178,6 +178,20 @@ TEST_F(ToolsTest, MergeEqualsLearningOnTheConcatenation) {
   EXPECT_EQ(merged.inputs[1].path, b);
 }
 
+// Inputs of 16 MiB and more get progress lines on stderr; small ones none.
+TEST_F(ToolsTest, LearnPrintsProgressOnBigInputs) {
+  const std::string small = MakeLog("small.log", 0, 100, 8);
+  ToolRun run = Exec(LEARN_EXE, small + " -o " + dir_.File("s.yaml"));
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.err, "");
+  const std::string big = MakeLog("big.log", 0, 10000, 9);  // about 19 MB
+  run = Exec(LEARN_EXE, big + " -o " + dir_.File("b.yaml"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("learn: " + big + ": 10% ("), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("learn: " + big + ": 90% ("), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("10000 read"), std::string::npos) << run.out;
+}
+
 TEST_F(ToolsTest, InspectCsvIsExact) {
   const std::string log = MakeLog("a.log", 0, 400, 5);
   const std::string model = dir_.File("m.yaml");

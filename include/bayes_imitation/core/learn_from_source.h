@@ -12,7 +12,7 @@ namespace bayes_imitation {
 
 // Called every kLearnProgressEvery records with the source being read.
 using LearnProgress = std::function<void(const RecordSourceInterface& source)>;
-constexpr int64_t kLearnProgressEvery = 4096;
+constexpr int64_t kLearnProgressEvery = 1024;
 
 // Feeds every record of `source` to `learner` and returns the input's
 // provenance for the model file (path, bytes, records, skipped counts).
