@@ -155,6 +155,22 @@ TEST_F(UrgSessionTest, ClustersReportTheirSmallestValidValue) {
   EXPECT_EQ(v[68], static_cast<uint32_t>(std::lround(RoomRangeMm(248))));
 }
 
+TEST_F(UrgSessionTest, TwoCharacterStreamOfThreeScans) {
+  Open(false);
+  ScanRequest request = FullRequest(true);
+  request.chars_per_value = 2;  // MS: 12-bit values, enough for a 2.5 m room
+  request.scan_count = 3;
+  ASSERT_TRUE(session_->StartScanning(request).ok());
+  for (int i = 0; i < 3; ++i) {
+    RawScan scan;
+    const UrgResult r = session_->ReadScan(&scan);
+    ASSERT_TRUE(r.ok()) << "scan " << i << ": " << r.message;
+    ExpectRoom(scan.values.values_mm);
+  }
+  RawScan scan;
+  EXPECT_EQ(session_->ReadScan(&scan).code, UrgResult::Code::kTimeout);  // only 3 requested
+}
+
 TEST_F(UrgSessionTest, ScanParametersOutOfRangeAreDeviceErrors) {
   Open(false);
   ScanRequest request = FullRequest(true);
