@@ -46,6 +46,9 @@ outcome (goal_reached / bumped / timed_out) and the real-time factor.
   --dropout P         probability that a beam reads 0 (default: robot file)
   --fallback MODE     policy for unseen cells: nearest (default) or stop
   --keep-going        do not end the run at the first bump
+  --no-stop-at-goal   run all --seconds even after reaching the goal (demonstrations
+                      that must show the stop); the outcome is then goal_reached
+                      only if the final pose is within the goal
   --realtime [X]      run at X times real time (default 1) instead of as fast as possible
   --help              this text
 Exit status 0 when the run completed (whatever its outcome), 2 on bad input.
@@ -65,6 +68,7 @@ struct Options {
   std::optional<double> dropout;
   std::string fallback = "nearest";
   bool keep_going = false;
+  bool stop_at_goal = true;
   std::optional<double> realtime;
 };
 
@@ -108,6 +112,7 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
     else if (flag == "--dropout") options.dropout = ParseNumber(flag, value());
     else if (flag == "--fallback") options.fallback = value();
     else if (flag == "--keep-going") options.keep_going = true;
+    else if (flag == "--no-stop-at-goal") options.stop_at_goal = false;
     else if (flag == "--realtime") {
       options.realtime = 1.0;
       if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) options.realtime = ParseNumber(flag, value());
@@ -231,7 +236,9 @@ int Run(const Options& options) {
                    << o.theta_deg << "," << (sim.IsBumped() ? 1 : 0) << "\n";
       }
     }
-    if (sim.travelled_mm() >= world.goal.min_travel_mm && sim::WithinGoal(world.goal, sim.TruePose())) {
+    const bool at_goal =
+        sim.travelled_mm() >= world.goal.min_travel_mm && sim::WithinGoal(world.goal, sim.TruePose());
+    if (at_goal && options.stop_at_goal) {
       outcome = "goal_reached";
       detail << " at t=" << sim.time_s() << " s";
       break;
@@ -244,7 +251,8 @@ int Run(const Options& options) {
       break;
     }
     if (step >= total_steps) {
-      detail << " after " << options.seconds << " s";
+      if (at_goal) outcome = "goal_reached";
+      detail << (at_goal ? " and stayed until t=" : " after ") << options.seconds << " s";
       break;
     }
     if (script) {

@@ -15,3 +15,12 @@ foreach(_test ${_sim_tests})
     target_compile_definitions(sim_${_test} PRIVATE BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+
+# End-to-end test of the simulate tool binary.
+catkin_add_gtest(sim_simulate_tool_test ${PROJECT_SOURCE_DIR}/test/sim/simulate_tool_test.cpp)
+if(TARGET sim_simulate_tool_test)
+  target_link_libraries(sim_simulate_tool_test bayes_imitation_core GTest::gtest_main)
+  target_compile_definitions(sim_simulate_tool_test PRIVATE
+    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIMULATE_BIN="$<TARGET_FILE:simulate>")
+  add_dependencies(sim_simulate_tool_test simulate)
+endif()

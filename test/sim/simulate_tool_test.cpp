@@ -1,0 +1,168 @@
+// End-to-end tests of the simulate tool: runs the real binary headless.
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/scan_log.h"
+
+namespace bayes_imitation {
+namespace {
+
+const std::string kSource = BAYES_IMITATION_SOURCE_DIR;
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result Simulate(const std::string& args) {
+  Result result;
+  FILE* pipe = popen((std::string(SIMULATE_BIN) + " " + args + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Last row of the trajectory CSV as numbers.
+std::vector<double> LastRow(const std::string& csv) {
+  std::istringstream lines(ReadFile(csv));
+  std::string line, last;
+  while (std::getline(lines, line)) {
+    if (!line.empty()) last = line;
+  }
+  std::vector<double> row;
+  std::istringstream fields(last);
+  std::string field;
+  while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+  return row;
+}
+
+struct Demo {
+  const char* world;
+  double goal_x_mm, goal_y_mm, goal_theta_deg, tolerance_mm;  // from worlds/*.yaml
+};
+
+class DemoScriptTest : public ::testing::TestWithParam<Demo> {};
+
+// The hand-planned demonstration scripts reach each paper world's goal.
+TEST_P(DemoScriptTest, ReachesTheGoalAndLogsEveryScan) {
+  const Demo& demo = GetParam();
+  const std::string dir = ::testing::TempDir();
+  const std::string log = dir + "/" + demo.world + ".log", csv = dir + "/" + demo.world + ".csv";
+  const Result r = Simulate(std::string("--world ") + demo.world + " --script " + kSource + "/worlds/scripts/" +
+                            demo.world + "_demo.txt --seconds 60 --log " + log + " --trajectory " + csv);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("outcome: goal_reached"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("real-time factor"), std::string::npos);
+
+  // The last row is the last scan before the goal counted: up to 0.1 s (30 mm) earlier.
+  const std::vector<double> last = LastRow(csv);  // time, x, y, theta, ...
+  ASSERT_GE(last.size(), 4u);
+  EXPECT_LE(std::hypot(last[1] - demo.goal_x_mm, last[2] - demo.goal_y_mm), demo.tolerance_mm + 60);
+  // Scans every 0.1 s from t = 0 in the log, read back with the core reader.
+  ScanLogReader reader(log);
+  ScanLogRecord record;
+  int64_t count = 0;
+  while (reader.Next(&record)) {
+    EXPECT_NEAR(record.time_s, 0.1 * count, 1e-6);
+    ++count;
+  }
+  EXPECT_GT(count, 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperWorlds, DemoScriptTest,
+                         ::testing::Values(Demo{"scenario1", 4700, 450, -90, 250},
+                                           Demo{"scenario2", 4700, 1650, 90, 250},
+                                           Demo{"scenario3", 3000, 450, 180, 300}));
+
+TEST(SimulateToolTest, SameSeedSameLogOtherSeedOtherLog) {
+  const std::string dir = ::testing::TempDir();
+  const std::string args = "--world scenario1 --script " + kSource +
+                           "/worlds/scripts/scenario1_demo.txt --seconds 10 --noise 20 --dropout 0.05 --log ";
+  ASSERT_EQ(Simulate(args + dir + "/a.log --seed 5").status, 0);
+  ASSERT_EQ(Simulate(args + dir + "/b.log --seed 5").status, 0);
+  ASSERT_EQ(Simulate(args + dir + "/c.log --seed 6").status, 0);
+  EXPECT_EQ(ReadFile(dir + "/a.log"), ReadFile(dir + "/b.log"));
+  EXPECT_NE(ReadFile(dir + "/a.log"), ReadFile(dir + "/c.log"));
+}
+
+TEST(SimulateToolTest, DrivesFromAModelThroughThePolicy) {
+  // Every cell: 300 mm/s straight on. In the box the robot starts 1850 mm
+  // from the east wall: 1 s of ramp (150 mm), then 1700 mm at 300 mm/s,
+  // so it hits the wall at about 6.67 s.
+  Model model;
+  for (int cell = 0; cell < model.table.CellCount(); ++cell) {
+    model.table.Add(cell, 300, 0);
+    model.table.Add(cell, 300, 0);
+  }
+  const std::string path = ::testing::TempDir() + "/straight.yaml";
+  SaveModel(path, model);
+  // The box world's goal (3500, 1500) lies on the way: do not stop there.
+  const Result r = Simulate("--world box --model " + path + " --seconds 20 --no-stop-at-goal");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("outcome: bumped into wall_east at t=6.6"), std::string::npos) << r.output;
+}
+
+TEST(SimulateToolTest, VariedStartsComeFromTheStartRegion) {
+  const std::string csv = ::testing::TempDir() + "/varied.csv";
+  const Result r = Simulate("--world scenario1 --start-region around_q0 --seed 3 --seconds 0.1 --script " + kSource +
+                            "/worlds/scripts/scenario1_demo.txt --trajectory " + csv);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::istringstream lines(ReadFile(csv));
+  std::string header, first;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::vector<double> row;
+  std::istringstream fields(first);
+  std::string field;
+  while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+  ASSERT_GE(row.size(), 4u);
+  // around_q0: x 300..700, y 1300..1800, heading -135..-45 (worlds/scenario1.yaml).
+  EXPECT_GE(row[1], 300);
+  EXPECT_LE(row[1], 700);
+  EXPECT_GE(row[2], 1300);
+  EXPECT_LE(row[2], 1800);
+  EXPECT_GE(row[3], -135);
+  EXPECT_LE(row[3], -45);
+}
+
+TEST(SimulateToolTest, BadInputExitsNonZeroWithAClearMessage) {
+  EXPECT_EQ(Simulate("--help").status, 0);
+  Result r = Simulate("--script x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--world is required"), std::string::npos) << r.output;
+  r = Simulate("--world scenario1 --script x --model y");
+  EXPECT_EQ(r.status, 2);
+  r = Simulate("--world " + kSource + "/test/sim/invalid_worlds/bad_number.yaml --script x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad_number.yaml:4: arena.width_mm"), std::string::npos) << r.output;
+  r = Simulate("--world scenario1 --script /nonexistent/script.txt");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/nonexistent/script.txt:0: (file): cannot open"), std::string::npos) << r.output;
+  r = Simulate("--world scenario1 --script x --seconds soon");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--seconds: expected a number"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace bayes_imitation
