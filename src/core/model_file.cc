@@ -76,7 +76,8 @@ std::string EmitModel(const Model& model) {
   out << YAML::Key << "inputs" << YAML::Value << YAML::BeginSeq;
   for (const ModelInput& input : model.inputs) {
     out << YAML::BeginMap;
-    out << YAML::Key << "path" << YAML::Value << input.path;
+    // Always quoted: a file named "null", "~" or "true" must stay a string.
+    out << YAML::Key << "path" << YAML::Value << YAML::DoubleQuoted << input.path;
     out << YAML::Key << "bytes" << YAML::Value << static_cast<unsigned long long>(input.bytes);
     out << YAML::Key << "records" << YAML::Value << static_cast<long long>(input.records);
     out << YAML::Key << "skipped_no_cell" << YAML::Value

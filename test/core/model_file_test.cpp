@@ -37,6 +37,8 @@ Model SampleModel() {
       Welford::FromMoments(1, std::numeric_limits<double>::denorm_min(), 0.0);
   model.inputs.push_back({"/data/run 1.log", 123456789012ull, 5000, 17, 2});
   model.inputs.push_back({"b.log", 0, 0, 0, 0});
+  model.inputs.push_back({"null", 1, 0, 0, 0});  // YAML keywords stay strings
+  model.inputs.push_back({"a: b # 'c' \"d\"", 2, 0, 0, 0});
   return model;
 }
 
@@ -85,8 +87,10 @@ TEST_F(ModelFileTest, RoundTripIsBitExact) {
       EXPECT_TRUE(SameBits(x->m2(), y->m2())) << "cell " << c << " " << x->m2();
     }
   }
-  ASSERT_EQ(loaded.inputs.size(), 2u);
+  ASSERT_EQ(loaded.inputs.size(), 4u);
   EXPECT_EQ(loaded.inputs[0].path, "/data/run 1.log");
+  EXPECT_EQ(loaded.inputs[2].path, "null");
+  EXPECT_EQ(loaded.inputs[3].path, "a: b # 'c' \"d\"");
   EXPECT_EQ(loaded.inputs[0].bytes, 123456789012ull);
   EXPECT_EQ(loaded.inputs[0].records, 5000);
   EXPECT_EQ(loaded.inputs[0].skipped_no_cell, 17);
