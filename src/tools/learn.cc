@@ -37,7 +37,7 @@ const ToolSpec kSpec{
     "Exit status: 0 on success, 1 on a bad input, 2 on a wrong command line.\n",
     {"-o", "--feature-model"},
     {"--skip-bad-records"},
-    1,
+    0,  // checked in Learn(): other sources (a rosbag) may replace the logs
     static_cast<size_t>(-1),
     "LOG"};
 
@@ -62,6 +62,9 @@ class ProgressPrinter {
   int printed_tenths_ = 0;
 };
 
+// Whether the command line names any input (a --bag option joins the logs).
+bool HasInputs(const ParsedArgs& args) { return !args.positional.empty(); }
+
 // Every input of the command line as a record source. A rosbag source is
 // added here beside the log source.
 std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs& args) {
@@ -76,14 +79,16 @@ std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs
 
 int Learn(const ParsedArgs& args) {
   const std::optional<std::string> output = args.Value("-o");
+  if (!HasInputs(args)) throw UsageError("missing LOG");
   if (!output) throw UsageError("missing -o MODEL");
+  const std::vector<std::unique_ptr<RecordSourceInterface>> sources = OpenSources(args);
   Model model;
   model.feature_model = args.ValueOr("--feature-model", "paper");
   Learner learner(FeatureModelByName(model.feature_model));
 
   ProgressPrinter progress;
   int64_t bad = 0;
-  for (const auto& source : OpenSources(args)) {
+  for (const auto& source : sources) {
     model.inputs.push_back(LearnFromSource(source.get(), &learner, std::ref(progress)));
     const std::vector<std::string>& messages = source->bad_record_messages();
     for (size_t i = 0; i < messages.size() && i < static_cast<size_t>(kMaxBadMessages); ++i) {
