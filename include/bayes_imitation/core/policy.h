@@ -79,14 +79,16 @@ class Policy {
 // policy uses the first one that was seen. It never contains `cell` itself.
 //
 // For the `paper` model (cell = 30 (D - 1) + A, A from the ordered cone pair
-// (a, b)), candidates are ordered by the key
+// (a, b)), candidates (D', a', b') are sorted by the key
 //   (|a' - a|, |b' - b|, |D' - D|, D', cell')
-// ascending: first the same Angle (same nearest and second-nearest cone) at
-// the nearest Distance, ties going to the smaller (more cautious) Distance;
-// then the same nearest cone a with the second cone b' closest to b (ties to
-// the smaller b', i.e. further right), each at every Distance as above; then
-// nearest cones a' ever further from a, ties to the smaller a'. Cones are
-// compared by index, i.e. by direction, right (0) to left (5).
+// ascending. In words: first the same Angle (same nearest and second-nearest
+// cone) at the nearest Distance, ties going to the smaller (more cautious)
+// Distance; then the same nearest cone a with the second cone b' closest to
+// b, each at every Distance in the same order; then nearest cones a' ever
+// further from a. Remaining ties go to the smaller cell index, i.e. the cone
+// further right. Cones are compared by index, i.e. by direction, right (0) to
+// left (5). Example for cell 75 (D 3, a 3, b 0): 45, 105, 15, 135, 165 (same
+// Angle at D 2, 4, 1, 5, 6), then (3, 1) at D 3, 2, 4, 1, 5, 6, ...
 //
 // For any other feature model: cells by |cell' - cell|, ties to the smaller.
 std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell);
