@@ -19,10 +19,16 @@ add_library(bayes_imitation_urg_emulator
 target_include_directories(bayes_imitation_urg_emulator PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(bayes_imitation_urg_emulator PUBLIC bayes_imitation_urg Threads::Threads)
 
-add_executable(urg_emulator ${PROJECT_SOURCE_DIR}/src/urg/urg_emulator_main.cc)
-target_link_libraries(urg_emulator bayes_imitation_urg_emulator)
+# What the emulated URG sees in a simulator world (Box2D ray casts).
+add_library(bayes_imitation_urg_world_scene ${PROJECT_SOURCE_DIR}/src/urg/world_scene.cc)
+target_include_directories(bayes_imitation_urg_world_scene PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bayes_imitation_urg_world_scene PUBLIC
+  bayes_imitation_urg_emulator bayes_imitation_sim)
 
-install(TARGETS bayes_imitation_urg bayes_imitation_urg_emulator
+add_executable(urg_emulator ${PROJECT_SOURCE_DIR}/src/urg/urg_emulator_main.cc)
+target_link_libraries(urg_emulator bayes_imitation_urg_world_scene bayes_imitation_urg_emulator)
+
+install(TARGETS bayes_imitation_urg bayes_imitation_urg_emulator bayes_imitation_urg_world_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

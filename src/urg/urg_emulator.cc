@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace bayes_imitation {
 namespace urg {
@@ -22,7 +23,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-UrgEmulator::UrgEmulator(UrgEmulatorOptions options) : options_(std::move(options)) {}
+UrgEmulator::UrgEmulator(UrgEmulatorOptions options) : options_(std::move(options)) {
+  if (!options_.scene_mm.empty() && options_.scene_mm.size() != kMaxStep + 1) {
+    throw std::invalid_argument("UrgEmulator: scene_mm must hold kMaxStep + 1 ranges");
+  }
+}
 
 UrgEmulator::~UrgEmulator() { Stop(); }
 
@@ -255,7 +260,9 @@ std::vector<uint32_t> UrgEmulator::ScanValues(const ScanRequest& request) const 
     uint32_t best = 0;
     bool have_valid = false;
     for (int step = first; step < first + cluster && step <= request.end_step; ++step) {
-      const uint32_t v = SceneRangeMm(step);
+      const uint32_t v = options_.scene_mm.empty()
+                             ? SceneRangeMm(step)
+                             : options_.scene_mm.at(static_cast<size_t>(std::min(step, kMaxStep)));
       if (step == first) best = v;
       if (v >= 20 && (!have_valid || v < best)) {
         best = v;

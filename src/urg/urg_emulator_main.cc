@@ -11,9 +11,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 
 #include "bayes_imitation/urg/urg_emulator.h"
+#include "bayes_imitation/urg/world_scene.h"
 
 namespace {
 
@@ -22,9 +24,11 @@ void OnSignal(int) { g_stop = 1; }
 
 const char kUsage[] =
     "Usage: urg_emulator [--link PATH] [--control FIFO] [--scip1] [--quirks] [--period S]\n"
+    "                    [--world FILE [--start NAME]]\n"
     "\n"
     "Emulates a Hokuyo URG-04LX speaking SCIP 2.0 on a pseudo-terminal and prints its\n"
-    "slave path (e.g. /dev/pts/5). Scans show a fixed rectangular room at 10 scans/s.\n"
+    "slave path (e.g. /dev/pts/5). Scans show a fixed rectangular room (walls 2.0 m ahead,\n"
+    "0.8 m behind, 1.5 m left, 1.2 m right) at 10 scans/s, or a simulator world.\n"
     "\n"
     "  --link PATH     also create a symlink PATH to the slave device; it is re-pointed\n"
     "                  after a simulated replug, like a udev name (/dev/ttyACM0)\n"
@@ -32,6 +36,8 @@ const char kUsage[] =
     "  --scip1         boot in SCIP 1.1, so the driver must send SCIP2.0\n"
     "  --quirks        answer VV like some real units (extra line, wrong SERI checksum)\n"
     "  --period S      seconds per scan (default 0.1)\n"
+    "  --world FILE    show a simulator world (worlds/*.yaml) as seen by the robot's laser\n"
+    "  --start NAME    start pose of the world to stand at (default: its first)\n"
     "  --help          show this help\n"
     "\n"
     "Fault commands, one per line on stdin or the FIFO:\n"
@@ -71,6 +77,8 @@ bool HandleInput(int fd, std::string* pending, bayes_imitation::urg::UrgEmulator
 int main(int argc, char** argv) {
   bayes_imitation::urg::UrgEmulatorOptions options;
   std::string control_path;
+  std::string world_path;
+  std::string start_pose;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char* name) -> std::string {
@@ -87,6 +95,10 @@ int main(int argc, char** argv) {
       options.link_path = value("--link");
     } else if (arg == "--control") {
       control_path = value("--control");
+    } else if (arg == "--world") {
+      world_path = value("--world");
+    } else if (arg == "--start") {
+      start_pose = value("--start");
     } else if (arg == "--scip1") {
       options.boot_in_scip1 = true;
     } else if (arg == "--quirks") {
@@ -105,6 +117,18 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr, "urg_emulator: unknown argument '%s'\n%s", arg.c_str(), kUsage);
       return 2;
+    }
+  }
+  if (!start_pose.empty() && world_path.empty()) {
+    std::fprintf(stderr, "urg_emulator: --start needs --world\n");
+    return 2;
+  }
+  if (!world_path.empty()) {
+    try {
+      options.scene_mm = bayes_imitation::urg::WorldSceneRangesMm(world_path, start_pose);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "urg_emulator: --world %s: %s\n", world_path.c_str(), e.what());
+      return 1;
     }
   }
   options.on_device = [&options](const std::string& path) {

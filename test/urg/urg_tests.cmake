@@ -6,3 +6,11 @@ foreach(urg_test scip_codec clock_sync urg_emulator urg_session urg_driver)
     target_link_libraries(${urg_test}_test bayes_imitation_urg_emulator bayes_imitation_urg GTest::gtest_main)
   endif()
 endforeach()
+
+# The simulator-world scene of the emulator (needs bayes_imitation_sim and worlds/).
+catkin_add_gtest(world_scene_test ${PROJECT_SOURCE_DIR}/test/urg/world_scene_test.cpp)
+if(TARGET world_scene_test)
+  target_link_libraries(world_scene_test bayes_imitation_urg_world_scene GTest::gtest_main)
+  target_compile_definitions(world_scene_test PRIVATE
+    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -26,6 +26,8 @@ struct UrgEmulatorOptions {
   double scan_period_s = 0.1;  // 600 rpm
   // Called with the slave path every time the device appears.
   std::function<void(const std::string& slave_path)> on_device;
+  // Range in mm at each step 0..kMaxStep; empty: the fixed room (SceneRangeMm).
+  std::vector<uint32_t> scene_mm;
 };
 
 // Faults the emulator injects on command.
