@@ -148,6 +148,7 @@ void UrgEmulator::CloseDevice() {
 
 void UrgEmulator::ResetState() {
   scip2_ = !options_.boot_in_scip1;
+  time_adjust_ = false;
   laser_on_ = false;
   streaming_ = false;
   remaining_scans_ = 0;
@@ -288,7 +289,23 @@ void UrgEmulator::HandleCommand(const std::string& command) {
   }
   const std::string code = command.substr(0, 2);
   const std::string ok = WithChecksum("00");
-  if (command == "SCIP2.0") {
+  if (time_adjust_) {
+    // Time-adjust mode only knows TM1 (read the time) and TM2 (leave).
+    if (command == "TM1") {
+      Reply(command, ok, {WithChecksum(*EncodeValue(TimestampMs(Clock::now()), 4))});
+    } else if (command == "TM2") {
+      time_adjust_ = false;
+      Reply(command, ok);
+    } else {
+      Reply(command, WithChecksum("0E"));
+    }
+    return;
+  }
+  if (command == "TM0") {
+    streaming_ = false;
+    time_adjust_ = true;
+    Reply(command, ok);
+  } else if (command == "SCIP2.0") {
     Reply(command, WithChecksum("0E"));
   } else if (command == "VV") {
     std::vector<std::string> lines = {

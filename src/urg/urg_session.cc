@@ -106,6 +106,14 @@ UrgResult UrgSession::EnterScip2(bool* switched) {
   UrgResult r = Command("QT", &reply);
   if (!r.ok()) return r;
   if (reply.status == "00") return UrgResult::Ok();
+  if (reply.status == "0E") {
+    // Left in time-adjust mode (TM0) by an earlier user: leave it, as urg_c does.
+    r = Command("TM2", &reply);
+    if (!r.ok()) return r;
+    r = Command("QT", &reply);
+    if (!r.ok()) return r;
+    return CheckStatus(reply, {"00"});
+  }
   if (reply.status != "E") return CheckStatus(reply, {"00"});
   // SCIP 1.1 answers "E" to every SCIP 2.0 command.
   r = Command("SCIP2.0", &reply);

@@ -17,6 +17,8 @@
 #include <string>
 #include <thread>
 
+#include "urg_driver_node.h"
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -164,6 +166,43 @@ TEST(UrgDriverRostest, SurvivesUnplugAndReplug) {
   ASSERT_TRUE(MoreScans(5));
   ExpectRoomScan(g_listener->last_scan());
   ASSERT_TRUE(WaitUntil([] { return g_listener->last_status().message == "Streaming"; }));
+}
+
+TEST(UrgNodeOptionsTest, ReadsUrgNodeParameterNames) {
+  ros::NodeHandle pnh("/urg_options_test");
+  pnh.setParam("serial_port", std::string("/dev/ttyACM3"));
+  pnh.setParam("serial_baud", 38400);
+  pnh.setParam("frame_id", std::string("front_laser"));
+  pnh.setParam("angle_min", -1);  // an integer is fine for a number
+  pnh.setParam("angle_max", 1.5);
+  pnh.setParam("cluster", 3);
+  pnh.setParam("skip", 1);
+  pnh.setParam("time_offset", -0.02);
+  pnh.setParam("error_limit", 7);
+  bayes_imitation::UrgNodeOptions options;
+  ASSERT_EQ(bayes_imitation::ReadUrgNodeOptions(pnh, &options), "");
+  EXPECT_EQ(options.driver.serial_port, "/dev/ttyACM3");
+  EXPECT_EQ(options.driver.serial_baud, 38400);
+  EXPECT_EQ(options.frame_id, "front_laser");
+  EXPECT_DOUBLE_EQ(options.driver.angle_min_rad, -1.0);
+  EXPECT_DOUBLE_EQ(options.driver.angle_max_rad, 1.5);
+  EXPECT_EQ(options.driver.cluster, 3);
+  EXPECT_EQ(options.driver.skip, 1);
+  EXPECT_DOUBLE_EQ(options.driver.time_offset_s, -0.02);
+  EXPECT_EQ(options.driver.error_limit, 7);
+}
+
+TEST(UrgNodeOptionsTest, WrongTypeOrRangeIsNamed) {
+  ros::NodeHandle pnh("/urg_options_bad");
+  pnh.setParam("serial_baud", std::string("fast"));
+  bayes_imitation::UrgNodeOptions options;
+  std::string error = bayes_imitation::ReadUrgNodeOptions(pnh, &options);
+  EXPECT_NE(error.find("/urg_options_bad/serial_baud must be an integer"), std::string::npos)
+      << error;
+  pnh.setParam("serial_baud", 115200);
+  pnh.setParam("skip", 10);
+  error = bayes_imitation::ReadUrgNodeOptions(pnh, &options);
+  EXPECT_NE(error.find("skip must be in 0..9"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -10,6 +10,6 @@ add_rostest_gtest(urg_driver_rostest ${PROJECT_SOURCE_DIR}/test/ros/urg_driver.t
   ${PROJECT_SOURCE_DIR}/test/ros/urg_driver_rostest.cpp)
 target_include_directories(urg_driver_rostest PRIVATE ${catkin_INCLUDE_DIRS}
   ${diagnostic_msgs_INCLUDE_DIRS})
-target_link_libraries(urg_driver_rostest ${catkin_LIBRARIES} ${diagnostic_msgs_LIBRARIES}
-  ${GTEST_LIBRARIES})
+target_link_libraries(urg_driver_rostest bayes_imitation_urg_driver_node ${catkin_LIBRARIES}
+  ${diagnostic_msgs_LIBRARIES} ${GTEST_LIBRARIES})
 add_dependencies(urg_driver_rostest urg_driver_node urg_emulator)

@@ -98,6 +98,25 @@ TEST_F(UrgSessionTest, SwitchesFromScip11AndReadsTheDevice) {
   EXPECT_EQ(state.status, "Sensor works well.");
 }
 
+TEST_F(UrgSessionTest, LeavesTimeAdjustMode) {
+  Open(false);
+  // An earlier user left the sensor in time-adjust mode (TM0): QT answers 0E.
+  std::string error, line;
+  ASSERT_TRUE(port_->Write("TM0\n", &error)) << error;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  std::vector<std::string> reply;
+  while (port_->ReadLine(deadline, &line, &error) == ReadStatus::kLine && !line.empty()) {
+    reply.push_back(line);
+  }
+  ASSERT_EQ(reply, (std::vector<std::string>{"TM0", "00P"}));
+  bool switched = true;
+  const UrgResult r = session_->EnterScip2(&switched);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(switched);
+  UrgParameters p;
+  EXPECT_TRUE(session_->ReadParameters(&p).ok());
+}
+
 TEST_F(UrgSessionTest, SingleScanNeedsTheLaser) {
   Open(false);
   RawScan scan;

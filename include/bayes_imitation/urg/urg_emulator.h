@@ -40,7 +40,8 @@ enum class UrgFault {
 };
 
 // A Hokuyo URG-04LX on a pseudo-terminal (posix_openpt) that answers SCIP 2.0
-// (VV, PP, II, BM, QT, RS, MD/MS, GD/GS, SCIP2.0) with scans of a fixed room.
+// (VV, PP, II, BM, QT, RS, MD/MS, GD/GS, TM0/1/2, SS, SCIP2.0) with scans of a
+// fixed room or a simulator world.
 class UrgEmulator {
  public:
   explicit UrgEmulator(UrgEmulatorOptions options);
@@ -114,6 +115,7 @@ class UrgEmulator {
 
   // Sensor state (emulator thread only).
   bool scip2_ = true;
+  bool time_adjust_ = false;  // after TM0, until TM2
   bool laser_on_ = false;
   bool streaming_ = false;
   ScanRequest stream_request_;

@@ -59,7 +59,8 @@ class UrgSession {
   UrgSession(TransportInterface* transport, double timeout_s);
 
   // Stops any scan stream (QT) and makes sure the sensor speaks SCIP 2.0,
-  // switching from SCIP 1.1 if it answered "E". `switched` tells which.
+  // switching from SCIP 1.1 if it answered "E" and leaving time-adjust mode
+  // (TM2) if it answered "0E". `switched` tells whether SCIP 1.1 was left.
   UrgResult EnterScip2(bool* switched);
   UrgResult ReadVersion(VersionInfo* version);         // VV
   UrgResult ReadParameters(UrgParameters* params);     // PP (strict checksums)
