@@ -100,7 +100,7 @@ visualization_msgs::MarkerArray WorldMarkers(const sim::WorldSpec& world, const 
     visualization_msgs::Marker arrow = Arrow(pose, frame, "start_poses", id++);
     SetColor(&arrow, 0.2f, 0.4f, 1.0f);
     array.markers.push_back(arrow);
-    array.markers.push_back(Label(name, pose.x_mm, pose.y_mm - 150, frame, id++));
+    array.markers.push_back(Label(name, pose.x_mm + 280, pose.y_mm, frame, id++));
   }
   for (const sim::StartRegion& region : world.start_regions) {
     visualization_msgs::Marker m = Base(frame, "start_regions", id++, visualization_msgs::Marker::LINE_STRIP);
@@ -125,7 +125,8 @@ visualization_msgs::MarkerArray WorldMarkers(const sim::WorldSpec& world, const 
                                      world.goal.pose.y_mm + world.goal.position_tolerance_mm * std::sin(a), 0.01));
   }
   array.markers.push_back(tolerance);
-  array.markers.push_back(Label("goal", world.goal.pose.x_mm, world.goal.pose.y_mm + 150, frame, id++));
+  array.markers.push_back(Label("goal", world.goal.pose.x_mm - world.goal.position_tolerance_mm - 250,
+                                world.goal.pose.y_mm, frame, id++));
   return array;
 }
 

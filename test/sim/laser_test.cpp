@@ -119,6 +119,16 @@ TEST(SimLaserTest, ObstaclesAndPolygonsAreSeen) {
   ExpectScanMatches(&sim, Pose2D{2300, 2200, -30}, segments);
 }
 
+TEST(SimLaserTest, IgnoresTheRobotsOwnBody) {
+  // A laser mounted 200 mm behind base_link looks forward through the robot's
+  // own 300 x 300 mm box; it must see the east wall (4000 - 1800 = 2200 mm),
+  // not the robot's back 50 mm away.
+  const WorldSpec world = LoadWorld(kSource + "/worlds/box.yaml");
+  Simulator sim(world, SimOptions());
+  SimLaser behind(world.robot.laser, Pose2D{-200, 0, 0}, 1);
+  EXPECT_EQ(behind.Sense(sim.world(), sim.robot_body(), 0).ranges_mm[80], 2200);
+}
+
 TEST(SimLaserTest, NoiseAndDropoutsHaveTheRequestedStatistics) {
   const WorldSpec world = LoadWorld(kSource + "/worlds/box.yaml");
   Simulator sim(world, SimOptions());
