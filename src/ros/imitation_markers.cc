@@ -157,10 +157,12 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
     }
   }
 
-  visualization_msgs::Marker text = NewMarker(input, input.base_frame, kCellTextNamespace, 0,
+  visualization_msgs::Marker text = NewMarker(input, input.text_frame, kCellTextNamespace, 0,
                                               visualization_msgs::Marker::TEXT_VIEW_FACING);
-  text.pose.position.z = 0.8;
-  text.scale.z = 0.12;
+  text.pose.position.x = input.text_x_m;
+  text.pose.position.y = input.text_y_m;
+  text.pose.position.z = input.text_z_m;
+  text.scale.z = 0.1;
   text.color = Color(1.0, 1.0, 1.0, 1.0);
   text.text = CellText(input);
   array.markers.push_back(text);

@@ -18,7 +18,11 @@ namespace bayes_imitation {
 struct ImitationMarkerInput {
   ros::Time stamp;
   std::string laser_frame = "laser";    // cones are drawn in the scan's frame
-  std::string base_frame = "base_link";  // text and command arrow
+  std::string base_frame = "base_link";  // command arrow
+  // Where the text stands: a frame and a position in it (m). In the robot's
+  // frame the text follows the robot; in the world's frame it stays put.
+  std::string text_frame = "base_link";
+  double text_x_m = 0.0, text_y_m = 0.0, text_z_m = 0.8;
   // The paper model's cone minima and chosen cones; nullopt: the scan has no cell.
   std::optional<PaperFeatureModel::Features> features;
   // The cell the text describes and its description (any feature model).

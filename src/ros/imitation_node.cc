@@ -6,6 +6,7 @@
 
 #include <visualization_msgs/MarkerArray.h>
 
+#include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "src/ros/imitation_markers.h"
@@ -62,6 +63,12 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
         node_handle_.advertiseService("imitation/resume", &ImitationNode::HandleResume, this);
     watchdog_timer_ = node_handle_.createTimer(ros::Duration(1.0 / options_.watchdog_rate_hz),
                                                &ImitationNode::HandleWatchdog, this);
+    ROS_INFO("Running. Take over any time with: rosrun bayes_imitation teleop_keyboard "
+             "(r resumes, p pauses)");
+  } else {
+    ROS_INFO("Recording to %s. Drive with: rosrun bayes_imitation teleop_keyboard "
+             "_repeat_rate:=10 _key_timeout:=0 (a key keeps its motion until k)",
+             options_.log_path.c_str());
   }
 }
 
@@ -200,6 +207,10 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
   ImitationMarkerInput input;
   input.stamp = msg.header.stamp;
   if (!msg.header.frame_id.empty()) input.laser_frame = msg.header.frame_id;
+  if (!options_.text_frame.empty()) input.text_frame = options_.text_frame;
+  input.text_x_m = options_.text_x_m;
+  input.text_y_m = options_.text_y_m;
+  input.text_z_m = options_.text_z_m;
   if (paper_model_) input.features = paper_model_->Compute(scan);
   input.cell = decision ? decision->scan_cell : feature_model_->Cell(scan);
   if (input.cell) input.cell_description = feature_model_->DescribeCell(*input.cell);
@@ -225,17 +236,11 @@ bool ImitationNode::LearnOnExit() {
     // tool would from the same file.
     ScanLogReader reader(options_.log_path);
     Learner learner(feature_model_);
-    ScanLogRecord record;
-    while (reader.Next(&record)) learner.Add(record.scan, record.trans_mm_s, record.rot_deg_s);
     Model model;
     model.feature_model = feature_model_->Name();
-    model.table = learner.table();
-    ModelInput input;
-    input.path = options_.log_path;
-    input.bytes = reader.Bytes();
-    input.records = reader.records_read();
-    input.skipped_no_cell = learner.skipped_no_cell();
+    const ModelInput input = LearnFromSource(&reader, &learner);
     model.inputs.push_back(input);
+    model.table = learner.table();
     SaveModel(options_.model_path, model);
     ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen",
              options_.model_path.c_str(), static_cast<long long>(input.records),

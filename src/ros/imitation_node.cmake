@@ -20,5 +20,15 @@ install(TARGETS bayes_imitation_imitation_node
 install(TARGETS imitation_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # The operator's keyboard (teleop_twist_keyboard keys), on teleop/cmd_vel.
-catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/teleop_keyboard
+# catkin_install_python only turns "env python" into "env python3", which on
+# PATH may find a python3 without rospy (e.g. pyenv); the installed copy is
+# pinned to the interpreter catkin was configured with (scripts/setup passes
+# /usr/bin/python3). The source keeps "#!/usr/bin/env python3".
+set(teleop_keyboard_source ${PROJECT_SOURCE_DIR}/scripts/teleop_keyboard)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${teleop_keyboard_source})
+file(READ ${teleop_keyboard_source} teleop_keyboard_text)
+string(REGEX REPLACE "^#![^\n]*\n" "#!${PYTHON_EXECUTABLE}\n" teleop_keyboard_text
+  "${teleop_keyboard_text}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/installspace/teleop_keyboard "${teleop_keyboard_text}")
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/installspace/teleop_keyboard
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -130,6 +130,10 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   options.arbiter.start_paused = ReadBool(nh, "start_paused", false);
   options.watchdog_rate_hz = ReadNumber(nh, "watchdog_rate", 20.0, true);
   options.publish_markers = ReadBool(nh, "publish_markers", true);
+  options.text_frame = ReadString(nh, "text_frame", "");
+  ReadIfSet(nh, "text_x", "a number", &options.text_x_m);
+  ReadIfSet(nh, "text_y", "a number", &options.text_y_m);
+  ReadIfSet(nh, "text_z", "a number", &options.text_z_m);
   return options;
 }
 
@@ -152,7 +156,9 @@ std::string ToString(const ImitationOptions& o) {
       << o.arbiter.takeover_quiet_s << " s (0 = until resumed), start_paused: "
       << (o.arbiter.start_paused ? "true" : "false") << "\n"
       << "watchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: "
-      << (o.publish_markers ? "true" : "false");
+      << (o.publish_markers ? "true" : "false") << "\n"
+      << "text: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at ("
+      << o.text_x_m << ", " << o.text_y_m << ", " << o.text_z_m << ") m";
   return out.str();
 }
 

@@ -40,6 +40,9 @@ struct ImitationOptions {
   DriveArbiterOptions arbiter;
   double watchdog_rate_hz = 20.0;  // how often the scan watchdog is checked
   bool publish_markers = true;
+  // The cell text: frame ("" = the robot's base_link) and position in it, m.
+  std::string text_frame;
+  double text_x_m = 0.0, text_y_m = 0.0, text_z_m = 0.8;
 };
 
 // A parameter that is missing where required, has the wrong type or value.
@@ -52,7 +55,8 @@ class ImitationOptionsError : public std::runtime_error {
 // ~model, ~learn_on_exit, ~velocity_source, ~robot_file, ~max_linear_speed,
 // ~max_angular_speed, ~linear_accel, ~linear_decel, ~angular_accel,
 // ~angular_decel, ~fallback, ~seed, ~scan_timeout, ~takeover_quiet_time,
-// ~start_paused, ~watchdog_rate, ~publish_markers). ROS units (m/s, rad/s)
+// ~start_paused, ~watchdog_rate, ~publish_markers, ~text_frame, ~text_x,
+// ~text_y, ~text_z). ROS units (m/s, rad/s)
 // are converted to the core's mm/s and deg/s. Limits default to the robot
 // file. Throws ImitationOptionsError naming the parameter.
 ImitationOptions ReadImitationOptions(const ros::NodeHandle& private_nh);

@@ -10,3 +10,7 @@ install(TARGETS bayes_imitation_bag
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+
+# `learn --bag`: the learn tool (core_tools.cmake, which sorts after this
+# fragment) reads bags through this library; deferred until it is defined.
+cmake_language(DEFER CALL target_link_libraries learn bayes_imitation_bag)

@@ -10,6 +10,7 @@
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/record_source.h"
 #include "bayes_imitation/core/scan_log.h"
+#include "bag_record_source.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {
@@ -22,6 +23,7 @@ constexpr int kMaxBadMessages = 10;               // bad records listed by name
 const ToolSpec kSpec{
     "learn",
     "Usage: learn LOG... -o MODEL [--feature-model paper] [--skip-bad-records]\n"
+    "       learn [LOG...] --bag FILE [--scan-topic scan] [--vel-topic odom] -o MODEL\n"
     "\n"
     "Learns the CPT of the paper from ARIA-style scan logs: every record's scan\n"
     "gives a cell, and the record's translation (mm/s) and rotation (deg/s)\n"
@@ -32,10 +34,16 @@ const ToolSpec kSpec{
     "  --feature-model NAME     feature model (default: paper)\n"
     "  --skip-bad-records       drop malformed records (counted and reported)\n"
     "                           instead of stopping at the first one\n"
+    "  --bag FILE               also learn from a rosbag: each LaserScan on\n"
+    "                           --scan-topic (default scan) with the latest\n"
+    "                           velocity before it on --vel-topic (default odom;\n"
+    "                           nav_msgs/Odometry, geometry_msgs/Twist or\n"
+    "                           TwistStamped); scans before any velocity are\n"
+    "                           skipped and counted as bad records\n"
     "  -h, --help               this help\n"
     "\n"
     "Exit status: 0 on success, 1 on a bad input, 2 on a wrong command line.\n",
-    {"-o", "--feature-model"},
+    {"-o", "--feature-model", "--bag", "--scan-topic", "--vel-topic"},
     {"--skip-bad-records"},
     0,  // checked in Learn(): other sources (a rosbag) may replace the logs
     static_cast<size_t>(-1),
@@ -63,7 +71,9 @@ class ProgressPrinter {
 };
 
 // Whether the command line names any input (a --bag option joins the logs).
-bool HasInputs(const ParsedArgs& args) { return !args.positional.empty(); }
+bool HasInputs(const ParsedArgs& args) {
+  return !args.positional.empty() || args.Value("--bag").has_value();
+}
 
 // Every input of the command line as a record source. A rosbag source is
 // added here beside the log source.
@@ -73,6 +83,13 @@ std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs
   std::vector<std::unique_ptr<RecordSourceInterface>> sources;
   for (const std::string& path : args.positional) {
     sources.push_back(std::make_unique<ScanLogReader>(path, options));
+  }
+  if (const std::optional<std::string> bag = args.Value("--bag")) {
+    BagRecordSourceOptions bag_options;
+    bag_options.path = *bag;
+    bag_options.scan_topic = args.ValueOr("--scan-topic", bag_options.scan_topic);
+    bag_options.velocity_topic = args.ValueOr("--vel-topic", bag_options.velocity_topic);
+    sources.push_back(std::make_unique<BagRecordSource>(bag_options));
   }
   return sources;
 }

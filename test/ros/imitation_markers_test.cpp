@@ -104,6 +104,21 @@ TEST(ImitationMarkersTest, TextNamesCellStatisticsFallbackAndDriver) {
   EXPECT_EQ(marker->text, text);
 }
 
+TEST(ImitationMarkersTest, TextStandsWhereItIsPut) {
+  ImitationMarkerInput input = Cell75Input();
+  input.text_frame = "map";
+  input.text_x_m = 2.55;
+  input.text_y_m = -0.5;
+  input.text_z_m = 0.3;
+  const auto array = BuildImitationMarkers(input);
+  const auto* marker = Find(array, kCellTextNamespace, 0);
+  ASSERT_NE(marker, nullptr);
+  EXPECT_EQ(marker->header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(marker->pose.position.x, 2.55);
+  EXPECT_DOUBLE_EQ(marker->pose.position.y, -0.5);
+  EXPECT_DOUBLE_EQ(marker->pose.position.z, 0.3);
+}
+
 TEST(ImitationMarkersTest, FallbackAndOperatorAreShown) {
   ImitationMarkerInput input = Cell75Input();
   input.decision->source = PolicyDecision::Source::kNearestCell;

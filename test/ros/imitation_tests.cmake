@@ -17,3 +17,10 @@ target_link_libraries(imitation_markers_test bayes_imitation_imitation_node GTes
 catkin_add_gtest(imitation_bag_record_source_test
   ${PROJECT_SOURCE_DIR}/test/ros/imitation_bag_record_source_test.cpp)
 target_link_libraries(imitation_bag_record_source_test bayes_imitation_bag GTest::gtest_main)
+
+# `learn --bag` end to end: the real learn tool on a bag written by the test.
+catkin_add_gtest(imitation_learn_bag_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_learn_bag_test.cpp)
+target_include_directories(imitation_learn_bag_test PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(imitation_learn_bag_test bayes_imitation_core ${catkin_LIBRARIES} GTest::gtest_main)
+target_compile_definitions(imitation_learn_bag_test PRIVATE LEARN_PATH="$<TARGET_FILE:learn>")
+add_dependencies(imitation_learn_bag_test learn)

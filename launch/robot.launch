@@ -1,0 +1,46 @@
+<?xml version="1.0"?>
+<!-- The real robot: URG laser (urg_driver_node), a base driver that takes
+     cmd_vel and publishes odom (RosAria for a Pioneer), robot_state_publisher
+     for base_link -> laser, and imitation_node in run mode (or learn mode).
+       roslaunch bayes_imitation robot.launch serial_port:=/dev/ttyACM0 model:=$HOME/s1.model base_driver:=true
+     The base driver is yours to choose: base_driver:=true starts RosAria
+     (not packaged in Debian: build it from source with ARIA); otherwise start
+     any driver subscribing cmd_vel and publishing nav_msgs/Odometry on odom. -->
+<launch>
+  <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
+  <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
+  <arg name="mode" default="run" doc="run or learn"/>
+  <arg name="log" default="imitation_robot.log" doc="learn: the log; run: corrections (relative: in ROS_HOME)"/>
+  <arg name="robot" default="p3dx_aria" doc="robots/NAME.yaml and urdf/NAME.urdf of the real P3DX"/>
+  <arg name="base_driver" default="false" doc="start RosAria (must be installed)"/>
+  <arg name="base_port" default="/dev/ttyUSB0" doc="RosAria's serial port of the P3DX"/>
+  <arg name="seed" default="0"/>
+  <arg name="rviz" default="false"/>
+
+  <param name="use_sim_time" value="false"/>
+  <param name="robot_description" textfile="$(find bayes_imitation)/urdf/$(arg robot).urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <include file="$(find bayes_imitation)/launch/urg.launch">
+    <arg name="serial_port" value="$(arg serial_port)"/>
+  </include>
+
+  <!-- RosAria: cmd_vel in (m/s, rad/s), odometry on pose; remapped to our names. -->
+  <node if="$(arg base_driver)" pkg="rosaria" type="RosAria" name="RosAria" output="screen">
+    <param name="port" value="$(arg base_port)"/>
+    <remap from="RosAria/cmd_vel" to="cmd_vel"/>
+    <remap from="RosAria/pose" to="odom"/>
+  </node>
+
+  <node pkg="bayes_imitation" type="imitation_node" name="imitation_node" output="screen" required="true">
+    <param name="mode" value="$(arg mode)"/>
+    <param name="model" value="$(arg model)"/>
+    <param name="learn_on_exit" value="$(eval arg('mode') == 'learn' and arg('model') != '')"/>
+    <param name="log" value="$(arg log)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="robot_file" value="$(find bayes_imitation)/robots/$(arg robot).yaml"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find bayes_imitation)/rviz/imitation.rviz -f odom"/>
+</launch>
