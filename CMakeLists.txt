@@ -10,16 +10,17 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp
-  rosbag
-  std_msgs
-  std_srvs
-  sensor_msgs
+  diagnostic_msgs
   geometry_msgs
   nav_msgs
-  visualization_msgs
+  rosbag
+  roscpp
+  sensor_msgs
+  std_msgs
+  std_srvs
   tf2
   tf2_ros
+  visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -30,8 +31,8 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES bayes_imitation_core
-  CATKIN_DEPENDS roscpp rosbag std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs
-                 visualization_msgs tf2 tf2_ros
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs rosbag roscpp sensor_msgs std_msgs
+                 std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
 
@@ -56,6 +57,6 @@ endif()
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY launch urdf robots worlds rviz
+install(DIRECTORY launch robots rviz urdf worlds
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
