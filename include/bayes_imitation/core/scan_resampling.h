@@ -15,8 +15,10 @@ struct LaserGeometry {
 };
 
 // Resamples readings (mm) to the paper's 161 beams by nearest angle, as the
-// spec requires. A paper beam more than half an increment outside the laser's
-// view is invalid (NaN). Equal distances go to the lower reading index.
+// spec requires. Equal distances go to the lower reading index; a paper beam
+// whose nearest reading index falls outside the laser's view is invalid (NaN).
+// So a beam exactly half an increment below the first reading is invalid and
+// one exactly half an increment above the last reading is not.
 // A non-positive or non-finite increment gives an all-invalid scan.
 Scan ResampleToPaperBeams(const std::vector<double>& ranges_mm, const LaserGeometry& geometry,
                           double time_s);
