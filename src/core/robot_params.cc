@@ -98,9 +98,14 @@ RobotParams LoadRobotParams(const std::string& yaml_path) {
                            ": (syntax): " + e.msg);
   }
 
+  return ParseRobotParams(root, yaml_path);
+}
+
+RobotParams ParseRobotParams(const YAML::Node& node, const std::string& yaml_path,
+                             const std::string& path) {
   RobotParams params;
   params.file = yaml_path;
-  StrictMap top(root, yaml_path, "");
+  StrictMap top(node, yaml_path, path);
   params.name = top.Text("name");
   params.mass_kg = top.Number("mass_kg", 0.1, 1000.0);
 

@@ -130,13 +130,22 @@ WorldSpec LoadWorld(const std::string& path) {
   world.file = path;
   world.name = top.String("name");
 
-  const std::string robot_file = top.String("robot");
-  const std::string robot_path =
-      robot_file[0] == '/' ? robot_file : FolderOf(path) + "/" + robot_file;
-  try {
-    world.robot = LoadRobotParams(robot_path);
-  } catch (const RobotParamsError& e) {
-    top.Fail("robot", std::string("robot file: ") + e.what());
+  // The robot: a robot file (relative to this file), or the same block inline.
+  if (top.Has("robot") && top.node()["robot"].IsMap()) {
+    try {
+      world.robot = ParseRobotParams(top.Raw("robot"), path, "robot");
+    } catch (const RobotParamsError& e) {
+      throw WorldError(e.what());
+    }
+  } else {
+    const std::string robot_file = top.String("robot");
+    const std::string robot_path =
+        robot_file[0] == '/' ? robot_file : FolderOf(path) + "/" + robot_file;
+    try {
+      world.robot = LoadRobotParams(robot_path);
+    } catch (const RobotParamsError& e) {
+      top.Fail("robot", std::string("robot file: ") + e.what());
+    }
   }
 
   const YamlBlock arena = top.Child("arena");

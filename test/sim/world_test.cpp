@@ -52,6 +52,22 @@ TEST(WorldTest, LoadsScenario2And3) {
   EXPECT_GT(three.goal.min_travel_mm, 0);
 }
 
+TEST(WorldTest, RobotMayBeInline) {
+  const std::string file = kSource + "/test/sim/worlds/inline_robot.yaml";
+  const WorldSpec world = LoadWorld(file);
+  EXPECT_EQ(world.robot.name, "small");
+  EXPECT_EQ(world.robot.length_mm, 400);
+  EXPECT_EQ(world.robot.width_mm, 200);
+  EXPECT_EQ(world.robot.max_trans_mm_s, 500);
+  EXPECT_EQ(world.robot.file, file);
+  EXPECT_EQ(world.robot.urdf, kSource + "/test/sim/worlds/../../../urdf/p3dx.urdf");
+  // The simulator uses it: 500 mm/s is the cap.
+  Simulator sim(world, SimOptions());
+  sim.SetVel(2000);
+  sim.StepFor(3.0);
+  EXPECT_NEAR(sim.GetVel(), 500, 1e-3);
+}
+
 TEST(WorldTest, ResolvesNamesAndPaths) {
   EXPECT_EQ(ResolveWorldPath("scenario1", "/w"), "/w/scenario1.yaml");
   EXPECT_EQ(ResolveWorldPath("my/world.yaml", "/w"), "my/world.yaml");
@@ -116,6 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
         InvalidCase{"syntax_error.yaml", ": (syntax): "},
         InvalidCase{"reversed_range.yaml", ":9: start_regions[0].y_mm: min must not exceed max"},
         InvalidCase{"bad_time_step.yaml", ":11: physics.time_step_s: laser period 1/10 s is not a multiple"},
+        InvalidCase{"inline_robot_unknown_key.yaml", ":5: robot.footprint.height_mm: unknown key"},
         InvalidCase{"tolerance_out_of_range.yaml", ":9: goal.heading_tolerance_deg: must be in [0, 180], got 270"}));
 
 TEST(InvalidWorldTest, MissingFileIsAnError) {

@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace bayes_imitation {
 
 // The URG laser as mounted on the robot (robots/*.yaml `laser:` block). Its
@@ -57,6 +61,12 @@ class RobotParamsError : public std::runtime_error {
 // are errors, values are range-checked; throws RobotParamsError naming the
 // file, line and key.
 RobotParams LoadRobotParams(const std::string& yaml_path);
+
+// The same for a robot block inside another file (a world with its robot
+// inline): errors name `file` and the block's lines; a relative urdf path is
+// resolved against `file`'s folder. `path` prefixes field names ("robot").
+RobotParams ParseRobotParams(const YAML::Node& node, const std::string& file,
+                             const std::string& path = "");
 
 }  // namespace bayes_imitation
 

@@ -33,6 +33,8 @@ class YamlBlock {
   int Int(const std::string& key, int min, int max) const;
   std::string String(const std::string& key) const;
   YamlBlock Child(const std::string& key) const;
+  // The node under `key` as it is (missing is an error); marks it read.
+  YAML::Node Raw(const std::string& key) const { return Get(key); }
   // The sequence under `key`, as raw nodes (an empty sequence if absent and
   // `optional`).
   std::vector<YAML::Node> Sequence(const std::string& key, bool optional) const;
