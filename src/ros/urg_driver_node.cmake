@@ -18,3 +18,7 @@ install(TARGETS bayes_imitation_urg_driver_node
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS urg_driver_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# rviz config used by launch/urg.launch rviz:=true (resolved with $(find) in devel
+# and install space alike).
+install(FILES ${PROJECT_SOURCE_DIR}/docs/urg.rviz
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/docs)
