@@ -71,11 +71,12 @@ void BM_HeadlessScenario1(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sim.TruePose());
   }
-  // Simulated seconds per wall-clock second.
+  // Simulated seconds per second of CPU time on one core.
   state.counters["real_time_factor"] =
       benchmark::Counter(sim_seconds * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_HeadlessScenario1)->Arg(0)->Arg(1)->ArgNames({"policy"})->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU time, so the factor is per core even when other processes share the machine.
+BENCHMARK(BM_HeadlessScenario1)->Arg(0)->Arg(1)->ArgNames({"policy"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sim
