@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -212,6 +213,7 @@ int Run(const Options& options) {
   std::ostringstream detail;
   const int64_t total_steps = std::llround(options.seconds / sim.time_step_s());
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   for (int64_t step = 0;; ++step) {
     // A new scan: log it with what the robot was doing when it was taken.
     if (sim.scan_count() > logged_scans) {
@@ -266,6 +268,7 @@ int Run(const Options& options) {
     if (pacer) pacer->WaitUntil(sim.time_s());
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   const Pose2D end = sim.TruePose();
   std::cout << "outcome: " << outcome << detail.str() << "\n"
@@ -274,7 +277,8 @@ int Run(const Options& options) {
             << " mm, bumps " << sim.bumps().size() << ", scans " << logged_scans;
   if (policy) std::cout << ", decisions " << decisions;
   std::cout << "\nsimulated " << sim.time_s() << " s in " << wall_s << " s: real-time factor "
-            << std::setprecision(0) << std::fixed << (wall_s > 0 ? sim.time_s() / wall_s : 0.0) << "x\n";
+            << std::setprecision(0) << std::fixed << (wall_s > 0 ? sim.time_s() / wall_s : 0.0) << "x ("
+            << (cpu_s > 0 ? sim.time_s() / cpu_s : 0.0) << "x per CPU second)\n";
   return 0;
 }
 
