@@ -65,6 +65,7 @@ SimNode::SimNode(ros::NodeHandle nh, const SimNodeOptions& options)
   sim_options.dropout_probability = options.dropout_probability;
   if (!options.start.empty()) sim_options.start_pose = options.start;
   sim_ = std::make_unique<sim::Simulator>(world_, sim_options);
+  start_rng_.seed(static_cast<uint64_t>(options.seed));
   steps_per_odom_ = std::max(1, static_cast<int>(std::lround(1.0 / (options.odom_rate_hz * sim_->time_step_s()))));
   if (options_.speed <= 0 && !options_.use_sim_time) {
     ROS_WARN("~speed 0 (as fast as possible) needs use_sim_time; running at real time");
@@ -137,8 +138,16 @@ void SimNode::OnInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg)
 
 bool SimNode::OnReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
   // The target is read at call time, so `rosparam set ~reset_to q1` picks another pose.
+  // A start region's name draws a varied start from it (seeded by ~seed).
   std::string name = options_.start.empty() ? world_.start_poses.front().first : options_.start;
   ros::NodeHandle("~").getParam("reset_to", name);
+  for (const sim::StartRegion& region : world_.start_regions) {
+    if (region.name != name) continue;
+    const std::optional<Pose2D> pose = sim_->SampleStartPose(region, &start_rng_);
+    response.success = pose && LiftAndReplace(*pose, &response.message);
+    if (!pose) response.message = "no free start pose found in region '" + name + "'";
+    return true;
+  }
   try {
     response.success = LiftAndReplace(sim::StartPose(world_, name), &response.message);
   } catch (const sim::WorldError& e) {

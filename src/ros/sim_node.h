@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 
 #include <geometry_msgs/Pose2D.h>
@@ -69,6 +70,7 @@ class SimNode {
   int64_t published_scans_ = 0;
   size_t published_bumps_ = 0;
   bool last_bumped_ = false;
+  std::mt19937_64 start_rng_;  // varied starts for reset to a start region
 
   ros::Publisher scan_pub_, odom_pub_, truth_pub_, bump_pub_, bumped_pub_, markers_pub_, clock_pub_;
   ros::Subscriber cmd_vel_sub_, set_pose_sub_, initial_pose_sub_;

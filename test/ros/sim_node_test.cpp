@@ -139,6 +139,25 @@ TEST_F(SimNodeTest, DrivingIntoTheWallPublishesABump) {
   EXPECT_LT(truth_->pose.pose.position.x + 0.150, 4.0 + 0.006);
 }
 
+TEST_F(SimNodeTest, ResetToAStartRegionDrawsAPoseInside) {
+  // worlds/box.yaml: region "anywhere" is x 500..3500, y 500..2500 mm.
+  ros::param::set("/sim_node/reset_to", std::string("anywhere"));
+  std_srvs::Trigger reset;
+  ASSERT_TRUE(ros::service::call("/sim_node/reset", reset));
+  EXPECT_TRUE(reset.response.success) << reset.response.message;
+  ros::WallDuration(0.3).sleep();
+  truth_.reset();
+  ASSERT_TRUE(SpinUntil([this] { return truth_.has_value(); }, 5.0));
+  EXPECT_GE(truth_->pose.pose.position.x, 0.5);
+  EXPECT_LE(truth_->pose.pose.position.x, 3.5);
+  EXPECT_GE(truth_->pose.pose.position.y, 0.5);
+  EXPECT_LE(truth_->pose.pose.position.y, 2.5);
+  ros::param::set("/sim_node/reset_to", std::string("no_such_pose"));
+  ASSERT_TRUE(ros::service::call("/sim_node/reset", reset));
+  EXPECT_FALSE(reset.response.success);
+  EXPECT_NE(reset.response.message.find("no start pose 'no_such_pose'"), std::string::npos) << reset.response.message;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
