@@ -22,7 +22,8 @@ class UrgDriverTest : public ::testing::Test {
  protected:
   // A 3 s read timeout keeps a stalled test machine from looking like a
   // silent sensor; the silence test stays quiet longer than that.
-  void StartAll(bool scip1 = true, bool quirks = false, int error_limit = 4) {
+  void StartAll(bool scip1 = true, bool quirks = false, int error_limit = 4,
+                double angle_limit_rad = 3.15, int cluster = 1) {
     UrgEmulatorOptions emulator_options;
     emulator_options.link_path = dir_.path() + "/ttyACM0";
     emulator_options.boot_in_scip1 = scip1;
@@ -33,6 +34,9 @@ class UrgDriverTest : public ::testing::Test {
     UrgDriverOptions options;
     options.serial_port = emulator_options.link_path;
     options.error_limit = error_limit;
+    options.angle_min_rad = -angle_limit_rad;
+    options.angle_max_rad = angle_limit_rad;
+    options.cluster = cluster;
     options.read_timeout_s = 3.0;
     options.reconnect_initial_s = 0.1;
     options.reconnect_max_s = 0.5;
@@ -101,6 +105,30 @@ TEST_F(UrgDriverTest, StreamsFullAndPaperScans) {
   // -47 deg is step 250.3, in the black patch: the error code stays (invalid).
   EXPECT_DOUBLE_EQ(scan->ranges_mm[33], 1.0);
   EXPECT_GE(scan->time_s, 0.0);
+}
+
+TEST_F(UrgDriverTest, AngleLimitsAndClustersSelectSteps) {
+  // +-80 deg are steps 156 and 612; clusters of 3 give ceil(457 / 3) = 153 readings,
+  // each placed at the middle step of its cluster.
+  StartAll(false, false, 4, 80 * kPi / 180, /*cluster=*/3);
+  ASSERT_TRUE(MoreScans(3));
+  FullScan full;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    full = last_full_;
+  }
+  ASSERT_EQ(full.ranges_mm.size(), 153u);
+  EXPECT_NEAR(full.angle_min_rad, (157 - 384) * 2 * kPi / 1024, 1e-9);
+  EXPECT_NEAR(full.angle_increment_rad, 3 * 2 * kPi / 1024, 1e-12);
+  EXPECT_NEAR(full.time_increment_s, 3 * 0.1 / 1024, 1e-12);
+  // Reading 76 covers steps 384..386: the smallest is 2000 mm straight ahead.
+  EXPECT_EQ(full.ranges_mm[76], 2000u);
+  const std::optional<Scan> scan = driver_->LatestScan();
+  ASSERT_TRUE(scan.has_value());
+  // Beam 80 (0 deg) is nearest to reading 76 (at +0.35 deg).
+  EXPECT_DOUBLE_EQ(scan->ranges_mm[80], 2000.0);
+  // Every paper beam lies within the +-80.16 deg view: none is out-of-view NaN.
+  for (double r : scan->ranges_mm) EXPECT_FALSE(std::isnan(r));
 }
 
 TEST_F(UrgDriverTest, ToleratesTheVvQuirks) {
