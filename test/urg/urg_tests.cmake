@@ -14,3 +14,12 @@ if(TARGET world_scene_test)
   target_compile_definitions(world_scene_test PRIVATE
     BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The urg_emulator executable itself (arguments, stdin and FIFO commands, clean-up).
+catkin_add_gtest(urg_emulator_main_test ${PROJECT_SOURCE_DIR}/test/urg/urg_emulator_main_test.cpp)
+if(TARGET urg_emulator_main_test)
+  target_link_libraries(urg_emulator_main_test GTest::gtest_main)
+  target_compile_definitions(urg_emulator_main_test PRIVATE
+    URG_EMULATOR_PATH="$<TARGET_FILE:urg_emulator>")
+  add_dependencies(urg_emulator_main_test urg_emulator)
+endif()
