@@ -7,7 +7,8 @@
      Ctrl-C ends the session: the log is complete and, with model set, learned. -->
 <launch>
   <arg name="world" default="scenario1" doc="name in worlds/ or a path"/>
-  <arg name="log" default="imitation_learn.log" doc="scan log to write (relative: in ROS_HOME, ~/.ros)"/>
+  <arg name="log" default="" doc="scan log to write; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
+  <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="model" default="" doc="learn this model from the log on exit; empty: do not learn"/>
   <arg name="rviz" default="true"/>
   <arg name="start" default="" doc="start pose name of the world; empty: its first"/>
@@ -30,6 +31,7 @@
   <node pkg="bayes_imitation" type="imitation_node" name="imitation_node" output="screen" required="true">
     <param name="mode" value="learn"/>
     <param name="log" value="$(arg log)"/>
+    <param name="overwrite_log" value="$(arg overwrite_log)"/>
     <param name="model" value="$(arg model)"/>
     <param name="learn_on_exit" value="$(eval arg('model') != '')"/>
     <param name="velocity_source" value="$(arg velocity_source)"/>

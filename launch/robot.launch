@@ -10,7 +10,8 @@
   <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
   <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
   <arg name="mode" default="run" doc="run or learn"/>
-  <arg name="log" default="imitation_robot.log" doc="learn: the log; run: corrections (relative: in ROS_HOME)"/>
+  <arg name="log" default="" doc="learn: the log; run: corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
+  <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="robot" default="p3dx_aria" doc="robots/NAME.yaml and urdf/NAME.urdf of the real P3DX"/>
   <arg name="base_driver" default="false" doc="start RosAria (must be installed)"/>
   <arg name="base_port" default="/dev/ttyUSB0" doc="RosAria's serial port of the P3DX"/>
@@ -37,6 +38,7 @@
     <param name="model" value="$(arg model)"/>
     <param name="learn_on_exit" value="$(eval arg('mode') == 'learn' and arg('model') != '')"/>
     <param name="log" value="$(arg log)"/>
+    <param name="overwrite_log" value="$(arg overwrite_log)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_file" value="$(find bayes_imitation)/robots/$(arg robot).yaml"/>
   </node>

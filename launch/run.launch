@@ -11,7 +11,8 @@
   <arg name="start" default="" doc="start pose name of the world; empty: its first"/>
   <arg name="rviz" default="true"/>
   <arg name="seed" default="0" doc="seed of the policy's sampling and of the simulator"/>
-  <arg name="log" default="imitation_corrections.log" doc="operator corrections (relative: in ROS_HOME)"/>
+  <arg name="log" default="" doc="operator corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
+  <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="robot" default="p3dx" doc="robots/NAME.yaml and urdf/NAME.urdf"/>
   <arg name="fallback" default="nearest" doc="unseen cell: nearest or stop"/>
   <arg name="takeover_quiet_time" default="2.0" doc="s without operator command before autonomy resumes; 0: only on resume"/>
@@ -33,6 +34,7 @@
     <param name="mode" value="run"/>
     <param name="model" value="$(arg model)"/>
     <param name="log" value="$(arg log)"/>
+    <param name="overwrite_log" value="$(arg overwrite_log)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="fallback" value="$(arg fallback)"/>
     <param name="takeover_quiet_time" value="$(arg takeover_quiet_time)"/>

@@ -18,6 +18,10 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kNearMm = 300.0;
 constexpr double kFarMm = 1500.0;
 constexpr int kArcSteps = 8;  // triangles per cone
+// The command arrow floats above the robot's body (0.21 m high in the URDF)
+// and is never shorter than this, so a turn on the spot still shows.
+constexpr double kArrowHeightM = 0.3;
+constexpr double kMinArrowM = 0.1;
 
 geometry_msgs::Point Point(double x, double y, double z) {
   geometry_msgs::Point p;
@@ -172,9 +176,10 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
                                                visualization_msgs::Marker::ARROW);
   const double v_m_s = input.command_trans_mm_s / 1000.0;
   const double heading = 0.5 * input.command_rot_deg_s * kDegToRad;
-  const double length = std::max(std::abs(v_m_s), 0.05) * (v_m_s < 0.0 ? -1.0 : 1.0);
-  arrow.points.push_back(Point(0.0, 0.0, 0.05));
-  arrow.points.push_back(Point(length * std::cos(heading), length * std::sin(heading), 0.05));
+  const double length = std::max(std::abs(v_m_s), kMinArrowM) * (v_m_s < 0.0 ? -1.0 : 1.0);
+  arrow.points.push_back(Point(0.0, 0.0, kArrowHeightM));
+  arrow.points.push_back(
+      Point(length * std::cos(heading), length * std::sin(heading), kArrowHeightM));
   arrow.scale.x = 0.03;  // shaft diameter
   arrow.scale.y = 0.06;  // head diameter
   arrow.scale.z = 0.06;  // head length

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <visualization_msgs/MarkerArray.h>
@@ -44,6 +45,12 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
     live_learner_ = std::make_unique<Learner>(feature_model_);
   }
   paper_model_ = dynamic_cast<const PaperFeatureModel*>(feature_model_.get());
+  std::error_code no_file;
+  const uintmax_t existing_bytes = std::filesystem::file_size(options_.log_path, no_file);
+  if (!no_file && existing_bytes > 0 && !options_.overwrite_log) {
+    throw std::runtime_error(options_.log_path +
+                             ": log exists; choose another ~log or set ~overwrite_log");
+  }
   log_ = std::make_unique<ScanLogWriter>(options_.log_path);  // throws naming the path
 
   const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();

@@ -1,6 +1,7 @@
 #include "src/ros/imitation_options.h"
 
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "bayes_imitation/core/robot_params.h"
@@ -48,6 +49,17 @@ double ReadNumber(const ros::NodeHandle& nh, const std::string& name, double fal
   return value;
 }
 
+// PREFIX_YYYYmmdd_HHMMSS.log (local time), relative to the working directory
+// (ROS_HOME for nodes started by roslaunch).
+std::string DefaultLogName(const std::string& prefix) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d_%H%M%S", &local);
+  return prefix + "_" + stamp + ".log";
+}
+
 ImitationMode ParseMode(const ros::NodeHandle& nh, const std::string& name) {
   if (name == "learn") return ImitationMode::kLearn;
   if (name == "run") return ImitationMode::kRun;
@@ -74,11 +86,12 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   ImitationOptions options;
   options.mode = ParseMode(nh, ReadString(nh, "mode", "learn"));
   const bool learn = options.mode == ImitationMode::kLearn;
-  options.log_path =
-      ReadString(nh, "log", learn ? "imitation_learn.log" : "imitation_corrections.log");
+  // Unset or empty: a new file per session, so no session overwrites another.
+  options.log_path = ReadString(nh, "log", "");
   if (options.log_path.empty()) {
-    throw ImitationOptionsError("parameter " + nh.resolveName("log") + ": must not be empty");
+    options.log_path = DefaultLogName(learn ? "imitation_learn" : "imitation_corrections");
   }
+  options.overwrite_log = ReadBool(nh, "overwrite_log", false);
   options.velocity_source = ParseVelocitySource(nh, ReadString(nh, "velocity_source", "odom"));
   options.learn_on_exit = ReadBool(nh, "learn_on_exit", false);
   options.model_path = ReadString(nh, "model", "");
@@ -140,7 +153,7 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
 std::string ToString(const ImitationOptions& o) {
   std::ostringstream out;
   out << "mode: " << ToString(o.mode) << "\n"
-      << "log: " << o.log_path << "\n"
+      << "log: " << o.log_path << (o.overwrite_log ? " (may overwrite)" : "") << "\n"
       << "velocity_source: " << ToString(o.velocity_source) << "\n"
       << "model: " << (o.model_path.empty() ? "(none)" : o.model_path) << "\n"
       << "learn_on_exit: " << (o.learn_on_exit ? "true" : "false") << "\n"

@@ -27,7 +27,11 @@ enum class VelocitySource {
 struct ImitationOptions {
   ImitationMode mode = ImitationMode::kLearn;
   // Scan log: every scan in learn mode, the operator's corrections in run mode.
+  // Default: imitation_learn_<time>.log / imitation_corrections_<time>.log.
   std::string log_path;
+  // An existing non-empty log is an error unless this is set (hours of
+  // teaching must not vanish because a launch was repeated).
+  bool overwrite_log = false;
   VelocitySource velocity_source = VelocitySource::kOdometry;
   // Learn mode: learn `model_path` from the log on exit. Run mode: the model.
   bool learn_on_exit = false;
@@ -52,6 +56,7 @@ class ImitationOptionsError : public std::runtime_error {
 };
 
 // Reads all of imitation_node's parameters from `private_nh` (~mode, ~log,
+// ~overwrite_log,
 // ~model, ~learn_on_exit, ~velocity_source, ~robot_file, ~max_linear_speed,
 // ~max_angular_speed, ~linear_accel, ~linear_decel, ~angular_accel,
 // ~angular_decel, ~fallback, ~seed, ~scan_timeout, ~takeover_quiet_time,

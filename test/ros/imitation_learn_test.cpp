@@ -52,7 +52,8 @@ class ImitationLearnTest : public ::testing::Test {
   void StartNode(const std::vector<std::string>& extra) {
     static int instance = 0;
     std::vector<std::string> args = {"__name:=imitation_learn_" + std::to_string(++instance),
-                                     "_mode:=learn", "_log:=" + log_path_};
+                                     "_mode:=learn", "_log:=" + log_path_,
+                                     "_overwrite_log:=true"};
     args.insert(args.end(), extra.begin(), extra.end());
     node_ = std::make_unique<NodeProcess>(IMITATION_NODE_PATH, args, TempPath("learn.out"));
     ASSERT_TRUE(WaitFor(
@@ -202,6 +203,19 @@ TEST_F(ImitationLearnTest, SigintWhileScansStreamLosesNoHandledScan) {
   for (size_t i = 0; i < records.size(); ++i) {
     EXPECT_EQ(records[i].scan_id, static_cast<int64_t>(i + 1));
   }
+}
+
+TEST_F(ImitationLearnTest, AnExistingLogIsNeverOverwrittenUnlessAsked) {
+  std::ofstream(log_path_) << "# an earlier session\n";
+  NodeProcess node(IMITATION_NODE_PATH,
+                   {"__name:=imitation_learn_existing", "_mode:=learn", "_log:=" + log_path_},
+                   TempPath("existing.out"));
+  EXPECT_EQ(node.WaitForExit(20.0), 1);
+  EXPECT_NE(node.Output().find(log_path_ + ": log exists"), std::string::npos) << node.Output();
+  std::ifstream in(log_path_);
+  std::string first_line;
+  std::getline(in, first_line);
+  EXPECT_EQ(first_line, "# an earlier session");
 }
 
 }  // namespace

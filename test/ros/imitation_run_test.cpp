@@ -81,6 +81,7 @@ class ImitationRunTest : public ::testing::Test {
                                      "_mode:=run",
                                      "_model:=" + model_path_,
                                      "_log:=" + log_path_,
+                                     "_overwrite_log:=true",
                                      "_linear_accel:=0",
                                      "_linear_decel:=0",
                                      "_angular_accel:=0",
