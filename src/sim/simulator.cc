@@ -114,7 +114,13 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
   robot_def.allowSleep = false;
   robot_ = world_->CreateBody(&robot_def);
   const double length_m = spec_.robot.length_mm * kMmToM, width_m = spec_.robot.width_mm * kMmToM;
-  footprint_.SetAsBox(static_cast<float>(length_m / 2), static_cast<float>(width_m / 2));
+  // Box2D keeps a skin of b2_polygonRadius around every polygon and lets
+  // contacts settle b2_linearSlop deep into it, so two bodies rest
+  // (2 * radius - slop) apart. Shrinking the robot's core by that much (the
+  // walls keep their true faces, which the laser sees) makes the real
+  // footprint stop at the wall instead of 15 mm short of it.
+  const double skin_m = 2.0 * b2_polygonRadius - b2_linearSlop;
+  footprint_.SetAsBox(static_cast<float>(length_m / 2 - skin_m), static_cast<float>(width_m / 2 - skin_m));
   b2FixtureDef robot_fixture;
   robot_fixture.shape = &footprint_;
   robot_fixture.density = static_cast<float>(spec_.robot.mass_kg / (length_m * width_m));

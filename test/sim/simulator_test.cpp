@@ -115,12 +115,26 @@ TEST(SimulatorTest, DrivingIntoAWallBumpsAndDoesNotPassThrough) {
   EXPECT_TRUE(sim.IsBumped());
   EXPECT_TRUE(sim.IsStalled());  // wheels at 1000 mm/s, body still
   EXPECT_NEAR(sim.GetVel(), 0, 20);
-  EXPECT_GT(sim.TruePose().x_mm + 150, 4000 - 15);  // it did reach the wall
+  EXPECT_NEAR(sim.TruePose().x_mm + 150, 4000, 3.0);  // its front rests at the wall
   // Backing off ends the contact.
   sim.SetVel(-300);
   sim.StepFor(2.0);
   EXPECT_FALSE(sim.IsBumped());
   EXPECT_FALSE(sim.IsStalled());
+}
+
+TEST(SimulatorTest, AriaSizedRobotStopsWithItsOwnFrontAtTheWall) {
+  // 511 x 425 mm: the front is 255.5 mm ahead of base_link; laser at 160 mm (URDF).
+  Simulator sim(LoadWorld(kSource + "/test/sim/worlds/box_aria.yaml"), SimOptions());
+  EXPECT_NEAR(sim.laser().mount().x_mm, 160, 1e-9);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 4000 - 2160, 1);
+  EXPECT_FALSE(sim.PoseIsFree(Pose2D{250, 1500, 0}));  // would reach x = -5.5
+  EXPECT_TRUE(sim.PoseIsFree(Pose2D{265, 1500, 0}));   // 9.5 mm clear
+  sim.SetVel(1000);
+  sim.StepFor(8.0);
+  ASSERT_FALSE(sim.bumps().empty());
+  EXPECT_NEAR(sim.TruePose().x_mm + 255.5, 4000, 3.0);
+  EXPECT_LE(sim.TruePose().x_mm + 255.5, 4000 + 5);
 }
 
 TEST(SimulatorTest, FastDiagonalHitOnAThinObstacleDoesNotTunnel) {
