@@ -219,7 +219,11 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
   input.text_y_m = options_.text_y_m;
   input.text_z_m = options_.text_z_m;
   if (paper_model_) input.features = paper_model_->Compute(scan);
-  input.cell = decision ? decision->scan_cell : feature_model_->Cell(scan);
+  if (decision) {
+    input.cell = decision->scan_cell;
+  } else {
+    input.cell = input.features ? std::optional<int>(input.features->cell) : feature_model_->Cell(scan);
+  }
   if (input.cell) input.cell_description = feature_model_->DescribeCell(*input.cell);
   const CellTable& table = policy_ ? policy_->table() : live_learner_->table();
   const std::optional<int> shown = decision ? decision->used_cell : input.cell;

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <sstream>
+
+#include <ros/package.h>
 
 #include "bayes_imitation/core/robot_params.h"
 
@@ -60,6 +63,16 @@ std::string DefaultLogName(const std::string& prefix) {
   return prefix + "_" + stamp + ".log";
 }
 
+// The package's robots/p3dx.yaml, or "" (built-in P3DX defaults) when the
+// package cannot be found.
+std::string DefaultRobotFile() {
+  const std::string package = ros::package::getPath("bayes_imitation");
+  if (package.empty()) return "";
+  const std::string path = package + "/robots/p3dx.yaml";
+  std::error_code error;
+  return std::filesystem::exists(path, error) ? path : "";
+}
+
 ImitationMode ParseMode(const ros::NodeHandle& nh, const std::string& name) {
   if (name == "learn") return ImitationMode::kLearn;
   if (name == "run") return ImitationMode::kRun;
@@ -101,7 +114,7 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   }
 
   // Limits: the robot file first, then single parameters in ROS units.
-  options.robot_file = ReadString(nh, "robot_file", "");
+  options.robot_file = ReadString(nh, "robot_file", DefaultRobotFile());
   RobotParams robot;
   if (!options.robot_file.empty()) {
     try {

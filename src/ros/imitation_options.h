@@ -36,7 +36,8 @@ struct ImitationOptions {
   // Learn mode: learn `model_path` from the log on exit. Run mode: the model.
   bool learn_on_exit = false;
   std::string model_path;
-  // Robot file the limits came from ("" = built-in P3DX defaults).
+  // Robot file the limits came from (default: the package's robots/p3dx.yaml;
+  // "" = built-in P3DX defaults).
   std::string robot_file;
 
   PolicyOptions policy;

@@ -227,5 +227,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::AsyncSpinner spinner(1);
   spinner.start();
-  return RUN_ALL_TESTS();
+  const int result = RUN_ALL_TESTS();
+  bayes_imitation::testing::RemoveTempFiles();
+  return result;
 }

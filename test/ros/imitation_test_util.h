@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -108,8 +109,18 @@ inline sensor_msgs::LaserScan PaperScan(bool obstacle_ahead) {
   return scan;
 }
 
-inline std::string TempPath(const std::string& name) {
-  return "/tmp/bayes_imitation_test_" + std::to_string(getpid()) + "_" + name;
+inline std::string TempPrefix() { return "bayes_imitation_test_" + std::to_string(getpid()) + "_"; }
+
+inline std::string TempPath(const std::string& name) { return "/tmp/" + TempPrefix() + name; }
+
+// Removes every TempPath file of this process (call after the tests ran).
+inline void RemoveTempFiles() {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/tmp", error)) {
+    if (entry.path().filename().string().rfind(TempPrefix(), 0) == 0) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
 }
 
 }  // namespace testing
