@@ -30,7 +30,7 @@ find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES bayes_imitation_core
+  LIBRARIES bayes_imitation_core bayes_imitation_hal bayes_imitation_sim bayes_imitation_urg
   CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs rosbag roscpp sensor_msgs std_msgs
                  std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
@@ -41,6 +41,7 @@ catkin_package(
 # nothing from catkin (test/core/no_ros_headers_test checks the sources too).
 # Each folder's targets live in its own CMakeLists.txt or *.cmake fragments.
 add_subdirectory(src/core)
+add_subdirectory(src/hal)
 add_subdirectory(src/sim)
 add_subdirectory(src/urg)
 add_subdirectory(src/ros)
