@@ -10,6 +10,13 @@ foreach(mode run learn)
   add_dependencies(imitation_${mode}_test imitation_node)
 endforeach()
 
+# learn.launch end to end (simulator + robot_state_publisher + imitation_node).
+add_rostest_gtest(imitation_launch_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_launch.test
+  ${PROJECT_SOURCE_DIR}/test/ros/imitation_launch_test.cpp)
+target_include_directories(imitation_launch_test PRIVATE ${PROJECT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
+target_link_libraries(imitation_launch_test bayes_imitation_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+add_dependencies(imitation_launch_test imitation_node sim_node)
+
 catkin_add_gtest(imitation_markers_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_markers_test.cpp)
 target_link_libraries(imitation_markers_test bayes_imitation_imitation_node GTest::gtest_main)
 
