@@ -31,3 +31,6 @@ target_include_directories(imitation_learn_bag_test PRIVATE ${catkin_INCLUDE_DIR
 target_link_libraries(imitation_learn_bag_test bayes_imitation_core ${catkin_LIBRARIES} GTest::gtest_main)
 target_compile_definitions(imitation_learn_bag_test PRIVATE LEARN_PATH="$<TARGET_FILE:learn>")
 add_dependencies(imitation_learn_bag_test learn)
+
+# teleop_keyboard's keys, timeout and exit, through a pseudo-terminal.
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/imitation_teleop.test)
