@@ -1,0 +1,75 @@
+#ifndef BAYES_IMITATION_EXPERIMENTS_EVALUATION_H_
+#define BAYES_IMITATION_EXPERIMENTS_EVALUATION_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/experiments/trial_monitor.h"
+#include "bayes_imitation/sim/world.h"
+
+namespace bayes_imitation {
+namespace experiments {
+
+// How trials of a learned model are run and judged.
+struct EvaluationOptions {
+  int trials = 100;
+  bool varied_starts = false;  // false: every trial from q0
+  uint64_t seed = 0;
+  int threads = 2;
+  std::optional<double> laser_noise_mm;  // default: the robot file
+  std::optional<double> laser_dropout;
+  FallbackMode fallback = FallbackMode::kNearest;
+  ClassifierOptions classifier;  // classifier.loop is set from the world's route
+  double off_route_mm = 450.0;   // diagnostics: where a trajectory first left the route
+  int keep_trajectories = 0;     // keep the poses of the first N trials (plots)
+  // Robustness: lift the robot at this time and put it back at the start.
+  std::optional<double> lift_and_replace_s;
+};
+
+// One trial's result (ground truth, for the CSV).
+struct TrialResult {
+  int trial = 0;
+  Pose2D start;
+  TrialOutcome outcome = TrialOutcome::kRunning;
+  std::string detail;
+  double time_s = 0.0;
+  Pose2D end;
+  double travelled_mm = 0.0;
+  double route_progress = 0.0;  // best arc length / route length (laps for a loop)
+  // Wall following.
+  int laps = 0;
+  int corners = 0;
+  double wall_distance_mean_mm = 0.0;
+  double wall_distance_sd_mm = 0.0;
+  // Diagnostics: first sample farther than off_route_mm from the route.
+  std::optional<Pose2D> first_off_route;
+  std::optional<int> first_off_route_cell;
+  int64_t decisions = 0;
+  int64_t fallback_decisions = 0;  // scan's cell unseen: nearest cell or stop
+  std::vector<Pose2D> trajectory;  // only for the first keep_trajectories trials
+};
+
+// Runs `options.trials` independent trials (trial k seeded from seed and k,
+// so the table is the same whatever the thread count).
+std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model& model,
+                                       const EvaluationOptions& options);
+
+// Aggregate of a set of trials.
+struct EvaluationSummary {
+  int trials = 0;
+  int goal_reached = 0, stopped_away = 0, lost = 0, bumped = 0, completed = 0;
+  double mean_laps = 0.0, mean_corners = 0.0;
+  int lapped = 0;  // trials with at least one lap
+  double wall_distance_mean_mm = 0.0, wall_distance_sd_mm = 0.0;  // over trials' means / sds
+  double mean_progress = 0.0;
+};
+EvaluationSummary Summarize(const std::vector<TrialResult>& results);
+
+}  // namespace experiments
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_EXPERIMENTS_EVALUATION_H_

@@ -1,0 +1,183 @@
+// evaluate: runs N headless trials of a learned model in a simulator world
+// (core + simulator directly, no ROS master, all cores) and classifies each:
+// goal reached, stopped away from the goal, lost, bumped (or, wall following,
+// laps, corners and the distance to the left wall).
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/experiments/evaluation.h"
+#include "bayes_imitation/sim/world.h"
+#include "evaluate_world.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+constexpr char kUsage[] = R"(Usage: evaluate --world W --model M [options]
+
+Runs trials of a learned model in the simulator, headless and without a ROS
+master, on all cores, and classifies each trial:
+  goal_reached  within the goal's position and heading tolerance and stopped,
+                before the time limit, without a bump
+  stopped_away  stopped (|v| < 20 mm/s, |w| < 5 deg/s for 3 s) outside the goal
+  lost          time limit, or no progress (along the route or towards the goal) for 20 s
+  bumped        touched a wall or obstacle
+  completed     (wall following only) still going at the time limit
+Wall following also reports laps, corners passed and the mean and standard
+deviation of the distance to the nearest (left) wall.
+
+  --world W            world name (scenario1, scenario2, scenario3) or YAML path
+  --model M            model file (learn's or teach's output)
+  --trials N           number of trials (default 100)
+  --starts q0|varied   every trial from q0, or drawn from the world's start region,
+                       never facing a wall (default q0)
+  --seed S             seed of the trials (default 0); trial k has its own streams
+  --threads N          worker threads (default: number of cores)
+  --time-limit S       simulated seconds per trial (default 120)
+  --noise MM           laser range noise sd (default: robot file)
+  --dropout P          laser beam dropout probability (default: robot file)
+  --lift-at S          lift the robot at S s and put it back at its start
+  --fallback MODE      nearest (default) or stop for unseen cells
+  --csv FILE           one row per trial
+  --summary FILE       append one summary row (header when the file is new)
+  --label TEXT         label of the summary row (default: the model path)
+  --trajectories N     with --trajectory-csv: poses of the first N trials
+  --trajectory-csv F   CSV trial,time_index,x_mm,y_mm,theta_deg
+  --help               this text
+Exit status 0 when the trials ran, 2 on bad arguments, 1 on bad files.
+)";
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+int Main(const ParsedArgs& args) {
+  const std::string world_arg = args.ValueOr("--world", "");
+  const std::string model_path = args.ValueOr("--model", "");
+  if (world_arg.empty()) throw UsageError("--world is required");
+  if (model_path.empty()) throw UsageError("--model is required");
+  experiments::EvaluationOptions options;
+  options.threads = std::max(1u, std::thread::hardware_concurrency());
+  if (auto v = args.Value("--trials")) options.trials = static_cast<int>(ParseCountOption("--trials", *v));
+  const std::string starts = args.ValueOr("--starts", "q0");
+  if (starts != "q0" && starts != "varied") throw UsageError("--starts: expected q0 or varied, got '" + starts + "'");
+  options.varied_starts = starts == "varied";
+  if (auto v = args.Value("--seed")) options.seed = ParseCountOption("--seed", *v);
+  if (auto v = args.Value("--threads")) options.threads = static_cast<int>(ParseCountOption("--threads", *v));
+  if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  if (auto v = args.Value("--time-limit")) options.classifier.time_limit_s = ParseDoubleOption("--time-limit", *v);
+  if (!(options.classifier.time_limit_s > 0)) throw UsageError("--time-limit must be positive");
+  if (auto v = args.Value("--noise")) options.laser_noise_mm = ParseDoubleOption("--noise", *v);
+  if (auto v = args.Value("--dropout")) options.laser_dropout = ParseDoubleOption("--dropout", *v);
+  if (options.laser_noise_mm && *options.laser_noise_mm < 0) throw UsageError("--noise must not be negative");
+  if (options.laser_dropout && (*options.laser_dropout < 0 || *options.laser_dropout > 1)) {
+    throw UsageError("--dropout must be in [0, 1]");
+  }
+  if (auto v = args.Value("--lift-at")) options.lift_and_replace_s = ParseDoubleOption("--lift-at", *v);
+  if (auto v = args.Value("--fallback")) {
+    try {
+      options.fallback = ParseFallbackMode(*v);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--fallback: ") + e.what());
+    }
+  }
+  if (auto v = args.Value("--trajectories")) options.keep_trajectories = static_cast<int>(ParseCountOption("--trajectories", *v));
+
+  const sim::WorldSpec world = sim::LoadWorld(FindWorldFile(world_arg));
+  const Model model = LoadModel(model_path);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::vector<experiments::TrialResult> results = experiments::RunEvaluation(world, model, options);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const experiments::EvaluationSummary s = experiments::Summarize(results);
+
+  if (auto path = args.Value("--csv")) {
+    std::ofstream csv(*path);
+    if (!csv) throw std::runtime_error(*path + ": cannot write");
+    csv << "trial,start_x_mm,start_y_mm,start_theta_deg,outcome,detail,time_s,end_x_mm,end_y_mm,end_theta_deg,"
+           "travelled_mm,route_progress,laps,corners,wall_mean_mm,wall_sd_mm,first_off_route_x_mm,"
+           "first_off_route_y_mm,first_off_route_cell,decisions,fallback_decisions\n";
+    for (const auto& r : results) {
+      csv << r.trial << "," << Fixed(r.start.x_mm, 1) << "," << Fixed(r.start.y_mm, 1) << ","
+          << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << ",\"" << r.detail << "\","
+          << Fixed(r.time_s, 2) << "," << Fixed(r.end.x_mm, 1) << "," << Fixed(r.end.y_mm, 1) << ","
+          << Fixed(r.end.theta_deg, 2) << "," << Fixed(r.travelled_mm, 0) << "," << Fixed(r.route_progress, 4)
+          << "," << r.laps << "," << r.corners << "," << Fixed(r.wall_distance_mean_mm, 1) << ","
+          << Fixed(r.wall_distance_sd_mm, 1) << ","
+          << (r.first_off_route ? Fixed(r.first_off_route->x_mm, 1) : "") << ","
+          << (r.first_off_route ? Fixed(r.first_off_route->y_mm, 1) : "") << ","
+          << (r.first_off_route_cell ? std::to_string(*r.first_off_route_cell) : "") << "," << r.decisions << ","
+          << r.fallback_decisions << "\n";
+    }
+  }
+  if (auto path = args.Value("--trajectory-csv")) {
+    std::ofstream csv(*path);
+    if (!csv) throw std::runtime_error(*path + ": cannot write");
+    csv << "trial,outcome,index,x_mm,y_mm,theta_deg\n";
+    for (const auto& r : results) {
+      for (size_t i = 0; i < r.trajectory.size(); ++i) {
+        csv << r.trial << "," << experiments::ToString(r.outcome) << "," << i << "," << Fixed(r.trajectory[i].x_mm, 1)
+            << "," << Fixed(r.trajectory[i].y_mm, 1) << "," << Fixed(r.trajectory[i].theta_deg, 1) << "\n";
+      }
+    }
+  }
+  const double n = std::max(1, s.trials);
+  const std::string label = args.ValueOr("--label", model_path);
+  if (auto path = args.Value("--summary")) {
+    struct stat info;
+    const bool is_new = stat(path->c_str(), &info) != 0 || info.st_size == 0;
+    std::ofstream csv(*path, std::ios::app);
+    if (!csv) throw std::runtime_error(*path + ": cannot write");
+    if (is_new) {
+      csv << "label,world,model,starts,seed,trials,goal_reached,stopped_away,lost,bumped,completed,success_rate,"
+             "mean_progress,mean_laps,lapped,mean_corners,wall_mean_mm,wall_sd_mm,noise_mm,dropout,lift_at_s,wall_s\n";
+    }
+    csv << label << "," << world.name << "," << model_path << "," << starts << "," << options.seed << ","
+        << s.trials << "," << s.goal_reached << "," << s.stopped_away << "," << s.lost << "," << s.bumped << ","
+        << s.completed << "," << Fixed(s.goal_reached / n, 4) << "," << Fixed(s.mean_progress, 4) << ","
+        << Fixed(s.mean_laps, 3) << "," << s.lapped << "," << Fixed(s.mean_corners, 3) << ","
+        << Fixed(s.wall_distance_mean_mm, 1) << "," << Fixed(s.wall_distance_sd_mm, 1) << ","
+        << (options.laser_noise_mm ? Fixed(*options.laser_noise_mm, 1) : "robot") << ","
+        << (options.laser_dropout ? Fixed(*options.laser_dropout, 3) : "robot") << ","
+        << (options.lift_and_replace_s ? Fixed(*options.lift_and_replace_s, 1) : "") << "," << Fixed(wall_s, 2)
+        << "\n";
+  }
+  std::cout << "summary: world=" << world.name << " model=" << model_path << " starts=" << starts
+            << " seed=" << options.seed << " trials=" << s.trials << " goal_reached=" << s.goal_reached << " ("
+            << Fixed(100.0 * s.goal_reached / n, 1) << "%) stopped_away=" << s.stopped_away << " lost=" << s.lost
+            << " bumped=" << s.bumped;
+  if (s.completed > 0 || world.goal.min_travel_mm > 0) {
+    std::cout << " completed=" << s.completed << " laps=" << Fixed(s.mean_laps, 2) << " lapped=" << s.lapped
+              << " corners=" << Fixed(s.mean_corners, 2) << " wall_distance=" << Fixed(s.wall_distance_mean_mm, 0)
+              << "+-" << Fixed(s.wall_distance_sd_mm, 0) << "mm";
+  }
+  std::cout << " mean_progress=" << Fixed(s.mean_progress, 3) << " wall_time=" << Fixed(wall_s, 2) << "s\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace tools
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  using namespace bayes_imitation::tools;
+  ToolSpec spec;
+  spec.name = "evaluate";
+  spec.usage = kUsage;
+  spec.value_options = {"--world", "--model", "--trials", "--starts", "--seed", "--threads", "--time-limit",
+                        "--noise", "--dropout", "--lift-at", "--fallback", "--csv", "--summary", "--label",
+                        "--trajectories", "--trajectory-csv"};
+  spec.max_positional = 0;
+  return RunTool(spec, argc, argv, Main);
+}

@@ -1,0 +1,67 @@
+#include "evaluate_world.h"
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "bayes_imitation/sim/world.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+bool IsFile(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
+}  // namespace
+
+std::string FindWorldFile(const std::string& name_or_path) {
+  const std::string direct = sim::ResolveWorldPath(name_or_path, ".");
+  if (direct != "./" + name_or_path + ".yaml") return direct;  // a path
+  for (const std::string& dir : {std::string(BAYES_IMITATION_SHARE_DIR), std::string(BAYES_IMITATION_SOURCE_DIR)}) {
+    const std::string path = sim::ResolveWorldPath(name_or_path, dir + "/worlds");
+    if (IsFile(path)) return path;
+  }
+  throw UsageError("--world: no world '" + name_or_path + "' in " + BAYES_IMITATION_SHARE_DIR + "/worlds or " +
+                   BAYES_IMITATION_SOURCE_DIR + "/worlds");
+}
+
+double ParseDoubleOption(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    throw UsageError(option + ": expected a number, got '" + text + "'");
+  }
+  return value;
+}
+
+long long ParseCountOption(const std::string& option, const std::string& text) {
+  const double value = ParseDoubleOption(option, text);
+  if (value < 0 || value != std::floor(value) || value > 1e15) {
+    throw UsageError(option + ": expected a non-negative integer, got '" + text + "'");
+  }
+  return static_cast<long long>(value);
+}
+
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const double v = ParseDoubleOption(option, item);
+    if (!(v > 0) || (!values.empty() && !(v > values.back()))) {
+      throw UsageError(option + ": expected ascending positive numbers, got '" + text + "'");
+    }
+    values.push_back(v);
+  }
+  if (values.empty()) throw UsageError(option + ": expected at least one number");
+  return values;
+}
+
+}  // namespace tools
+}  // namespace bayes_imitation

@@ -1,0 +1,22 @@
+#ifndef BAYES_IMITATION_TOOLS_EVALUATE_WORLD_H_
+#define BAYES_IMITATION_TOOLS_EVALUATE_WORLD_H_
+
+#include <string>
+#include <vector>
+
+namespace bayes_imitation {
+namespace tools {
+
+// worlds/NAME.yaml of the installed package, then of the source tree; or a path.
+std::string FindWorldFile(const std::string& name_or_path);
+// A number of a command-line option; UsageError naming the option otherwise.
+double ParseDoubleOption(const std::string& option, const std::string& text);
+// A non-negative integer option.
+long long ParseCountOption(const std::string& option, const std::string& text);
+// "5,20,40": ascending positive numbers.
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text);
+
+}  // namespace tools
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_TOOLS_EVALUATE_WORLD_H_
