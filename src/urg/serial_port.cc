@@ -5,6 +5,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -111,25 +112,24 @@ bool SerialPort::Write(std::string_view data, std::string* error) {
 ReadStatus SerialPort::ReadLine(std::chrono::steady_clock::time_point deadline,
                                 std::string* line, std::string* error) {
   for (;;) {
-    // Return a complete line already buffered.
-    for (size_t i = 0; i < buffer_.size(); ++i) {
+    // The LF of a CRLF whose CR already ended the previous line.
+    if (last_was_cr_ && !buffer_.empty()) {
+      if (buffer_[0] == '\n') buffer_.erase(0, 1);
+      last_was_cr_ = false;
+    }
+    // Return a complete line already buffered (lines are at most kMaxLineBytes).
+    const size_t search = std::min(buffer_.size(), kMaxLineBytes + 1);
+    for (size_t i = 0; i < search; ++i) {
       const char c = buffer_[i];
       if (c != '\n' && c != '\r') continue;
-      if (c == '\n' && i == 0 && last_was_cr_) {
-        // LF of a CRLF whose CR already ended the previous line.
-        buffer_.erase(0, 1);
-        last_was_cr_ = false;
-        i = static_cast<size_t>(-1);
-        continue;
-      }
       line->assign(buffer_, 0, i);
       last_was_cr_ = c == '\r';
       buffer_.erase(0, i + 1);
       return ReadStatus::kLine;
     }
     if (buffer_.size() >= kMaxLineBytes) {
-      *line = buffer_;
-      buffer_.clear();
+      line->assign(buffer_, 0, kMaxLineBytes);
+      buffer_.erase(0, kMaxLineBytes);
       return ReadStatus::kLine;
     }
     const auto now = std::chrono::steady_clock::now();
@@ -147,7 +147,6 @@ ReadStatus SerialPort::ReadLine(std::chrono::steady_clock::time_point deadline,
     char chunk[1024];
     const ssize_t n = ::read(fd_, chunk, sizeof(chunk));
     if (n > 0) {
-      if (last_was_cr_ && buffer_.empty() && chunk[0] != '\n') last_was_cr_ = false;
       buffer_.append(chunk, static_cast<size_t>(n));
       continue;
     }

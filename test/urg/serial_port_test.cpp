@@ -11,6 +11,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace bayes_imitation {
 namespace urg {
@@ -78,10 +79,21 @@ TEST_F(SerialPortTest, PartialLineWaitsForItsEnd) {
 }
 
 TEST_F(SerialPortTest, EndlessGarbageComesBackInBoundedPieces) {
-  Send(std::string(5000, 'x'));
+  // Written in pieces while the port reads, so the pty's own 4 KB buffer
+  // never overflows (the kernel would drop bytes).
+  std::thread writer([this] {
+    for (int i = 0; i < 10; ++i) {
+      Send(std::string(500, 'x'));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    Send("\n");
+  });
   std::string line;
   ASSERT_EQ(Read(&line), ReadStatus::kLine);
-  EXPECT_EQ(line.size(), 4096u);
+  EXPECT_EQ(line, std::string(4096, 'x'));
+  ASSERT_EQ(Read(&line), ReadStatus::kLine);
+  EXPECT_EQ(line, std::string(5000 - 4096, 'x'));
+  writer.join();
 }
 
 TEST_F(SerialPortTest, WritesReachTheDevice) {
@@ -97,12 +109,11 @@ TEST_F(SerialPortTest, WritesReachTheDevice) {
 }
 
 TEST_F(SerialPortTest, DiscardInputDropsPendingBytes) {
-  Send("stale\n");
+  // One write: when "stale" has been read, "half" sits in the port's buffer.
+  Send("stale\nhalf");
   std::string line;
-  // Wait until the bytes are at the port, then drop them.
   ASSERT_EQ(Read(&line), ReadStatus::kLine);
-  Send("half");
-  EXPECT_EQ(Read(&line, 0.2), ReadStatus::kTimeout);  // "half" sits in the buffer
+  EXPECT_EQ(line, "stale");
   port_->DiscardInput();
   Send("fresh\n");
   ASSERT_EQ(Read(&line), ReadStatus::kLine);

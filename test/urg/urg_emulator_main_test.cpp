@@ -85,9 +85,12 @@ TEST(UrgEmulatorMainTest, ControlFifoAcceptsCommandsAndIsRemoved) {
             fifo.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  ASSERT_TRUE(WaitUntil([&] { return ::access(fifo.c_str(), F_OK) == 0; }));
-  const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
-  ASSERT_GE(fd, 0);
+  // Opening for writing succeeds once the emulator holds the FIFO open.
+  int fd = -1;
+  ASSERT_TRUE(WaitUntil([&] {
+    fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    return fd >= 0;
+  }));
   const std::string command = "bad_checksum 2\n";
   ASSERT_EQ(::write(fd, command.data(), command.size()), static_cast<ssize_t>(command.size()));
   ::close(fd);

@@ -139,17 +139,21 @@ TEST_F(UrgSessionTest, FiftyContinuousScansWithTheRightValues) {
   ASSERT_TRUE(session_->EnterScip2(&switched).ok());
   UrgResult r = session_->StartScanning(FullRequest(true));
   ASSERT_TRUE(r.ok()) << r.message;
-  uint32_t last_stamp = 0;
+  uint32_t first_stamp = 0, last_stamp = 0;
   for (int i = 0; i < 50; ++i) {
     RawScan scan;
     r = session_->ReadScan(&scan);
     ASSERT_TRUE(r.ok()) << "scan " << i << ": " << r.message;
     ExpectRoom(scan.values.values_mm);
+    // Time stamps never go back (two late scans may share a millisecond).
     if (i > 0) {
-      EXPECT_GT(scan.values.timestamp_ms, last_stamp);
+      EXPECT_GE(scan.values.timestamp_ms, last_stamp);
+    } else {
+      first_stamp = scan.values.timestamp_ms;
     }
     last_stamp = scan.values.timestamp_ms;
   }
+  EXPECT_GT(last_stamp, first_stamp);
   // QT stops the stream even with scans still in flight.
   r = session_->LaserOff();
   ASSERT_TRUE(r.ok()) << r.message;
