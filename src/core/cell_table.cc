@@ -49,6 +49,27 @@ void CellTable::Merge(const CellTable& other) {
   }
 }
 
+void CellTable::Unmerge(const CellTable& part) {
+  if (part.CellCount() != CellCount()) {
+    throw std::invalid_argument("cannot remove a table of " + std::to_string(part.CellCount()) +
+                                " cells from one of " + std::to_string(CellCount()));
+  }
+  // Check every cell first so a failure leaves the table as it was.
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    if (part.cells_[i].translation_mm_s.n() > cells_[i].translation_mm_s.n() ||
+        part.cells_[i].rotation_deg_s.n() > cells_[i].rotation_deg_s.n()) {
+      throw std::invalid_argument("cell " + std::to_string(i) + ": cannot remove " +
+                                  std::to_string(part.cells_[i].translation_mm_s.n()) +
+                                  " samples, it has " +
+                                  std::to_string(cells_[i].translation_mm_s.n()));
+    }
+  }
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    cells_[i].translation_mm_s.Unmerge(part.cells_[i].translation_mm_s);
+    cells_[i].rotation_deg_s.Unmerge(part.cells_[i].rotation_deg_s);
+  }
+}
+
 int CellTable::SeenCells() const {
   int seen = 0;
   for (const CellStats& stats : cells_) {

@@ -1,5 +1,8 @@
 #include "bayes_imitation/core/welford.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace bayes_imitation {
 
 void Welford::Add(double x) {
@@ -26,6 +29,29 @@ void Welford::Merge(const Welford& other) {
   offset_ += delta * (nb / n);
   m2_ += other.m2_ + delta * delta * (na * nb / n);
   n_ += other.n_;
+}
+
+void Welford::Unmerge(const Welford& part) {
+  if (part.n_ == 0) return;
+  if (part.n_ > n_) {
+    throw std::invalid_argument("cannot remove " + std::to_string(part.n_) +
+                                " samples from an accumulator of " + std::to_string(n_));
+  }
+  if (part.n_ == n_) {
+    *this = Welford();  // exactly empty, whatever rounding the means carry
+    return;
+  }
+  const double na = static_cast<double>(n_);
+  const double nb = static_cast<double>(part.n_);
+  const double nr = na - nb;
+  // Total mean mA = (nR mR + nB mB) / nA, so mR = mA - (nB / nR) (mB - mA),
+  // and M2A = M2R + M2B + (mB - mR)^2 nR nB / nA with mB - mR = (mB - mA) nA / nR.
+  const double part_offset = (part.shift_ - shift_) + part.offset_;
+  const double delta = part_offset - offset_;
+  offset_ -= delta * (nb / nr);
+  m2_ -= part.m2_ + delta * delta * (na * nb / nr);
+  if (m2_ < 0.0) m2_ = 0.0;
+  n_ -= part.n_;
 }
 
 Welford Welford::FromMoments(int64_t n, double mean, double m2) {

@@ -49,5 +49,27 @@ TEST(CellTableTest, MergeCellByCell) {
   EXPECT_THROW(a.Merge(CellTable(5)), std::invalid_argument);
 }
 
+TEST(CellTableTest, UnmergeUndoesMerge) {
+  CellTable a(4), b(4);
+  a.Add(1, 1.0, 10.0);
+  a.Add(2, 5.0, -5.0);
+  b.Add(1, 3.0, 30.0);
+  b.Add(3, 7.0, 70.0);
+  CellTable both = a;
+  both.Merge(b);
+  both.Unmerge(b);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(both.At(c).translation_mm_s.n(), a.At(c).translation_mm_s.n()) << c;
+    EXPECT_DOUBLE_EQ(both.At(c).translation_mm_s.mean(), a.At(c).translation_mm_s.mean());
+    EXPECT_DOUBLE_EQ(both.At(c).rotation_deg_s.mean(), a.At(c).rotation_deg_s.mean());
+    EXPECT_EQ(both.At(c).rotation_deg_s.m2(), 0.0);  // one sample left per cell
+  }
+  EXPECT_EQ(both.SeenCells(), 2);
+  // b has a sample in cell 3 that a has not: refused, a unchanged.
+  EXPECT_THROW(a.Unmerge(b), std::invalid_argument);
+  EXPECT_EQ(a.At(1).translation_mm_s.n(), 1);
+  EXPECT_THROW(a.Unmerge(CellTable(5)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace bayes_imitation

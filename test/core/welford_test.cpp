@@ -122,5 +122,95 @@ TEST(WelfordTest, StableFarFromZero) {
   EXPECT_NEAR(a.Variance(), ref_var, 1e-9 * ref_var);
 }
 
+// Unmerge is the inverse of Merge: the remaining part of a stream, removed
+// from the whole, matches the two-pass reference of that part.
+TEST(WelfordTest, UnmergeRecoversTheOtherPart) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> x(250.0, 40.0);
+  std::vector<double> kept, removed;
+  Welford whole, part;
+  for (int i = 0; i < 3000; ++i) {
+    const double v = x(rng);
+    whole.Add(v);
+    if (i % 3 == 1) {
+      removed.push_back(v);
+      part.Add(v);
+    } else {
+      kept.push_back(v);
+    }
+  }
+  whole.Unmerge(part);
+  const TwoPass ref = Reference(kept);
+  EXPECT_EQ(whole.n(), 2000);
+  EXPECT_NEAR(whole.mean(), ref.mean, 1e-12 * std::fabs(ref.mean));
+  EXPECT_NEAR(whole.m2(), ref.m2, 1e-9 * ref.m2);
+}
+
+// Hand calculation: {1, 2, 6} minus {6} is {1, 2}: mean 1.5, M2 0.5.
+TEST(WelfordTest, UnmergeByHand) {
+  Welford a;
+  for (double v : {1.0, 2.0, 6.0}) a.Add(v);
+  Welford six;
+  six.Add(6.0);
+  a.Unmerge(six);
+  EXPECT_EQ(a.n(), 2);
+  EXPECT_DOUBLE_EQ(a.mean(), 1.5);
+  EXPECT_DOUBLE_EQ(a.m2(), 0.5);
+  // And removing a part given as moments: {1, 2} minus {1}.
+  a.Unmerge(Welford::FromMoments(1, 1.0, 0.0));
+  EXPECT_EQ(a.n(), 1);
+  EXPECT_DOUBLE_EQ(a.mean(), 2.0);
+  EXPECT_EQ(a.m2(), 0.0);
+}
+
+TEST(WelfordTest, UnmergeEverythingIsExactlyEmpty) {
+  Welford a, b;
+  for (double v : {0.1, 0.7, 1e6 + 0.3}) a.Add(v);
+  for (double v : {1e6 + 0.3, 0.7, 0.1}) b.Add(v);  // other order: other rounding
+  a.Unmerge(b);
+  EXPECT_EQ(a.n(), 0);
+  EXPECT_EQ(a.mean(), 0.0);
+  EXPECT_EQ(a.m2(), 0.0);
+  Welford empty;
+  a.Unmerge(empty);
+  EXPECT_EQ(a.n(), 0);
+}
+
+// Identical samples on both sides: the exact remaining M2 is 0, rounding may
+// leave it a few ulps below; it must never be negative.
+TEST(WelfordTest, UnmergeClampsNegativeM2) {
+  for (int k = 1; k < 50; ++k) {
+    Welford a, b;
+    for (int i = 0; i < 2 * k + 1; ++i) a.Add(0.1 * 3);
+    for (int i = 0; i < k; ++i) b.Add(0.3);
+    a.Unmerge(b);
+    EXPECT_EQ(a.n(), k + 1);
+    EXPECT_GE(a.m2(), 0.0);
+    EXPECT_NEAR(a.mean(), 0.3, 1e-15);
+  }
+  // Parts learned apart and merged, then removed again, with rounding noise.
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    Welford a, b;
+    const double c = 1e3 * static_cast<double>(rng() % 1000) / 7.0;
+    a.Add(c);
+    for (int i = 0; i < 10; ++i) b.Add(c + 1e-9 * static_cast<double>(rng() % 3));
+    Welford whole = a;
+    whole.Merge(b);
+    whole.Unmerge(b);
+    EXPECT_EQ(whole.n(), 1);
+    EXPECT_GE(whole.m2(), 0.0);
+  }
+}
+
+TEST(WelfordTest, UnmergeMoreThanThereIsThrows) {
+  Welford a, b;
+  a.Add(1.0);
+  b.Add(1.0);
+  b.Add(2.0);
+  EXPECT_THROW(a.Unmerge(b), std::invalid_argument);
+  EXPECT_EQ(a.n(), 1);
+}
+
 }  // namespace
 }  // namespace bayes_imitation

@@ -31,6 +31,10 @@ class CellTable {
   // Exact merge cell by cell. Throws std::invalid_argument when the cell
   // counts differ.
   void Merge(const CellTable& other);
+  // Exact inverse of Merge cell by cell (Welford::Unmerge). Throws
+  // std::invalid_argument when the cell counts differ or a cell of `part` has
+  // more samples than this table's; then this table is unchanged.
+  void Unmerge(const CellTable& part);
   // Number of cells with at least one sample (translation n > 0).
   int SeenCells() const;
 

@@ -22,6 +22,14 @@ class Welford {
   void Add(double x);
   // Adds all samples of `other` as if they had been Add()ed here (Chan et al.).
   void Merge(const Welford& other);
+  // Removes the samples of `part`, which were merged into (or added to) this
+  // accumulator: the inverse of Merge (Chan's formula solved for one side).
+  // Removing every sample gives exactly the empty accumulator; an M2 that
+  // rounding leaves slightly below 0 is clamped at 0. Throws
+  // std::invalid_argument when `part` has more samples than this one.
+  // Cancellation makes the result less precise than re-merging the remaining
+  // parts when most samples are removed; prefer that when the parts are kept.
+  void Unmerge(const Welford& part);
 
   int64_t n() const { return n_; }
   double mean() const { return shift_ + offset_; }
