@@ -9,6 +9,7 @@ add_library(bayes_imitation_core
   model_file.cc
   paper_feature_model.cc
   policy.cc
+  provenance.cc
   robot_params.cc
   scan_log.cc
   scan_resampling.cc

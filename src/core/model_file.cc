@@ -18,6 +18,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/provenance.h"
 #include "bayes_imitation/core/scan.h"
 
 namespace bayes_imitation {
@@ -83,6 +84,24 @@ std::string EmitModel(const Model& model) {
     out << YAML::Key << "skipped_no_cell" << YAML::Value
         << static_cast<long long>(input.skipped_no_cell);
     out << YAML::Key << "skipped_bad" << YAML::Value << static_cast<long long>(input.skipped_bad);
+    if (model.has_provenance) {
+      out << YAML::Key << "session" << YAML::Value << input.session;
+      out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+      for (const ModelSegment& s : input.segments) {
+        out << YAML::Flow << YAML::BeginMap;
+        out << YAML::Key << "segment" << YAML::Value << s.id;
+        out << YAML::Key << "records" << YAML::Value << static_cast<long long>(s.records);
+        out << YAML::Key << "skipped_no_cell" << YAML::Value
+            << static_cast<long long>(s.skipped_no_cell);
+        out << YAML::Key << "first_scan_id" << YAML::Value
+            << static_cast<long long>(s.first_scan_id);
+        out << YAML::Key << "last_scan_id" << YAML::Value << static_cast<long long>(s.last_scan_id);
+        out << YAML::Key << "start_s" << YAML::Value << s.start_s;
+        out << YAML::Key << "end_s" << YAML::Value << s.end_s;
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -97,7 +116,24 @@ std::string EmitModel(const Model& model) {
     EmitWelford(&out, "rotation", stats.rotation_deg_s);
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  if (model.has_provenance) {
+    out << YAML::Key << "contributions" << YAML::Value;
+    out << YAML::Comment(
+        "per cell and session.segment: what that segment taught; the cell is their merge");
+    out << YAML::BeginSeq;
+    for (const CellContribution& c : model.contributions) {
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "cell" << YAML::Value << c.cell;
+      out << YAML::Key << "session" << YAML::Value << c.session;
+      out << YAML::Key << "segment" << YAML::Value << c.segment;
+      EmitWelford(&out, "translation", c.stats.translation_mm_s);
+      EmitWelford(&out, "rotation", c.stats.rotation_deg_s);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(out.GetLastError());
   std::string text = out.c_str();
   text.push_back('\n');
@@ -121,12 +157,19 @@ class ModelReader {
 
   Model Read(const YAML::Node& root) {
     ExpectMap(root, "document", 1);
-    CheckKeys(root, "", {"format_version", "feature_model", "units", "inputs", "cells"});
     const int64_t version = Int(Require(root, "format_version", ""), "format_version");
-    if (version != kModelFormatVersion) {
+    if (version < kOldestModelFormatVersion || version > kModelFormatVersion) {
       Fail(Require(root, "format_version", ""), "format_version",
            "unsupported version " + std::to_string(version) + ", this build reads " +
+               std::to_string(kOldestModelFormatVersion) + ".." +
                std::to_string(kModelFormatVersion));
+    }
+    // Version 1 had no provenance: its keys are unknown there.
+    if (version >= 2) {
+      CheckKeys(root, "",
+                {"format_version", "feature_model", "units", "inputs", "cells", "contributions"});
+    } else {
+      CheckKeys(root, "", {"format_version", "feature_model", "units", "inputs", "cells"});
     }
     Model model;
     const YAML::Node feature = Require(root, "feature_model", "");
@@ -154,8 +197,15 @@ class ModelReader {
     ExpectString(Require(units, "translation", "units."), "units.translation", kTranslationUnit);
     ExpectString(Require(units, "rotation", "units."), "units.rotation", kRotationUnit);
 
-    model.inputs = ReadInputs(Require(root, "inputs", ""));
+    const YAML::Node contributions = root["contributions"];
+    model.has_provenance = static_cast<bool>(contributions);
+    model.inputs = ReadInputs(Require(root, "inputs", ""), model.has_provenance);
     model.table = ReadCells(Require(root, "cells", ""), static_cast<int>(cell_count));
+    if (model.has_provenance) {
+      model.contributions = ReadContributions(contributions, static_cast<int>(cell_count));
+      const std::string problem = CheckProvenance(model);
+      if (!problem.empty()) Fail(contributions, "contributions", problem);
+    }
     return model;
   }
 
@@ -251,14 +301,20 @@ class ModelReader {
     if (node.IsMap()) CheckKeys(node, field + ".", known);
   }
 
-  std::vector<ModelInput> ReadInputs(const YAML::Node& node) const {
+  std::vector<ModelInput> ReadInputs(const YAML::Node& node, bool provenance) const {
     if (!node.IsSequence()) Fail(node, "inputs", "expected a list");
     std::vector<ModelInput> inputs;
     for (size_t i = 0; i < node.size(); ++i) {
       const YAML::Node entry = node[i];
       const std::string prefix = "inputs[" + std::to_string(i) + "].";
       ExpectMap(entry, prefix.substr(0, prefix.size() - 1));
-      CheckKeys(entry, prefix, {"path", "bytes", "records", "skipped_no_cell", "skipped_bad"});
+      if (provenance) {
+        CheckKeys(entry, prefix,
+                  {"path", "bytes", "records", "skipped_no_cell", "skipped_bad", "session",
+                   "segments"});
+      } else {
+        CheckKeys(entry, prefix, {"path", "bytes", "records", "skipped_no_cell", "skipped_bad"});
+      }
       ModelInput input;
       input.path = String(Require(entry, "path", prefix), prefix + "path");
       input.bytes = static_cast<uint64_t>(NonNegativeInt(Require(entry, "bytes", prefix), prefix + "bytes"));
@@ -267,9 +323,82 @@ class ModelReader {
           NonNegativeInt(Require(entry, "skipped_no_cell", prefix), prefix + "skipped_no_cell");
       input.skipped_bad =
           NonNegativeInt(Require(entry, "skipped_bad", prefix), prefix + "skipped_bad");
+      if (provenance) {
+        input.session = static_cast<int>(
+            BoundedInt(Require(entry, "session", prefix), prefix + "session"));
+        input.segments = ReadSegments(Require(entry, "segments", prefix), prefix + "segments");
+      }
       inputs.push_back(std::move(input));
     }
     return inputs;
+  }
+
+  // A non-negative id that fits an int.
+  int64_t BoundedInt(const YAML::Node& node, const std::string& field) const {
+    const int64_t value = NonNegativeInt(node, field);
+    if (value > 1000000000) Fail(node, field, "too large: " + std::to_string(value));
+    return value;
+  }
+
+  std::vector<ModelSegment> ReadSegments(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence()) Fail(node, field, "expected a list");
+    std::vector<ModelSegment> segments;
+    for (size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node entry = node[i];
+      const std::string prefix = field + "[" + std::to_string(i) + "]";
+      ExpectMap(entry, prefix);
+      CheckKeys(entry, prefix + ".",
+                {"segment", "records", "skipped_no_cell", "first_scan_id", "last_scan_id",
+                 "start_s", "end_s"});
+      ModelSegment s;
+      const YAML::Node id_node = Require(entry, "segment", prefix + ".");
+      s.id = static_cast<int>(BoundedInt(id_node, prefix + ".segment"));
+      if (s.id < 1) Fail(id_node, prefix + ".segment", "must be >= 1");
+      s.records = NonNegativeInt(Require(entry, "records", prefix + "."), prefix + ".records");
+      s.skipped_no_cell = NonNegativeInt(Require(entry, "skipped_no_cell", prefix + "."),
+                                         prefix + ".skipped_no_cell");
+      s.first_scan_id = Int(Require(entry, "first_scan_id", prefix + "."), prefix + ".first_scan_id");
+      s.last_scan_id = Int(Require(entry, "last_scan_id", prefix + "."), prefix + ".last_scan_id");
+      s.start_s = Double(Require(entry, "start_s", prefix + "."), prefix + ".start_s");
+      const YAML::Node end_node = Require(entry, "end_s", prefix + ".");
+      s.end_s = Double(end_node, prefix + ".end_s");
+      if (s.end_s < s.start_s) Fail(end_node, prefix + ".end_s", "before start_s");
+      segments.push_back(s);
+    }
+    return segments;
+  }
+
+  std::vector<CellContribution> ReadContributions(const YAML::Node& node, int cell_count) const {
+    if (!node.IsSequence()) Fail(node, "contributions", "expected a list");
+    std::vector<CellContribution> contributions;
+    contributions.reserve(node.size());
+    for (size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node entry = node[i];
+      const std::string prefix = "contributions[" + std::to_string(i) + "]";
+      ExpectMap(entry, prefix);
+      CheckKeys(entry, prefix + ".", {"cell", "session", "segment", "translation", "rotation"});
+      CellContribution c;
+      const YAML::Node cell_node = Require(entry, "cell", prefix + ".");
+      c.cell = static_cast<int>(BoundedInt(cell_node, prefix + ".cell"));
+      if (c.cell >= cell_count) {
+        Fail(cell_node, prefix + ".cell",
+             std::to_string(c.cell) + " outside 0.." + std::to_string(cell_count - 1));
+      }
+      c.session = static_cast<int>(BoundedInt(Require(entry, "session", prefix + "."),
+                                              prefix + ".session"));
+      c.segment = static_cast<int>(BoundedInt(Require(entry, "segment", prefix + "."),
+                                              prefix + ".segment"));
+      c.stats.translation_mm_s =
+          ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
+      c.stats.rotation_deg_s =
+          ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation");
+      if (c.stats.translation_mm_s.n() == 0) Fail(entry, prefix, "a contribution has n > 0");
+      if (c.stats.translation_mm_s.n() != c.stats.rotation_deg_s.n()) {
+        Fail(entry, prefix, "translation n and rotation n differ (every sample has both)");
+      }
+      contributions.push_back(c);
+    }
+    return contributions;
   }
 
   Welford ReadWelford(const YAML::Node& node, const std::string& field) const {
@@ -343,6 +472,8 @@ void SaveModel(const std::string& path, const Model& model) {
                              " cells, feature model '" + model.feature_model + "' has " +
                              std::to_string(feature_model->CellCount()));
   }
+  const std::string problem = CheckProvenance(model);
+  if (!problem.empty()) throw ModelFileError(path, 0, "contributions", problem);
   std::string text;
   try {
     text = EmitModel(model);

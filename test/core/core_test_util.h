@@ -8,9 +8,13 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/record_source.h"
 #include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/scan_log.h"
 
 namespace bayes_imitation {
 namespace testing_util {
@@ -41,6 +45,54 @@ class SectorModel : public FeatureModelInterface {
     return best * 7 / kScanBeams;
   }
   std::string DescribeCell(int cell) const override { return "sector " + std::to_string(cell); }
+};
+
+// A model input without provenance (ModelInput has more members).
+inline ModelInput Input(const std::string& path, uint64_t bytes, int64_t records,
+                        int64_t skipped_no_cell, int64_t skipped_bad) {
+  ModelInput input;
+  input.path = path;
+  input.bytes = bytes;
+  input.records = records;
+  input.skipped_no_cell = skipped_no_cell;
+  input.skipped_bad = skipped_bad;
+  return input;
+}
+
+// A learning record at `time_s` with the given scan and velocities.
+inline ScanLogRecord MakeRecord(int64_t scan_id, double time_s, const Scan& scan,
+                                double trans_mm_s, double rot_deg_s) {
+  ScanLogRecord r;
+  r.scan_id = scan_id;
+  r.time_s = time_s;
+  r.scan = scan;
+  r.scan.time_s = time_s;
+  r.trans_mm_s = trans_mm_s;
+  r.rot_deg_s = rot_deg_s;
+  return r;
+}
+
+// Records from memory, as a record source of a given name.
+class VectorSource : public RecordSourceInterface {
+ public:
+  VectorSource(std::string name, std::vector<ScanLogRecord> records)
+      : name_(std::move(name)), records_(std::move(records)) {}
+  bool Next(ScanLogRecord* record) override {
+    if (next_ >= records_.size()) return false;
+    *record = records_[next_++];
+    return true;
+  }
+  std::string Description() const override { return name_; }
+  uint64_t Bytes() const override { return 1000 * records_.size(); }
+  int64_t records_read() const override { return static_cast<int64_t>(next_); }
+  int64_t bad_records_skipped() const override { return 0; }
+  const std::vector<std::string>& bad_record_messages() const override { return none_; }
+
+ private:
+  std::string name_;
+  std::vector<ScanLogRecord> records_;
+  size_t next_ = 0;
+  std::vector<std::string> none_;
 };
 
 // A fresh directory under /tmp, removed by the destructor.

@@ -6,12 +6,16 @@ foreach(unit
     model_file
     paper_feature_model
     policy
+    provenance
     scan_log
     scan_resampling
     welford)
   catkin_add_gtest(${unit}_test ${CMAKE_CURRENT_LIST_DIR}/${unit}_test.cpp)
   target_link_libraries(${unit}_test bayes_imitation_core gtest_main)
 endforeach()
+# Model files of earlier format versions that must keep loading.
+target_compile_definitions(model_file_test PRIVATE
+  TEST_MODELS_DIR="${CMAKE_CURRENT_LIST_DIR}/models")
 
 # The core, HAL, sim and URG sources must never include a ROS header.
 catkin_add_gtest(no_ros_headers_test ${CMAKE_CURRENT_LIST_DIR}/no_ros_headers_test.cpp)

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/provenance.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {
@@ -35,10 +37,10 @@ Model SampleModel() {
   model.table.Mutable(171).translation_mm_s = Welford::FromMoments(1, -0.0, 0.0);
   model.table.Mutable(171).rotation_deg_s =
       Welford::FromMoments(1, std::numeric_limits<double>::denorm_min(), 0.0);
-  model.inputs.push_back({"/data/run 1.log", 123456789012ull, 5000, 17, 2});
-  model.inputs.push_back({"b.log", 0, 0, 0, 0});
-  model.inputs.push_back({"null", 1, 0, 0, 0});  // YAML keywords stay strings
-  model.inputs.push_back({"a: b # 'c' \"d\"", 2, 0, 0, 0});
+  model.inputs.push_back(testing_util::Input("/data/run 1.log", 123456789012ull, 5000, 17, 2));
+  model.inputs.push_back(testing_util::Input("b.log", 0, 0, 0, 0));
+  model.inputs.push_back(testing_util::Input("null", 1, 0, 0, 0));  // YAML keywords stay strings
+  model.inputs.push_back(testing_util::Input("a: b # 'c' \"d\"", 2, 0, 0, 0));
   return model;
 }
 
@@ -105,7 +107,7 @@ TEST_F(ModelFileTest, FileIsHumanReadable) {
   const std::string path = dir_.File("model.yaml");
   SaveModel(path, SampleModel());
   const std::string text = ReadText(path);
-  for (const char* needle : {"format_version: 1", "name: paper", "cell_count: 180",
+  for (const char* needle : {"format_version: 2", "name: paper", "cell_count: 180",
                              "translation: mm/s", "rotation: deg/s", "distance_clip_mm: 600",
                              "- {cell: 179, translation: {n: 0, mean: 0, m2: 0}",
                              "mean: 0.10000000000000001"}) {
@@ -139,7 +141,8 @@ TEST_F(ModelFileTest, ValidationNamesLineAndField) {
   struct Case {
     std::string prefix, replacement, field, message;
   } cases[] = {
-      {"format_version:", "format_version: 2", "format_version", "unsupported version 2"},
+      {"format_version:", "format_version: 3", "format_version", "unsupported version 3"},
+      {"format_version:", "format_version: 0", "format_version", "this build reads 1..2"},
       {"format_version:", "format_version: x", "format_version", "not an integer"},
       {"  name: paper", "  name: fancy", "feature_model.name", "unknown feature model 'fancy'"},
       {"  cell_count:", "  cell_count: 179", "feature_model.cell_count", "179 cells"},
@@ -200,6 +203,174 @@ TEST_F(ModelFileTest, MissingTopLevelKeyAndBadFiles) {
   EXPECT_EQ(LoadError(path), path + ":1: feature_model: missing");
   WriteText(path, "- a\n- b\n");
   EXPECT_NE(LoadError(path).find(": document: expected a map"), std::string::npos);
+}
+
+// A model with two sessions, the first of two segments.
+Model ProvenanceModel() {
+  using testing_util::FarScan;
+  using testing_util::MakeRecord;
+  std::vector<ScanLogRecord> a, b;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> v(300.0, 120.0), w(0.0, 30.0);
+  const Scan scans[] = {FarScan(), FarScan({{80, 250}}), FarScan({{0, 700}, {160, 450}})};
+  for (int i = 0; i < 300; ++i) {
+    a.push_back(MakeRecord(i, 0.1 * i + (i >= 200 ? 50.0 : 0.0), scans[rng() % 3], v(rng), w(rng)));
+  }
+  for (int i = 0; i < 100; ++i) b.push_back(MakeRecord(i, 0.1 / 3 * i, scans[rng() % 3], v(rng), w(rng)));
+  Model model;
+  model.has_provenance = true;
+  const PaperFeatureModel paper;
+  testing_util::VectorSource sa("/data/a b.log", a), sb("true", b);
+  LearnSession(&sa, paper, &model);
+  LearnSession(&sb, paper, &model);
+  return model;
+}
+
+TEST_F(ModelFileTest, ProvenanceRoundTripIsBitExact) {
+  const Model model = ProvenanceModel();
+  ASSERT_EQ(model.inputs[0].segments.size(), 2u);
+  const std::string path = dir_.File("p.yaml");
+  SaveModel(path, model);
+  const Model loaded = LoadModel(path);
+  EXPECT_TRUE(loaded.has_provenance);
+  ASSERT_EQ(loaded.inputs.size(), 2u);
+  EXPECT_EQ(loaded.inputs[1].path, "true");
+  EXPECT_EQ(loaded.inputs[1].session, 2);
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(loaded.inputs[i].segments.size(), model.inputs[i].segments.size());
+    for (size_t k = 0; k < model.inputs[i].segments.size(); ++k) {
+      const ModelSegment& x = model.inputs[i].segments[k];
+      const ModelSegment& y = loaded.inputs[i].segments[k];
+      EXPECT_EQ(x.id, y.id);
+      EXPECT_EQ(x.records, y.records);
+      EXPECT_EQ(x.first_scan_id, y.first_scan_id);
+      EXPECT_EQ(x.last_scan_id, y.last_scan_id);
+      EXPECT_TRUE(SameBits(x.start_s, y.start_s));
+      EXPECT_TRUE(SameBits(x.end_s, y.end_s));  // 0.1 / 3 * 99 is no short decimal
+    }
+  }
+  ASSERT_EQ(loaded.contributions.size(), model.contributions.size());
+  for (size_t i = 0; i < model.contributions.size(); ++i) {
+    const CellContribution& x = model.contributions[i];
+    const CellContribution& y = loaded.contributions[i];
+    EXPECT_EQ(x.cell, y.cell);
+    EXPECT_EQ(x.session, y.session);
+    EXPECT_EQ(x.segment, y.segment);
+    EXPECT_EQ(x.stats.rotation_deg_s.n(), y.stats.rotation_deg_s.n());
+    EXPECT_TRUE(SameBits(x.stats.rotation_deg_s.mean(), y.stats.rotation_deg_s.mean()));
+    EXPECT_TRUE(SameBits(x.stats.translation_mm_s.m2(), y.stats.translation_mm_s.m2()));
+  }
+  const std::string again = dir_.File("again.yaml");
+  SaveModel(again, loaded);
+  EXPECT_EQ(ReadText(again), ReadText(path));
+  const std::string text = ReadText(path);
+  for (const char* needle : {"contributions:", "    session: 1", "    segments:",
+                             "      - {segment: 2, records: 100, skipped_no_cell: 0, "
+                             "first_scan_id: 200, last_scan_id: 299, start_s: 70",
+                             "  - {cell: 75, session: 1, segment: 1, translation: {n: "}) {
+    EXPECT_NE(text.find(needle), std::string::npos) << needle << "\n" << text.substr(0, 1500);
+  }
+}
+
+// Version 1 files (before provenance) still load, without provenance; their
+// format has no provenance keys.
+TEST_F(ModelFileTest, Version1FilesLoadWithoutProvenance) {
+  const std::string path = Edited("format_version:", "format_version: 1");
+  const Model loaded = LoadModel(path);
+  EXPECT_FALSE(loaded.has_provenance);
+  EXPECT_TRUE(loaded.contributions.empty());
+  EXPECT_EQ(loaded.inputs.size(), 4u);
+  EXPECT_EQ(loaded.inputs[0].session, 0);
+  EXPECT_EQ(loaded.table.At(170).translation_mm_s.n(), 3);
+
+  const std::string with = dir_.File("p.yaml");
+  SaveModel(with, ProvenanceModel());
+  std::string text = ReadText(with);
+  text.replace(text.find("format_version: 2"), 17, "format_version: 1");
+  WriteText(with, text);
+  EXPECT_NE(LoadError(with).find(": contributions: unknown key"), std::string::npos)
+      << LoadError(with);
+}
+
+TEST_F(ModelFileTest, ProvenanceValidation) {
+  const std::string path = dir_.File("p.yaml");
+  SaveModel(path, ProvenanceModel());
+  const std::string good = ReadText(path);
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    WriteText(path, text);
+    return LoadError(path);
+  };
+  // A contribution whose count does not add up to its cell's.
+  std::string error = edit("  - {cell: 75, session: 1, segment: 1, translation: {n: ",
+                           "  - {cell: 75, session: 1, segment: 1, translation: {n: 1");
+  EXPECT_NE(error.find(": contributions["), std::string::npos) << error;
+  EXPECT_NE(error.find("translation n and rotation n differ"), std::string::npos) << error;
+  error = edit("  - {cell: 75, session: 1, segment: 1,", "  - {cell: 75, session: 9, segment: 1,");
+  EXPECT_NE(error.find(": contributions: contribution of cell 75, session 9.1: no such session"),
+            std::string::npos)
+      << error;
+  error = edit("  - {cell: 75, session: 1, segment: 1,", "  - {cell: 999, session: 1, segment: 1,");
+  EXPECT_NE(error.find("contributions["), std::string::npos) << error;
+  EXPECT_NE(error.find(".cell: 999 outside 0..179"), std::string::npos) << error;
+  error = edit("    session: 1\n", "");
+  EXPECT_NE(error.find(": inputs[0].session: missing"), std::string::npos) << error;
+  error = edit("segment: 2, records: 100,", "segment: 2, records: 101,");
+  EXPECT_NE(error.find("its segments have 301 records"), std::string::npos) << error;
+  // A model without provenance saved as version 2 has no contributions key.
+  Model plain = SampleModel();
+  SaveModel(path, plain);
+  EXPECT_EQ(ReadText(path).find("contributions"), std::string::npos);
+  EXPECT_FALSE(LoadModel(path).has_provenance);
+  // Inconsistent provenance is refused on save too.
+  Model bad = ProvenanceModel();
+  bad.table.Add(3, 1.0, 1.0);
+  EXPECT_THROW(SaveModel(dir_.File("bad.yaml"), bad), ModelFileError);
+}
+
+// A real version 1 file, written by the learn tool before provenance existed
+// (test/core/models/README.md), still loads; learning a session into it and
+// removing that session again gives back its cells bit for bit.
+TEST_F(ModelFileTest, RealVersion1FileLoadsAndTakesNewSessions) {
+  const std::string v1 = std::string(TEST_MODELS_DIR) + "/v1_demo.yaml";
+  Model model = LoadModel(v1);
+  EXPECT_FALSE(model.has_provenance);
+  ASSERT_EQ(model.inputs.size(), 2u);
+  EXPECT_EQ(model.inputs[0].path, "demo_a.log");
+  EXPECT_EQ(model.inputs[0].bytes, 64059u);
+  EXPECT_EQ(model.inputs[1].records, 40);
+  EXPECT_EQ(model.table.SeenCells(), 24);
+  int64_t samples = 0;
+  for (int c = 0; c < 180; ++c) samples += model.table.At(c).translation_mm_s.n();
+  EXPECT_EQ(samples, 80);  // 40 + 40 records, all with a cell
+  // As the file says: cell 30 {n: 3, mean: 2.2800000000000002, m2: 824.3137999999999}.
+  EXPECT_EQ(model.table.At(30).translation_mm_s.n(), 3);
+  EXPECT_EQ(model.table.At(30).translation_mm_s.mean(), 2.2800000000000002);
+  EXPECT_EQ(model.table.At(30).translation_mm_s.m2(), 824.3137999999999);
+
+  const Model before = model;
+  testing_util::VectorSource session(
+      "new.log", {testing_util::MakeRecord(1, 0.0, testing_util::FarScan(), 100.0, 5.0),
+                  testing_util::MakeRecord(2, 0.1, testing_util::FarScan({{80, 250}}), 50.0, -5.0)});
+  const PaperFeatureModel paper;
+  EXPECT_EQ(LearnSession(&session, paper, &model).session, 1);
+  EXPECT_TRUE(model.has_provenance);
+  EXPECT_EQ(model.inputs[0].session, 0);  // the old inputs
+  const std::string path = dir_.File("upgraded.yaml");
+  SaveModel(path, model);
+  model = LoadModel(path);
+  EXPECT_EQ(CheckProvenance(model), "");
+  RemoveContribution(&model, {1, 0});
+  for (int c = 0; c < 180; ++c) {
+    const CellStats& got = model.table.At(c);
+    const CellStats& want = before.table.At(c);
+    EXPECT_EQ(got.translation_mm_s.n(), want.translation_mm_s.n()) << c;
+    EXPECT_TRUE(SameBits(got.translation_mm_s.mean(), want.translation_mm_s.mean())) << c;
+    EXPECT_TRUE(SameBits(got.rotation_deg_s.m2(), want.rotation_deg_s.m2())) << c;
+  }
 }
 
 }  // namespace
