@@ -2,7 +2,9 @@
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
 add_library(bayes_imitation_core
   cell_table.cc
+  conflict.cc
   drive_arbiter.cc
+  explain.cc
   feature_model_factory.cc
   learn_from_source.cc
   learner.cc

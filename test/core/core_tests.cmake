@@ -1,6 +1,8 @@
 # Tests of bayes_imitation_core (no ROS): one gtest per unit.
 foreach(unit
     cell_table
+    conflict
+    explain
     learn_from_source
     learner
     model_file

@@ -1,0 +1,58 @@
+#include "bayes_imitation/core/conflict.h"
+
+#include <algorithm>
+
+#include "bayes_imitation/core/provenance.h"
+
+namespace bayes_imitation {
+namespace {
+
+// between / (between + within + floor^2) over the groups' accumulators.
+double Score(const std::vector<const Welford*>& groups, double floor) {
+  Welford total;
+  for (const Welford* g : groups) total.Merge(*g);
+  if (total.n() == 0) return 0.0;
+  const double n = static_cast<double>(total.n());
+  double between = 0.0, within = 0.0;
+  for (const Welford* g : groups) {
+    const double d = g->mean() - total.mean();
+    between += static_cast<double>(g->n()) * d * d / n;
+    within += g->m2() / n;
+  }
+  return between / (between + within + floor * floor);
+}
+
+}  // namespace
+
+CellConflict ConflictOf(const Model& model, int cell, const ConflictOptions& options) {
+  CellConflict conflict;
+  conflict.cell = cell;
+  const std::vector<const CellContribution*> contributions = ContributionsOf(model, cell);
+  conflict.teachers = static_cast<int>(contributions.size());
+  if (contributions.size() < 2) return conflict;
+  std::vector<const Welford*> translation, rotation;
+  for (const CellContribution* c : contributions) {
+    translation.push_back(&c->stats.translation_mm_s);
+    rotation.push_back(&c->stats.rotation_deg_s);
+  }
+  conflict.translation_score = Score(translation, options.translation_floor_mm_s);
+  conflict.rotation_score = Score(rotation, options.rotation_floor_deg_s);
+  conflict.score = std::max(conflict.translation_score, conflict.rotation_score);
+  return conflict;
+}
+
+std::vector<CellConflict> WorstConflicts(const Model& model, double min_score, size_t max_cells,
+                                         const ConflictOptions& options) {
+  std::vector<CellConflict> result;
+  for (int c = 0; c < model.table.CellCount(); ++c) {
+    const CellConflict conflict = ConflictOf(model, c, options);
+    if (conflict.teachers >= 2 && conflict.score >= min_score) result.push_back(conflict);
+  }
+  std::stable_sort(result.begin(), result.end(), [](const CellConflict& a, const CellConflict& b) {
+    return a.score > b.score;
+  });
+  if (result.size() > max_cells) result.resize(max_cells);
+  return result;
+}
+
+}  // namespace bayes_imitation
