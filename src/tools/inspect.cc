@@ -1,10 +1,15 @@
 // inspect: shows a model file as a table (or CSV) of its cells.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/conflict.h"
+#include "bayes_imitation/core/explain.h"
+#include "coverage_plot.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {
@@ -13,21 +18,32 @@ namespace {
 
 const ToolSpec kSpec{
     "inspect",
-    "Usage: inspect MODEL [--csv]\n"
+    "Usage: inspect MODEL [--csv] [--conflicts [--top N]] [--plot OUT.png]\n"
     "\n"
-    "Shows a model file written by learn or merge: its inputs and, for every\n"
-    "seen cell, the count and the Gaussians of translation (mm/s) and rotation\n"
-    "(deg/s), variance M2/n.\n"
+    "Shows a model file written by learn or merge: its inputs (teaching\n"
+    "sessions) and, for every seen cell, the count and the Gaussians of\n"
+    "translation (mm/s) and rotation (deg/s), variance M2/n.\n"
     "\n"
-    "  --csv        all cells in cell order as CSV:\n"
-    "               cell,distance,angle,n,trans_mean,trans_var,rot_mean,rot_var\n"
-    "               (an unseen cell has n 0 and zeros; distance/angle -1 for\n"
-    "               feature models other than paper)\n"
-    "  -h, --help   this help\n"
+    "  --csv          all cells in cell order as CSV:\n"
+    "                 cell,distance,angle,n,trans_mean,trans_var,rot_mean,rot_var\n"
+    "                 (an unseen cell has n 0 and zeros; distance/angle -1 for\n"
+    "                 feature models other than paper)\n"
+    "  --conflicts    the cells whose session segments disagree (conflict\n"
+    "                 score >= 0.5, worst first) with what each segment taught:\n"
+    "                 score = between / (between + within + floor^2) of the\n"
+    "                 segments' velocities, floors 50 mm/s and 5 deg/s\n"
+    "  --top N        at most N cells in --conflicts (default 10)\n"
+    "  --plot OUT     draws the 6 x 30 coverage heatmaps (samples per cell,\n"
+    "                 standard deviation of rotation and of translation; cells\n"
+    "                 in conflict outlined) into OUT, a 1200 x 900 PNG, with\n"
+    "                 the plot_coverage script (python3-matplotlib); paper\n"
+    "                 model only\n"
+    "  -h, --help     this help\n"
     "\n"
-    "Exit status: 0 on success, 1 on a bad model file, 2 on a wrong command line.\n",
-    {},
-    {"--csv"},
+    "Exit status: 0 on success, 1 on a bad model file or a failed plot, 2 on a\n"
+    "wrong command line.\n",
+    {"--plot", "--top"},
+    {"--csv", "--conflicts"},
     1,
     1,
     "MODEL"};
@@ -51,10 +67,18 @@ void PrintTable(const std::string& path, const LoadedModel& loaded) {
   std::cout << "model:         " << path << "\n"
             << "feature model: " << model.feature_model << " (" << model.table.CellCount()
             << " cells)\n"
+            << "provenance:    "
+            << (model.has_provenance
+                    ? std::to_string(model.contributions.size()) +
+                          " contributions (see `explain MODEL`)"
+                    : std::string("none (format version 1 or built without sessions)"))
+            << "\n"
             << "inputs:\n";
   int64_t samples = 0;
   for (const ModelInput& in : model.inputs) {
-    std::cout << "  " << in.path << ": " << in.bytes << " bytes, " << in.records << " records, "
+    std::cout << "  ";
+    if (model.has_provenance) std::cout << "session " << in.session << ": ";
+    std::cout << in.path << ": " << in.bytes << " bytes, " << in.records << " records, "
               << in.skipped_no_cell << " without a cell, " << in.skipped_bad << " bad\n";
   }
   if (model.inputs.empty()) std::cout << "  (none recorded)\n";
@@ -74,11 +98,49 @@ void PrintTable(const std::string& path, const LoadedModel& loaded) {
   }
 }
 
+void PrintConflicts(const LoadedModel& loaded, size_t top) {
+  const Model& model = loaded.model;
+  if (!model.has_provenance) {
+    std::cout << "conflicts: unknown, the model has no provenance (format version 1)\n";
+    return;
+  }
+  const std::vector<CellConflict> conflicts = WorstConflicts(model, kConflictThreshold, top);
+  std::cout << "conflicts (score >= " << kConflictThreshold << ", worst first): "
+            << conflicts.size() << (conflicts.size() == top ? " shown" : "") << "\n";
+  for (const CellConflict& c : conflicts) {
+    std::printf("cell %d  %s  score %.3f (translation %.3f, rotation %.3f), %d teachers\n",
+                c.cell, loaded.feature_model->DescribeCell(c.cell).c_str(), c.score,
+                c.translation_score, c.rotation_score, c.teachers);
+    std::fflush(stdout);
+    const std::string text = ExplainCell(model, *loaded.feature_model, c.cell);
+    // The teacher lines of ExplainCell, without its header lines.
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (line.rfind("    session ", 0) == 0) std::cout << line << "\n";
+    }
+  }
+}
+
 int Inspect(const ParsedArgs& args) {
   const std::string& path = args.positional[0];
+  size_t top = 10;
+  if (const std::optional<std::string> text = args.Value("--top")) {
+    char* end = nullptr;
+    const long value = std::strtol(text->c_str(), &end, 10);
+    if (text->empty() || *end != '\0' || value < 1) {
+      throw UsageError("--top: '" + *text + "' is not a count >= 1");
+    }
+    top = static_cast<size_t>(value);
+  }
   const LoadedModel loaded = LoadModelFile(path);
-  if (args.Has("--csv")) {
+  if (const std::optional<std::string> plot = args.Value("--plot")) {
+    PlotCoverage(loaded, *plot);
+    std::cout << "inspect: wrote " << *plot << "\n";
+  } else if (args.Has("--csv")) {
     PrintCsv(loaded);
+  } else if (args.Has("--conflicts")) {
+    PrintConflicts(loaded, top);
   } else {
     PrintTable(path, loaded);
   }

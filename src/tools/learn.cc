@@ -1,12 +1,13 @@
 // learn: builds a model file (the CPT) from scan logs of a teleoperated run.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/record_source.h"
 #include "bayes_imitation/core/scan_log.h"
@@ -24,14 +25,27 @@ const ToolSpec kSpec{
     "learn",
     "Usage: learn LOG... -o MODEL [--feature-model paper] [--skip-bad-records]\n"
     "       learn [LOG...] --bag FILE [--scan-topic scan] [--vel-topic odom] -o MODEL\n"
+    "       learn --add LOG... -o MODEL     (teach more: add sessions to MODEL)\n"
     "\n"
     "Learns the CPT of the paper from ARIA-style scan logs: every record's scan\n"
     "gives a cell, and the record's translation (mm/s) and rotation (deg/s)\n"
     "velocities go into that cell's Welford accumulators. Writes MODEL (YAML,\n"
     "atomically) and prints a summary: records, skipped records, cells seen.\n"
     "\n"
+    "Each input is a teaching session (ids 1, 2, ...), split into segments\n"
+    "where the log's time jumps by more than --segment-gap (each operator\n"
+    "takeover of a run-mode log is one). The model keeps what every segment\n"
+    "taught every cell, so `explain` shows who taught a cell and `unlearn`\n"
+    "removes a session or segment exactly.\n"
+    "\n"
     "  -o MODEL                 model file to write (required)\n"
-    "  --feature-model NAME     feature model (default: paper)\n"
+    "  --add                    MODEL exists: keep its sessions and add the\n"
+    "                           inputs as new ones (a model without provenance\n"
+    "                           keeps its samples as session 0)\n"
+    "  --feature-model NAME     feature model (default: paper; with --add the\n"
+    "                           model's own)\n"
+    "  --segment-gap S          seconds without a record that start a new\n"
+    "                           segment (default 1)\n"
     "  --skip-bad-records       drop malformed records (counted and reported)\n"
     "                           instead of stopping at the first one\n"
     "  --bag FILE               also learn from a rosbag: each LaserScan on\n"
@@ -43,8 +57,8 @@ const ToolSpec kSpec{
     "  -h, --help               this help\n"
     "\n"
     "Exit status: 0 on success, 1 on a bad input, 2 on a wrong command line.\n",
-    {"-o", "--feature-model", "--bag", "--scan-topic", "--vel-topic"},
-    {"--skip-bad-records"},
+    {"-o", "--feature-model", "--bag", "--scan-topic", "--vel-topic", "--segment-gap"},
+    {"--skip-bad-records", "--add"},
     0,  // checked in Learn(): other sources (a rosbag) may replace the logs
     static_cast<size_t>(-1),
     "LOG"};
@@ -94,19 +108,46 @@ std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs
   return sources;
 }
 
+double SegmentGap(const ParsedArgs& args) {
+  const std::string text = args.ValueOr("--segment-gap", "1");
+  char* end = nullptr;
+  const double gap = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(gap >= 0.0) || !std::isfinite(gap)) {
+    throw UsageError("--segment-gap: '" + text + "' is not a number of seconds >= 0");
+  }
+  return gap;
+}
+
 int Learn(const ParsedArgs& args) {
   const std::optional<std::string> output = args.Value("-o");
   if (!HasInputs(args)) throw UsageError("missing LOG");
   if (!output) throw UsageError("missing -o MODEL");
-  const std::vector<std::unique_ptr<RecordSourceInterface>> sources = OpenSources(args);
+  SegmentOptions segment_options;
+  segment_options.gap_s = SegmentGap(args);
   Model model;
-  model.feature_model = args.ValueOr("--feature-model", "paper");
-  Learner learner(FeatureModelByName(model.feature_model));
+  if (args.Has("--add")) {
+    model = LoadModelFile(*output).model;
+    const std::optional<std::string> name = args.Value("--feature-model");
+    if (name && *name != model.feature_model) {
+      throw UsageError("--feature-model " + *name + ", but " + *output + " uses '" +
+                       model.feature_model + "'");
+    }
+  } else {
+    model.feature_model = args.ValueOr("--feature-model", "paper");
+    model.table = CellTable(FeatureModelByName(model.feature_model)->CellCount());
+    model.has_provenance = true;
+  }
+  const std::shared_ptr<const FeatureModelInterface> feature_model =
+      FeatureModelByName(model.feature_model);
+  const bool had_legacy_samples = !model.has_provenance && model.table.SeenCells() > 0;
+  const std::vector<std::unique_ptr<RecordSourceInterface>> sources = OpenSources(args);
 
   ProgressPrinter progress;
-  int64_t bad = 0;
+  int64_t records = 0, no_cell = 0, bad = 0;
+  std::vector<std::string> session_lines;
   for (const auto& source : sources) {
-    model.inputs.push_back(LearnFromSource(source.get(), &learner, std::ref(progress)));
+    const ModelInput& input =
+        LearnSession(source.get(), *feature_model, &model, segment_options, std::ref(progress));
     const std::vector<std::string>& messages = source->bad_record_messages();
     for (size_t i = 0; i < messages.size() && i < static_cast<size_t>(kMaxBadMessages); ++i) {
       std::cerr << "learn: skipped bad record: " << messages[i] << "\n";
@@ -115,21 +156,29 @@ int Learn(const ParsedArgs& args) {
       std::cerr << "learn: ... and " << messages.size() - kMaxBadMessages
                 << " more bad records in " << source->Description() << "\n";
     }
-    bad += source->bad_records_skipped();
+    records += input.records;
+    no_cell += input.skipped_no_cell;
+    bad += input.skipped_bad;
+    session_lines.push_back("  session " + std::to_string(input.session) + ": " + input.path +
+                            ", " + std::to_string(input.records) + " records, " +
+                            std::to_string(input.segments.size()) + " segment(s)");
   }
-  model.table = learner.table();
   SaveModel(*output, model);
 
-  const int64_t records = learner.added() + learner.skipped_no_cell();
-  std::cout << "learn: wrote " << *output << "\n"
-            << "  inputs:  " << model.inputs.size() << " file(s)\n"
-            << "  records: " << records << " read, " << learner.added() << " learned\n"
-            << "  skipped: " << learner.skipped_no_cell()
+  std::cout << "learn: wrote " << *output << "\n";
+  if (had_legacy_samples) {
+    std::cout << "  note:    " << *output
+              << " had no provenance: its earlier samples are now session 0\n";
+  }
+  std::cout << "  inputs:  " << sources.size() << " file(s)\n";
+  for (const std::string& line : session_lines) std::cout << line << "\n";
+  std::cout << "  records: " << records << " read, " << records - no_cell << " learned\n"
+            << "  skipped: " << no_cell
             << " without a cell (fewer than half the readings valid), " << bad
             << " bad records\n"
             << "  cells:   " << model.table.SeenCells() << " of " << model.table.CellCount()
             << " seen\n";
-  if (learner.added() == 0) std::cerr << "learn: warning: no record was learned\n";
+  if (records - no_cell == 0) std::cerr << "learn: warning: no record was learned\n";
   return 0;
 }
 

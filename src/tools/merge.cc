@@ -3,6 +3,7 @@
 #include <string>
 
 #include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/provenance.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {
@@ -16,7 +17,9 @@ const ToolSpec kSpec{
     "Merges model files of the same feature model into one, cell by cell, with\n"
     "the exact parallel formula for count, mean and M2: the result is the model\n"
     "learn would build from all their logs together. The inputs of all models\n"
-    "are kept. The output is written atomically and may be one of the inputs.\n"
+    "are kept; their teaching sessions too when every model has provenance\n"
+    "(later models' sessions are renumbered after the earlier ones'). The\n"
+    "output is written atomically and may be one of the inputs.\n"
     "\n"
     "  -o MODEL     model file to write (required)\n"
     "  -h, --help   this help\n"
@@ -32,6 +35,7 @@ int Merge(const ParsedArgs& args) {
   const std::optional<std::string> output = args.Value("-o");
   if (!output) throw UsageError("missing -o MODEL");
   LoadedModel merged = LoadModelFile(args.positional[0]);
+  bool provenance_note_pending = true;
   for (size_t i = 1; i < args.positional.size(); ++i) {
     const std::string& path = args.positional[i];
     const LoadedModel next = LoadModelFile(path);
@@ -40,9 +44,17 @@ int Merge(const ParsedArgs& args) {
                                "' differs from '" + merged.model.feature_model + "' of " +
                                args.positional[0] + "; only models of one feature model merge");
     }
-    merged.model.table.Merge(next.model.table);
-    merged.model.inputs.insert(merged.model.inputs.end(), next.model.inputs.begin(),
-                               next.model.inputs.end());
+    const bool had_provenance = merged.model.has_provenance && next.model.has_provenance;
+    const int offset = MergeModelInto(&merged.model, next.model);
+    if (had_provenance && offset > 0) {
+      std::cout << "merge: sessions of " << path << " renumbered +" << offset << "\n";
+    }
+    if (!merged.model.has_provenance && provenance_note_pending) {
+      std::cerr << "merge: note: " << (next.model.has_provenance ? args.positional[0] : path)
+                << " has no provenance, so the merged model has none (explain and unlearn "
+                   "need it; learn --add keeps it)\n";
+      provenance_note_pending = false;
+    }
   }
   SaveModel(*output, merged.model);
   std::cout << "merge: wrote " << *output << " from " << args.positional.size() << " model(s), "

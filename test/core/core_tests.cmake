@@ -28,9 +28,11 @@ target_link_libraries(no_ros_headers_test gtest_main)
 # The command-line tools, run as the user runs them.
 catkin_add_gtest(core_tools_test ${CMAKE_CURRENT_LIST_DIR}/core_tools_test.cpp)
 target_link_libraries(core_tools_test bayes_imitation_core gtest_main)
-add_dependencies(core_tools_test learn inspect cells merge)
+add_dependencies(core_tools_test learn inspect cells merge unlearn explain)
 target_compile_definitions(core_tools_test PRIVATE
   LEARN_EXE="$<TARGET_FILE:learn>"
   INSPECT_EXE="$<TARGET_FILE:inspect>"
   CELLS_EXE="$<TARGET_FILE:cells>"
-  MERGE_EXE="$<TARGET_FILE:merge>")
+  MERGE_EXE="$<TARGET_FILE:merge>"
+  UNLEARN_EXE="$<TARGET_FILE:unlearn>"
+  EXPLAIN_EXE="$<TARGET_FILE:explain>")

@@ -1,5 +1,6 @@
-// The learn, inspect, cells and merge executables: exit codes, messages,
-// exact CSV headers, and merge == learning on the concatenated logs.
+// The learn, inspect, cells, merge, unlearn and explain executables: exit
+// codes, messages, exact CSV headers, merge == learning on the concatenated
+// logs, un-teaching a session, the coverage plot.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -13,12 +14,14 @@
 
 #include <gtest/gtest.h>
 
+#include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "core_test_util.h"
 
 #ifndef LEARN_EXE
-#error "LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE must be defined by the build"
+#error "LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE, UNLEARN_EXE, EXPLAIN_EXE must be defined"
 #endif
 
 namespace bayes_imitation {
@@ -77,7 +80,7 @@ class ToolsTest : public ::testing::Test {
 };
 
 TEST_F(ToolsTest, HelpExitsZero) {
-  for (const char* exe : {LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE}) {
+  for (const char* exe : {LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE, UNLEARN_EXE, EXPLAIN_EXE}) {
     const ToolRun run = Exec(exe, "--help");
     EXPECT_EQ(run.status, 0) << exe;
     EXPECT_EQ(run.out.rfind("Usage: ", 0), 0u) << run.out;
@@ -135,7 +138,8 @@ TEST_F(ToolsTest, LearnReportsBadInputWithFileLineField) {
 }
 
 // merge(learn(A), learn(B)) == learn(A + B): same n, mean and M2 up to
-// rounding; learn A B (two inputs) is the very same computation as A + B.
+// rounding; learn A B (two sessions) is the very same computation as the
+// merge (each cell is the merge of its sessions' contributions).
 TEST_F(ToolsTest, MergeEqualsLearningOnTheConcatenation) {
   const std::string a = MakeLog("a.log", 0, 700, 3);
   const std::string b = MakeLog("b.log", 700, 500, 4);
@@ -166,9 +170,9 @@ TEST_F(ToolsTest, MergeEqualsLearningOnTheConcatenation) {
       EXPECT_EQ(x[k]->n(), y[k]->n()) << "cell " << c;
       EXPECT_NEAR(x[k]->mean(), y[k]->mean(), 1e-12 * (1.0 + std::fabs(y[k]->mean())));
       EXPECT_NEAR(x[k]->m2(), y[k]->m2(), 1e-12 * (1.0 + y[k]->m2()));
-      EXPECT_EQ(z[k]->n(), y[k]->n());
-      EXPECT_EQ(z[k]->mean(), y[k]->mean());  // same sequence of Add()s: bit-exact
-      EXPECT_EQ(z[k]->m2(), y[k]->m2());
+      EXPECT_EQ(z[k]->n(), x[k]->n());
+      EXPECT_EQ(z[k]->mean(), x[k]->mean());  // same merges in the same order: bit-exact
+      EXPECT_EQ(z[k]->m2(), x[k]->m2());
     }
     total += merged.table.At(c).translation_mm_s.n();
   }
@@ -274,6 +278,244 @@ TEST_F(ToolsTest, CellsCsvOfTheWorkedExamples) {
   const ToolRun readable = Exec(CELLS_EXE, log);
   EXPECT_EQ(readable.status, 0);
   EXPECT_NE(readable.out.find("scan 99: no cell"), std::string::npos) << readable.out;
+}
+
+// The test through the tools: unlearn --session 2 of a b c gives the
+// model of a c (the same CSV, digit for digit).
+TEST_F(ToolsTest, UnlearnASessionEqualsLearningWithoutIt) {
+  const std::string a = MakeLog("a.log", 0, 600, 21), b = MakeLog("b.log", 0, 400, 22),
+                    c = MakeLog("c.log", 0, 300, 23);
+  const auto m = [&](const char* name) { return dir_.File(name); };
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " " + c + " -o " + m("abc.yaml")).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + c + " -o " + m("ac.yaml")).status, 0);
+  const ToolRun run = Exec(UNLEARN_EXE, m("abc.yaml") + " --session 2 -o " + m("minus_b.yaml"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("removed session 2 (" + b + "): 400 records, 400 samples from 4 cell(s)"),
+            std::string::npos)
+      << run.out;
+  const ToolRun got = Exec(INSPECT_EXE, m("minus_b.yaml") + " --csv");
+  const ToolRun want = Exec(INSPECT_EXE, m("ac.yaml") + " --csv");
+  ASSERT_EQ(got.status, 0);
+  EXPECT_EQ(got.out, want.out);
+  const Model x = LoadModel(m("minus_b.yaml")), y = LoadModel(m("ac.yaml"));
+  for (int cell = 0; cell < 180; ++cell) {
+    const Welford& p = x.table.At(cell).rotation_deg_s;
+    const Welford& q = y.table.At(cell).rotation_deg_s;
+    EXPECT_EQ(p.n(), q.n());
+    EXPECT_NEAR(p.mean(), q.mean(), 1e-9 * std::fabs(q.mean()));
+    EXPECT_NEAR(p.m2(), q.m2(), 1e-9 * q.m2());
+  }
+  ASSERT_EQ(x.inputs.size(), 2u);
+  EXPECT_EQ(x.inputs[1].path, c);
+  EXPECT_EQ(x.inputs[1].session, 3);
+}
+
+// learn --add then unlearn of the added session gives back the same file.
+TEST_F(ToolsTest, AddThenUnlearnIsTheIdentity) {
+  const std::string a = MakeLog("a.log", 0, 500, 24), b = MakeLog("b.log", 0, 300, 25);
+  const std::string model = dir_.File("m.yaml"), back = dir_.File("back.yaml");
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model).status, 0);
+  const std::string original = ReadText(model);
+  ToolRun run = Exec(LEARN_EXE, "--add " + b + " -o " + model);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("session 2: " + b + ", 300 records, 1 segment(s)"), std::string::npos)
+      << run.out;
+  EXPECT_EQ(LoadModel(model).inputs.size(), 2u);
+  run = Exec(UNLEARN_EXE, model + " --session 2 -o " + back);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(ReadText(back), original);
+  // --add to a model that is not there, or of another feature model name.
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + dir_.File("none.yaml"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("none.yaml:0: file: cannot open"), std::string::npos) << run.err;
+}
+
+// The walkthrough of the README: a demonstration that taught a wrong turn is
+// found (explain, inspect --conflicts) and removed (unlearn) without
+// re-teaching from scratch.
+TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
+  const Scan far = FarScan(), obstacle = FarScan({{80, 250}});  // cells 150 and 75
+  const std::string good = dir_.File("good.log"), run_log = dir_.File("run1.log");
+  {
+    // Teaching: straight on when free, turn left (+30 deg/s) at the obstacle.
+    ScanLogWriter writer(good);
+    for (int i = 0; i < 200; ++i) {
+      ScanLogRecord r;
+      r.scan_id = i + 1;
+      r.time_s = 0.1 * i;
+      const bool near = i % 4 == 0;
+      r.scan = near ? obstacle : far;
+      r.trans_mm_s = near ? 100 : 400;
+      r.rot_deg_s = near ? 30 : 0;
+      writer.Write(r);
+    }
+  }
+  {
+    // Run mode, corrections: takeover 1 at 00:05 agrees, takeover 2 at
+    // 02:15-02:17 turns right (-30) at the obstacle: the bad demonstration.
+    ScanLogWriter writer(run_log);
+    for (int i = 0; i < 40; ++i) {
+      ScanLogRecord r;
+      r.scan_id = 1000 + i;
+      r.time_s = i < 20 ? 5.0 + 0.1 * i : 135.0 + 0.1 * (i - 20);
+      r.scan = i % 2 == 0 ? obstacle : far;
+      r.trans_mm_s = i % 2 == 0 ? 100 : 400;
+      r.rot_deg_s = i % 2 == 0 ? (i < 20 ? 30 : -30) : 0;
+      writer.Write(r);
+    }
+  }
+  const std::string model = dir_.File("m.yaml"), fixed = dir_.File("fixed.yaml");
+  ASSERT_EQ(Exec(LEARN_EXE, good + " " + run_log + " -o " + model).status, 0);
+  EXPECT_NEAR(LoadModel(model).table.At(75).rotation_deg_s.mean(), (50 * 30 + 10 * 30 - 10 * 30) / 70.0,
+              1e-12);
+
+  ToolRun run = Exec(INSPECT_EXE, model + " --conflicts");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("cell 75  D=3 A=15 (cones 3,0)  score "), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("cell 150"), std::string::npos) << run.out;  // all agree there
+  EXPECT_NE(run.out.find("session 2.2"), std::string::npos) << run.out;
+
+  // The robot misbehaved at scan 1030 of the run: who taught that?
+  run = Exec(EXPLAIN_EXE, model + " --log " + run_log + " --scan 1030");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("cell 75: D=3 A=15 (cones 3,0)"), std::string::npos) << run.out;
+  const size_t bad_line = run.out.find("session 2.2");
+  ASSERT_NE(bad_line, std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("14%", bad_line), std::string::npos) << run.out;  // 10 of 70
+  EXPECT_NE(run.out.find("-30.0 deg/s  02:15-02:16  scans 1020..1039", bad_line),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("session 1 "), std::string::npos);
+  EXPECT_NE(run.out.find("conflict score"), std::string::npos);
+
+  run = Exec(UNLEARN_EXE, model + " --session 2.2 -o " + fixed);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Model after = LoadModel(fixed);
+  EXPECT_EQ(after.table.At(75).rotation_deg_s.n(), 60);
+  EXPECT_EQ(after.table.At(75).rotation_deg_s.mean(), 30.0);
+  EXPECT_EQ(after.table.At(75).rotation_deg_s.m2(), 0.0);
+  ASSERT_EQ(after.inputs.size(), 2u);
+  EXPECT_EQ(after.inputs[1].records, 20);  // takeover 1 stays
+  run = Exec(EXPLAIN_EXE, fixed + " --cell 75");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out.find("session 2.2"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("rotation 30.0 deg/s (sd 0.0)"), std::string::npos) << run.out;
+  run = Exec(EXPLAIN_EXE, fixed);  // the session listing
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("session 2  " + run_log + ": 20 records, 1 segment(s)"),
+            std::string::npos)
+      << run.out;
+}
+
+// Reads the width and height of a PNG's IHDR chunk.
+bool PngSize(const std::string& bytes, uint32_t* width, uint32_t* height) {
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 ||
+      bytes.compare(12, 4, "IHDR") != 0) {
+    return false;
+  }
+  const auto be32 = [&](size_t at) {
+    uint32_t v = 0;
+    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  *width = be32(16);
+  *height = be32(20);
+  return true;
+}
+
+TEST_F(ToolsTest, InspectPlotWritesA1200By900Png) {
+  const std::string a = MakeLog("a.log", 0, 300, 26), b = MakeLog("b.log", 0, 300, 27);
+  const std::string model = dir_.File("m.yaml"), png = dir_.File("coverage map.png");
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + model).status, 0);
+  const ToolRun run = Exec(INSPECT_EXE, model + " --plot '" + png + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("inspect: wrote " + png), std::string::npos);
+  uint32_t width = 0, height = 0;
+  ASSERT_TRUE(PngSize(ReadText(png), &width, &height));
+  EXPECT_EQ(width, 1200u);
+  EXPECT_EQ(height, 900u);
+  const ToolRun bad = Exec(INSPECT_EXE, model + " --plot " + dir_.File("no/such/dir/x.png"));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("inspect: error: "), std::string::npos);
+}
+
+// Models of format version 1 (no provenance): explain says so, unlearn needs
+// the log and subtracts it with the inverse of the merge.
+TEST_F(ToolsTest, OldModelsWithoutProvenance) {
+  const std::string a = MakeLog("a.log", 0, 700, 28), b = MakeLog("b.log", 700, 500, 29);
+  Learner learner(std::make_shared<PaperFeatureModel>());
+  for (const std::string& path : {a, b}) {
+    ScanLogReader reader(path);
+    ScanLogRecord r;
+    while (reader.Next(&r)) learner.Add(r.scan, r.trans_mm_s, r.rot_deg_s);
+  }
+  Model old;
+  old.table = learner.table();
+  old.inputs.push_back(testing_util::Input(a, 1, 700, 0, 0));
+  old.inputs.push_back(testing_util::Input(b, 1, 500, 0, 0));
+  const std::string v1 = dir_.File("v1.yaml");
+  SaveModel(v1, old);
+  std::string text = ReadText(v1);
+  text.replace(text.find("format_version: 2"), 17, "format_version: 1");
+  WriteText(v1, text);
+
+  ToolRun run = Exec(EXPLAIN_EXE, v1 + " --cell 75");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("no provenance"), std::string::npos) << run.out;
+  run = Exec(UNLEARN_EXE, v1 + " --session 1 -o " + dir_.File("x.yaml"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("no provenance"), std::string::npos) << run.err;
+
+  run = Exec(UNLEARN_EXE, v1 + " --log " + b + " -o " + dir_.File("minus_b.yaml"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + dir_.File("a.yaml")).status, 0);
+  const Model got = LoadModel(dir_.File("minus_b.yaml")), want = LoadModel(dir_.File("a.yaml"));
+  ASSERT_EQ(got.inputs.size(), 1u);
+  for (int cell = 0; cell < 180; ++cell) {
+    for (int k = 0; k < 2; ++k) {
+      const Welford& p = k ? got.table.At(cell).rotation_deg_s : got.table.At(cell).translation_mm_s;
+      const Welford& q = k ? want.table.At(cell).rotation_deg_s : want.table.At(cell).translation_mm_s;
+      EXPECT_EQ(p.n(), q.n()) << cell;
+      EXPECT_NEAR(p.mean(), q.mean(), 1e-9 * (1.0 + std::fabs(q.mean()))) << cell;
+      EXPECT_NEAR(p.m2(), q.m2(), 1e-9 * q.m2()) << cell;
+    }
+  }
+  // Removing a log that was not learned into it is refused.
+  run = Exec(UNLEARN_EXE, dir_.File("a.yaml") + " --log " + b + " -o " + dir_.File("y.yaml"));
+  EXPECT_EQ(run.status, 2);  // a.yaml has provenance: --session is the way
+  run = Exec(UNLEARN_EXE, dir_.File("minus_b.yaml") + " --log " + b + " -o " + dir_.File("y.yaml"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find(b + " is not among the inputs of"), std::string::npos) << run.err;
+
+  // learn --add keeps the old samples as session 0.
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + v1);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("its earlier samples are now session 0"), std::string::npos) << run.out;
+  run = Exec(EXPLAIN_EXE, v1 + " --cell 75");
+  EXPECT_NE(run.out.find("learned before provenance"), std::string::npos) << run.out;
+}
+
+TEST_F(ToolsTest, UnlearnAndExplainErrors) {
+  const std::string a = MakeLog("a.log", 0, 50, 30);
+  const std::string model = dir_.File("m.yaml");
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model).status, 0);
+  ToolRun run = Exec(UNLEARN_EXE, model + " --session 9 -o " + dir_.File("x.yaml"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("unlearn: error: " + model + ": no session 9 in the model (sessions: 1)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(Exec(UNLEARN_EXE, model + " --session x -o " + dir_.File("x.yaml")).status, 2);
+  EXPECT_EQ(Exec(UNLEARN_EXE, model + " --session 1").status, 2);  // no -o
+  EXPECT_EQ(Exec(UNLEARN_EXE, model + " -o " + dir_.File("x.yaml")).status, 2);
+  EXPECT_EQ(Exec(EXPLAIN_EXE, model + " --cell 180").status, 2);
+  EXPECT_EQ(Exec(EXPLAIN_EXE, model + " --cell 7x").status, 2);
+  EXPECT_EQ(Exec(EXPLAIN_EXE, model + " --scan 3").status, 2);
+  run = Exec(EXPLAIN_EXE, model + " --log " + a + " --scan 99999");
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("no record with scanIId: 99999"), std::string::npos) << run.err;
+  run = Exec(EXPLAIN_EXE, model + " --cell 3");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("not taught"), std::string::npos) << run.out;
 }
 
 }  // namespace

@@ -1,0 +1,147 @@
+// explain: which teaching sessions taught a cell, and what.
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "bayes_imitation/core/conflict.h"
+#include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/scan_log.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+const ToolSpec kSpec{
+    "explain",
+    "Usage: explain MODEL                     the sessions and segments of MODEL\n"
+    "       explain MODEL --cell C            who taught cell C\n"
+    "       explain MODEL --log LOG --scan K  who taught the cell of scan K of LOG\n"
+    "\n"
+    "Prints a cell's Distance and Angle, its statistics (n, mean and standard\n"
+    "deviation of translation mm/s and rotation deg/s) and every session\n"
+    "segment that taught it: its id for `unlearn --session`, its share of the\n"
+    "cell, its time range (mm:ss) and scan ids in its log, and its means. With\n"
+    "--log the scan's own velocities are shown too (e.g. a run-mode log of the\n"
+    "misbehaviour: K is the scanIId: of the bad moment).\n"
+    "\n"
+    "  --cell C        cell number (0..179 for the paper model)\n"
+    "  --log LOG       an ARIA-style scan log ...\n"
+    "  --scan K        ... and the scanIId: of the record to explain\n"
+    "  -h, --help      this help\n"
+    "\n"
+    "Exit status: 0 on success, 1 on a bad model or log or a scan that is not\n"
+    "there, 2 on a wrong command line.\n",
+    {"--cell", "--log", "--scan"},
+    {},
+    1,
+    1,
+    "MODEL"};
+
+int64_t ParseInteger(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0') throw UsageError(option + ": '" + text + "' is not an integer");
+  return value;
+}
+
+void ListSessions(const std::string& path, const Model& model) {
+  std::cout << "model " << path << ": " << model.table.SeenCells() << " of "
+            << model.table.CellCount() << " cells seen\n";
+  if (!model.has_provenance) {
+    std::cout << "no provenance: this model (format version 1, or built without sessions) does\n"
+                 "not know which session taught what. Re-learn it from its logs with\n"
+                 "`learn LOG... -o MODEL` to get sessions.\n";
+    return;
+  }
+  std::cout << "sessions (id for `unlearn --session`):\n";
+  for (const ModelInput& input : model.inputs) {
+    if (input.session == 0) {
+      std::cout << "  session 0  learned before provenance: " << input.path << "\n";
+      continue;
+    }
+    std::cout << "  session " << input.session << "  " << input.path << ": " << input.records
+              << " records, " << input.segments.size() << " segment(s)\n";
+    if (input.segments.size() < 2) continue;
+    for (const ModelSegment& s : input.segments) {
+      std::cout << "    " << input.session << "." << s.id << "  "
+                << FormatTimeRange(s.start_s, s.end_s) << "  scans " << s.first_scan_id << ".."
+                << s.last_scan_id << ", " << s.records << " records\n";
+    }
+  }
+  const std::vector<CellConflict> conflicts = WorstConflicts(model, kConflictThreshold, 5);
+  if (!conflicts.empty()) {
+    std::cout << "cells whose teachers disagree (see `inspect " << path << " --conflicts`):";
+    for (const CellConflict& c : conflicts) std::cout << " " << c.cell;
+    std::cout << "\n";
+  }
+}
+
+int Explain(const ParsedArgs& args) {
+  const std::string& path = args.positional[0];
+  const std::optional<std::string> cell_text = args.Value("--cell");
+  const std::optional<std::string> log = args.Value("--log");
+  const std::optional<std::string> scan_text = args.Value("--scan");
+  if (cell_text && (log || scan_text)) throw UsageError("give --cell C or --log LOG --scan K");
+  if (log.has_value() != scan_text.has_value()) throw UsageError("--log and --scan go together");
+  const LoadedModel loaded = LoadModelFile(path);
+  const Model& model = loaded.model;
+  if (!cell_text && !log) {
+    ListSessions(path, model);
+    return 0;
+  }
+  int cell = 0;
+  if (cell_text) {
+    const int64_t value = ParseInteger("--cell", *cell_text);
+    if (value < 0 || value >= model.table.CellCount()) {
+      throw UsageError("--cell " + *cell_text + " outside 0.." +
+                       std::to_string(model.table.CellCount() - 1));
+    }
+    cell = static_cast<int>(value);
+  } else {
+    const int64_t scan_id = ParseInteger("--scan", *scan_text);
+    ScanLogReader reader(*log);
+    ScanLogRecord record;
+    bool found = false;
+    while (reader.Next(&record)) {
+      if (record.scan_id == scan_id) {
+        found = true;
+        break;
+      }
+    }
+    if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
+    const std::optional<int> scan_cell = loaded.feature_model->Cell(record.scan);
+    std::cout << "scan " << scan_id << " of " << *log << " at "
+              << FormatClock(record.time_s)
+              << ": velocities " << record.trans_mm_s << " mm/s, " << record.rot_deg_s
+              << " deg/s\n";
+    if (!scan_cell) {
+      std::cout << "  no cell (fewer than half of the readings valid): the policy stops\n";
+      return 0;
+    }
+    cell = *scan_cell;
+  }
+  std::cout << ExplainCell(model, *loaded.feature_model, cell);
+  const CellConflict conflict = ConflictOf(model, cell);
+  if (conflict.teachers >= 2) {
+    std::cout << "  conflict score " << FormatNumber(conflict.score) << " (translation "
+              << FormatNumber(conflict.translation_score) << ", rotation "
+              << FormatNumber(conflict.rotation_score) << "; from " << kConflictThreshold << " on the teachers disagree)\n";
+  }
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "explain: error: cannot write to standard output\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace tools
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  using namespace bayes_imitation::tools;
+  return RunTool(kSpec, argc, argv, Explain);
+}

@@ -1,0 +1,123 @@
+// unlearn: removes what one teaching session (or one segment of it) taught.
+#include <algorithm>
+#include <iostream>
+#include <string>
+
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/scan_log.h"
+#include "tool_common.h"
+
+namespace bayes_imitation {
+namespace tools {
+namespace {
+
+const ToolSpec kSpec{
+    "unlearn",
+    "Usage: unlearn MODEL --session ID -o NEW\n"
+    "       unlearn MODEL --log LOG -o NEW     (a model without provenance)\n"
+    "\n"
+    "Un-teaches one demonstration: removes exactly what session ID (e.g. 3) or\n"
+    "segment ID (e.g. 3.2, one operator takeover) taught, and writes NEW. The\n"
+    "cells it touched become the merge of their remaining contributions, so\n"
+    "NEW is the model learn would have built without it. Find the ID with\n"
+    "`explain MODEL --cell C` or `explain MODEL` (lists the sessions).\n"
+    "\n"
+    "  --session ID     session (3) or segment (3.2) to remove\n"
+    "  --log LOG        for a model without provenance (format 1): learn LOG\n"
+    "                   and subtract it with the inverse of the merge formula;\n"
+    "                   LOG must be one of the model's inputs, unchanged\n"
+    "  -o NEW           model file to write (may be MODEL; atomic)\n"
+    "  -h, --help       this help\n"
+    "\n"
+    "Exit status: 0 on success, 1 on a bad model or an ID that names nothing,\n"
+    "2 on a wrong command line.\n",
+    {"--session", "--log", "-o"},
+    {},
+    1,
+    1,
+    "MODEL"};
+
+// Without provenance: learn the log alone and remove it with Unmerge.
+void UnlearnLog(const std::string& path, LoadedModel* loaded, const std::string& log) {
+  Model& model = loaded->model;
+  if (model.has_provenance) {
+    throw UsageError(path + " has provenance: use --session ID (see `explain " + path + "`)");
+  }
+  const auto it = std::find_if(model.inputs.begin(), model.inputs.end(),
+                               [&](const ModelInput& in) { return in.path == log; });
+  if (it == model.inputs.end()) {
+    throw std::runtime_error(log + " is not among the inputs of " + path +
+                             " (see `inspect " + path + "`); give the path as it was learned");
+  }
+  ScanLogReader reader(log);
+  Model part;
+  part.feature_model = model.feature_model;
+  part.table = CellTable(model.table.CellCount());
+  const ModelInput input = LearnSession(&reader, *loaded->feature_model, &part);
+  if (input.records != it->records) {
+    throw std::runtime_error(log + " has " + std::to_string(input.records) + " records, but " +
+                             path + " learned " + std::to_string(it->records) +
+                             " from it: the file changed since");
+  }
+  try {
+    model.table.Unmerge(part.table);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(log + " was not learned into " + path + ": " + e.what());
+  }
+  model.inputs.erase(it);
+  std::cout << "unlearn: removed " << log << ": " << input.records << " records, "
+            << input.records - input.skipped_no_cell << " samples\n";
+}
+
+int Unlearn(const ParsedArgs& args) {
+  const std::string& path = args.positional[0];
+  const std::optional<std::string> output = args.Value("-o");
+  const std::optional<std::string> session = args.Value("--session");
+  const std::optional<std::string> log = args.Value("--log");
+  if (!output) throw UsageError("missing -o NEW");
+  if (session.has_value() == log.has_value()) throw UsageError("give one of --session ID, --log LOG");
+  LoadedModel loaded = LoadModelFile(path);
+  Model& model = loaded.model;
+  if (log) {
+    UnlearnLog(path, &loaded, *log);
+  } else {
+    ContributionId id;
+    try {
+      id = ParseContributionId(*session);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--session: ") + e.what());
+    }
+    if (!model.has_provenance) {
+      throw std::runtime_error(path +
+                               ": this model has no provenance (format version 1): it does not "
+                               "know its sessions; use --log LOG, or re-learn it from its logs");
+    }
+    std::string what = "session " + ToString(id);
+    if (const ModelInput* input = FindSession(model, id.session)) what += " (" + input->path + ")";
+    Removal removal;
+    try {
+      removal = RemoveContribution(&model, id);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    std::cout << "unlearn: removed " << what << ": " << removal.records << " records, "
+              << removal.samples << " samples from " << removal.cells.size() << " cell(s)";
+    if (removal.cells_emptied > 0) std::cout << ", " << removal.cells_emptied << " now unseen";
+    std::cout << "\n";
+  }
+  SaveModel(*output, model);
+  std::cout << "unlearn: wrote " << *output << ", " << model.table.SeenCells() << " of "
+            << model.table.CellCount() << " cells seen\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace tools
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  using namespace bayes_imitation::tools;
+  return RunTool(kSpec, argc, argv, Unlearn);
+}
