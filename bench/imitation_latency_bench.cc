@@ -181,9 +181,11 @@ int main(int argc, char** argv) {
 
   // r[60] = 800 mm: cones 2 (a, beams 54..79) then 0 (b), D = 6: cell 150 + A(2, 0) = 160.
   bayes_imitation::Model model;
-  model.table.Mutable(160).translation_mm_s = bayes_imitation::Welford::FromMoments(100, 300, 2.5e5);
-  model.table.Mutable(160).rotation_deg_s = bayes_imitation::Welford::FromMoments(100, 10, 1e4);
-  const std::string model_path = "/tmp/imitation_latency_bench_" + std::to_string(getpid()) + ".model";
+  using bayes_imitation::Welford;
+  model.table.Mutable(160).translation_mm_s = Welford::FromMoments(100, 300, 2.5e5);
+  model.table.Mutable(160).rotation_deg_s = Welford::FromMoments(100, 10, 1e4);
+  const std::string model_path =
+      "/tmp/imitation_latency_bench_" + std::to_string(getpid()) + ".model";
   bayes_imitation::SaveModel(model_path, model);
 
   ros::init(argc, argv, "imitation_latency_bench", ros::init_options::NoSigintHandler);

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "bayes_imitation/core/learn_from_source.h"
@@ -18,7 +20,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 double YawDeg(const geometry_msgs::Quaternion& q) {
-  return kRadToDeg * std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return kRadToDeg * tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
 }
 
 }  // namespace
@@ -56,13 +58,15 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
   const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
   cmd_vel_publisher_ = node_handle_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   if (options_.publish_markers) {
-    marker_publisher_ = node_handle_.advertise<visualization_msgs::MarkerArray>("imitation/markers", 2);
+    marker_publisher_ =
+        node_handle_.advertise<visualization_msgs::MarkerArray>("imitation/markers", 2);
   }
   scan_subscriber_ =
       node_handle_.subscribe("scan", 5, &ImitationNode::HandleScan, this, no_delay);
-  operator_subscriber_ = node_handle_.subscribe("teleop/cmd_vel", 10,
-                                                &ImitationNode::HandleOperatorCommand, this, no_delay);
-  odom_subscriber_ = node_handle_.subscribe("odom", 10, &ImitationNode::HandleOdometry, this, no_delay);
+  operator_subscriber_ = node_handle_.subscribe(
+      "teleop/cmd_vel", 10, &ImitationNode::HandleOperatorCommand, this, no_delay);
+  odom_subscriber_ =
+      node_handle_.subscribe("odom", 10, &ImitationNode::HandleOdometry, this, no_delay);
   if (run) {
     set_autonomy_server_ = node_handle_.advertiseService("imitation/set_autonomy",
                                                          &ImitationNode::HandleSetAutonomy, this);
@@ -85,10 +89,9 @@ void ImitationNode::HandleOperatorCommand(const geometry_msgs::Twist::ConstPtr& 
   double trans = 0.0, rot = 0.0;
   TwistToMmDeg(*msg, &trans, &rot);
   if (options_.mode == ImitationMode::kRun) {
-    if (arbiter_.CurrentDriver(ros::Time::now().toSec()) != Driver::kOperator) {
-      ROS_INFO("Operator takes over");
-    }
-    arbiter_.OnOperatorCommand(ros::Time::now().toSec());
+    const double now = ros::Time::now().toSec();
+    if (arbiter_.CurrentDriver(now) != Driver::kOperator) ROS_INFO("Operator takes over");
+    arbiter_.OnOperatorCommand(now);
   }
   limiter_.Clamp(trans, rot, &trans, &rot);
   PublishCommand(trans, rot);
@@ -153,7 +156,8 @@ bool ImitationNode::HandleSetAutonomy(std_srvs::SetBool::Request& request,
   return true;
 }
 
-bool ImitationNode::HandleResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+bool ImitationNode::HandleResume(std_srvs::Trigger::Request&,
+                                 std_srvs::Trigger::Response& response) {
   arbiter_.SetAutonomyEnabled(true);
   response.success = true;
   response.message = "autonomy resumed";
@@ -222,7 +226,8 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
   if (decision) {
     input.cell = decision->scan_cell;
   } else {
-    input.cell = input.features ? std::optional<int>(input.features->cell) : feature_model_->Cell(scan);
+    input.cell =
+        input.features ? std::optional<int>(input.features->cell) : feature_model_->Cell(scan);
   }
   if (input.cell) input.cell_description = feature_model_->DescribeCell(*input.cell);
   const CellTable& table = policy_ ? policy_->table() : live_learner_->table();

@@ -9,6 +9,8 @@
 #include <rosbag/exceptions.h>
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
 
 #include "bayes_imitation/ros/msg_conversion.h"
 
@@ -86,8 +88,7 @@ bool BagRecordSource::Next(ScanLogRecord* record) {
         const auto& q = odom->pose.pose.orientation;
         pose_.x_mm = 1000.0 * odom->pose.pose.position.x;
         pose_.y_mm = 1000.0 * odom->pose.pose.position.y;
-        pose_.theta_deg = 180.0 / M_PI *
-                          std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+        pose_.theta_deg = 180.0 / M_PI * tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
       } else if (const auto twist = message.instantiate<geometry_msgs::Twist>()) {
         velocity_ = *twist;
       } else if (const auto stamped = message.instantiate<geometry_msgs::TwistStamped>()) {

@@ -90,6 +90,11 @@ class ImitationLearnTest : public ::testing::Test {
     }
   }
 
+  size_t CommandCount() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return commands_.size();
+  }
+
   std::vector<ScanLogRecord> ReadLog() {
     std::vector<ScanLogRecord> records;
     ScanLogReader reader(log_path_);  // throws on any malformed record
@@ -115,9 +120,14 @@ TEST_F(ImitationLearnTest, RecordsEveryScanWithTheOdometryVelocitiesAndLearnsOnE
   op.linear.x = 0.3;
   op.angular.z = -0.1;
   teleop_pub_.publish(op);
-  ASSERT_TRUE(WaitFor([&] { std::lock_guard<std::mutex> l(mutex_); return !commands_.empty(); }, 2.0));
-  EXPECT_DOUBLE_EQ(commands_.at(0).linear.x, 0.3);
-  EXPECT_DOUBLE_EQ(commands_.at(0).angular.z, -0.1);
+  ASSERT_TRUE(WaitFor([&] { return CommandCount() > 0; }, 2.0));
+  geometry_msgs::Twist forwarded;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    forwarded = commands_.at(0);
+  }
+  EXPECT_DOUBLE_EQ(forwarded.linear.x, 0.3);
+  EXPECT_DOUBLE_EQ(forwarded.angular.z, -0.1);
 
   PublishOdometry(0.25, 0.5);
   PublishScansAcked(30, false);  // cell 150
@@ -163,7 +173,7 @@ TEST_F(ImitationLearnTest, CommandedVelocitiesWhenAskedFor) {
   op.linear.x = 0.2;
   op.angular.z = 0.4;
   teleop_pub_.publish(op);
-  ASSERT_TRUE(WaitFor([&] { std::lock_guard<std::mutex> l(mutex_); return !commands_.empty(); }, 2.0));
+  ASSERT_TRUE(WaitFor([&] { return CommandCount() > 0; }, 2.0));
   PublishScansAcked(10, false);
   node_->Signal(SIGINT);
   ASSERT_EQ(node_->WaitForExit(20.0), 0) << node_->Output();

@@ -55,7 +55,8 @@ class NodeProcess {
 
   // Waits for the exit; returns the exit code, -1 on timeout, 128 + n if killed by signal n.
   int WaitForExit(double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (std::chrono::steady_clock::now() < deadline) {
       int status = 0;
       if (waitpid(pid_, &status, WNOHANG) == pid_) {
