@@ -97,6 +97,34 @@ std::vector<std::string> TaughtBySummaries(const Model& model, int max_teachers)
   return summaries;
 }
 
+DecisionExplainer::DecisionExplainer(const Model& model, int max_teachers)
+    : summaries_(TaughtBySummaries(model, max_teachers)) {}
+
+const std::string& DecisionExplainer::TaughtBy(int cell) const {
+  static const std::string kNone;
+  if (cell < 0 || static_cast<size_t>(cell) >= summaries_.size()) return kNone;
+  return summaries_[static_cast<size_t>(cell)];
+}
+
+std::string DecisionExplainer::Explain(const PolicyDecision& decision) const {
+  using Source = PolicyDecision::Source;
+  const std::string scan_cell =
+      decision.scan_cell ? "cell " + std::to_string(*decision.scan_cell) : std::string("no cell");
+  switch (decision.source) {
+    case Source::kCell:
+      return scan_cell + ": " + TaughtBy(decision.used_cell.value_or(-1));
+    case Source::kNearestCell:
+      return scan_cell + " unseen, using cell " +
+             std::to_string(decision.used_cell.value_or(-1)) + ": " +
+             TaughtBy(decision.used_cell.value_or(-1));
+    case Source::kStopUnseenCell:
+      return scan_cell + " unseen: stop, nothing taught it";
+    case Source::kStopNoCell:
+      break;
+  }
+  return "no cell (fewer than half the readings valid): stop";
+}
+
 std::string ExplainCell(const Model& model, const FeatureModelInterface& feature_model, int cell) {
   const CellStats& s = model.table.At(cell);
   std::ostringstream out;

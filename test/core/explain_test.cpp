@@ -100,6 +100,38 @@ TEST(ExplainTest, ExplainCellListsStatisticsAndTeachers) {
   EXPECT_NE(ExplainCell(old, paper, 75).find("no provenance"), std::string::npos);
 }
 
+// What the running robot's node publishes per decision, one case per source.
+TEST(ExplainTest, DecisionExplanations) {
+  const DecisionExplainer explainer(CraftedModel());
+  PolicyDecision d;
+  d.source = PolicyDecision::Source::kCell;
+  d.scan_cell = 150;
+  d.used_cell = 150;
+  EXPECT_EQ(explainer.Explain(d), "cell 150: taught by session 1.1 at 00:10-00:20 (100%)");
+  d.source = PolicyDecision::Source::kNearestCell;
+  d.scan_cell = 76;
+  d.used_cell = 75;
+  EXPECT_EQ(explainer.Explain(d),
+            "cell 76 unseen, using cell 75: taught by session 1.2 at 02:15-02:40 (80%), "
+            "session 2 at 00:00-00:01 (20%)");
+  d.source = PolicyDecision::Source::kStopUnseenCell;
+  d.used_cell.reset();
+  EXPECT_EQ(explainer.Explain(d), "cell 76 unseen: stop, nothing taught it");
+  d.source = PolicyDecision::Source::kStopNoCell;
+  d.scan_cell.reset();
+  EXPECT_EQ(explainer.Explain(d), "no cell (fewer than half the readings valid): stop");
+  EXPECT_EQ(explainer.TaughtBy(75), TaughtBySummary(CraftedModel(), 75));
+  EXPECT_EQ(explainer.TaughtBy(180), "");
+  EXPECT_EQ(explainer.TaughtBy(-1), "");
+
+  Model old;
+  old.table.Add(75, 1.0, 2.0);
+  d.source = PolicyDecision::Source::kCell;
+  d.scan_cell = d.used_cell = 75;
+  EXPECT_EQ(DecisionExplainer(old).Explain(d),
+            "cell 75: taught by: unknown (model without provenance)");
+}
+
 TEST(ExplainTest, ClockFormat) {
   EXPECT_EQ(FormatClock(0.0), "00:00");
   EXPECT_EQ(FormatClock(59.99), "00:59");

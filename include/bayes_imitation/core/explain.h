@@ -7,6 +7,7 @@
 
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/policy.h"
 
 namespace bayes_imitation {
 
@@ -43,6 +44,26 @@ std::string TaughtBySummary(const Model& model, int cell, int max_teachers = 2);
 
 // TaughtBySummary of every cell, for a node that looks it up per scan.
 std::vector<std::string> TaughtBySummaries(const Model& model, int max_teachers = 2);
+
+// The one-line explanation of each policy decision for a running robot (the
+// imitation node publishes it): which cell the command came from and who
+// taught that cell. The per-cell summaries are computed once from the model,
+// so a decision costs a string concatenation.
+class DecisionExplainer {
+ public:
+  explicit DecisionExplainer(const Model& model, int max_teachers = 2);
+
+  // "cell 75: taught by session 3 at 02:15-02:40 (100%)"; for a fallback
+  // "cell 76 unseen, using cell 75: taught by ..."; for a stop "cell 76
+  // unseen: stop, nothing taught it" or "no cell (fewer than half the
+  // readings valid): stop".
+  std::string Explain(const PolicyDecision& decision) const;
+  // TaughtBySummary of `cell`; "" outside the model.
+  const std::string& TaughtBy(int cell) const;
+
+ private:
+  std::vector<std::string> summaries_;
+};
 
 // Several lines about `cell`: its description (Distance, Angle, ...), n,
 // mean and standard deviation of both velocities, and a line per teacher
