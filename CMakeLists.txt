@@ -36,7 +36,8 @@ catkin_package(
   DEPENDS EIGEN3 YAML_CPP
 )
 
-# One library per module; dependencies point one way: core <- hal <- sim, urg <- ros.
+# One library per module; dependencies point one way: core <- hal <- sim <- experiments,
+# urg <- ros.
 # Only targets under src/ros and src/tools see catkin headers: the core links
 # nothing from catkin (test/core/no_ros_headers_test checks the sources too).
 # Each folder's targets live in its own CMakeLists.txt or *.cmake fragments.
@@ -44,6 +45,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/hal)
 add_subdirectory(src/sim)
 add_subdirectory(src/urg)
+add_subdirectory(src/experiments)
 add_subdirectory(src/ros)
 add_subdirectory(src/tools)
 if(CATKIN_ENABLE_TESTING)

@@ -1,7 +1,9 @@
 #include "bayes_imitation/experiments/evaluation.h"
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -21,9 +23,46 @@ namespace bayes_imitation {
 namespace experiments {
 namespace {
 
+// The first obstacle's bounding box (Passage).
+struct Box {
+  bool valid = false;
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+
+Box FirstObstacleBox(const sim::WorldSpec& world) {
+  Box box;
+  if (world.obstacles.empty() || world.obstacles.front().vertices.empty()) return box;
+  box.valid = true;
+  box.x0 = box.y0 = std::numeric_limits<double>::infinity();
+  box.x1 = box.y1 = -std::numeric_limits<double>::infinity();
+  for (const auto& v : world.obstacles.front().vertices) {
+    box.x0 = std::min(box.x0, v.x_mm);
+    box.x1 = std::max(box.x1, v.x_mm);
+    box.y0 = std::min(box.y0, v.y_mm);
+    box.y1 = std::max(box.y1, v.y_mm);
+  }
+  return box;
+}
+
+// Whether arc length s (unwrapped) lies at least margin from every corner of
+// a loop route.
+bool OnStraight(const Route& route, const std::vector<double>& corners, double s_mm, double margin_mm) {
+  const double lap = route.Length();
+  const double s = s_mm - std::floor(s_mm / lap) * lap;
+  // The loop's start point is a corner only if it sits at a bend; ours sits
+  // on a straight, so the interior waypoints are the corners.
+  for (double c : corners) {
+    double d = std::abs(s - c);
+    d = std::min(d, lap - d);
+    if (d < margin_mm) return false;
+  }
+  return true;
+}
+
 TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
                      const std::shared_ptr<const FeatureModelInterface>& features, const Route& route,
-                     const ClearanceMap& clearance, const EvaluationOptions& options, int k) {
+                     const ClearanceMap& clearance, const std::vector<int>& goal_cells,
+                     const EvaluationOptions& options, int k) {
   sim::SimOptions sim_options;
   sim_options.seed = MixSeed(options.seed, 3 * k);
   sim_options.noise_stddev_mm = options.laser_noise_mm;
@@ -44,15 +83,28 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   policy_options.seed = MixSeed(options.seed, 3 * k + 2);
   Policy policy(features, model.table, policy_options);
   PolicyLoop loop(&policy, &sim, &sim);
+  OperatorOptions op_options = options.op;
+  op_options.seed = MixSeed(options.seed, 3 * k + 2);
+  ScriptedOperator op(route, world.goal, &clearance, op_options);
 
   TrialResult result;
   result.trial = k;
   result.start = sim.TruePose();
+  result.cell_visits.assign(features->CellCount(), 0);
   auto tracker = std::make_unique<RouteTracker>(route, result.start);
   const double start_s = tracker->s_mm();
+  if (options.operator_drives) op.TakeOver(0.0, result.start, {0.0, 0.0}, start_s);
   ClassifierOptions classifier_options = options.classifier;
   classifier_options.loop = route.loop();
   TrialClassifier classifier(world.goal, classifier_options);
+  const std::vector<double> corners = route.CornerArcLengths();
+  double first_corner_s = std::numeric_limits<double>::infinity();
+  for (double c : corners) {
+    while (c <= start_s) c += route.Length();
+    first_corner_s = std::min(first_corner_s, c);
+  }
+  const Box box = FirstObstacleBox(world);
+  bool above = false, below = false;
   Welford wall;
   bool lifted = false;
   const bool keep = k < options.keep_trajectories;
@@ -66,6 +118,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         sim.PlaceRobot(result.start);
         tracker = std::make_unique<RouteTracker>(route, result.start);
         classifier.ResetProgress();
+        if (options.operator_drives) op.TakeOver(t, result.start, {sim.GetVel(), sim.GetRotVel()}, start_s);
       }
       const Pose2D pose = sim.TruePose();
       tracker->Update(pose);
@@ -78,20 +131,37 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
       sample.travelled_mm = sim.travelled_mm();
       sample.route_s_mm = tracker->best_s_mm();
       if (keep) result.trajectory.push_back(pose);
-      if (route.loop()) wall.Add(clearance.DistanceToArenaWallMm({pose.x_mm, pose.y_mm}));
+      // After the first corner: a varied start's way onto the route is no zigzag.
+      if (route.loop() && tracker->best_s_mm() >= first_corner_s + options.corner_margin_mm &&
+          OnStraight(route, corners, tracker->s_mm(), options.corner_margin_mm)) {
+        wall.Add(clearance.DistanceToArenaWallMm({pose.x_mm, pose.y_mm}));
+      }
+      if (box.valid && pose.x_mm >= box.x0 && pose.x_mm <= box.x1) {
+        above = above || pose.y_mm > box.y1;
+        below = below || pose.y_mm < box.y0;
+      }
+      const std::optional<Scan> scan = sim.LatestScan();
+      const std::optional<int> cell = scan ? features->Cell(*scan) : std::nullopt;
       if (!result.first_off_route && tracker->lateral_mm() > options.off_route_mm) {
         result.first_off_route = pose;
-        if (sim.LatestScan()) {
-          const std::optional<int> cell = features->Cell(*sim.LatestScan());
-          if (cell) result.first_off_route_cell = *cell;
-        }
+        result.first_off_route_cell = cell;
       }
+      result.end_cell = cell;
       result.route_progress = (tracker->best_s_mm() - start_s) / route.Length();
       if (classifier.Update(sample) != TrialOutcome::kRunning) break;
-      const std::optional<PolicyDecision> decision = loop.Step();
-      if (decision) {
+      if (options.operator_drives) {
+        const sim::Twist2D command = op.Command(t, pose);
+        sim.SetVel(command.trans_mm_s);
+        sim.SetRotVel(command.rot_deg_s);
         ++result.decisions;
-        if (decision->source != PolicyDecision::Source::kCell) ++result.fallback_decisions;
+        if (cell) ++result.cell_visits[*cell];
+      } else {
+        const std::optional<PolicyDecision> decision = loop.Step();
+        if (decision) {
+          ++result.decisions;
+          if (decision->scan_cell) ++result.cell_visits[*decision->scan_cell];
+          if (decision->source != PolicyDecision::Source::kCell) ++result.fallback_decisions;
+        }
       }
     }
     sim.Step();
@@ -101,10 +171,12 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   result.time_s = sim.time_s();
   result.end = sim.TruePose();
   result.travelled_mm = sim.travelled_mm();
+  result.first_obstacle = above && below ? Passage::kBoth : above ? Passage::kAbove : below ? Passage::kBelow : Passage::kNone;
+  result.end_cell_is_goal_cell =
+      result.end_cell && std::binary_search(goal_cells.begin(), goal_cells.end(), *result.end_cell);
   if (route.loop()) {
     const double driven_s = tracker->best_s_mm() - start_s;
     result.laps = static_cast<int>(std::floor(driven_s / route.Length()));
-    const std::vector<double> corners = route.CornerArcLengths();
     // Corners passed: corner arc lengths (all laps) in (start_s, best_s].
     int passed = 0;
     for (double c : corners) {
@@ -129,6 +201,7 @@ std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model&
   if (options.trials < 0) throw std::invalid_argument("trials must not be negative");
   const Route route = RouteForWorld(world);
   const ClearanceMap clearance(world);
+  const std::vector<int> goal_cells = route.loop() ? std::vector<int>() : GoalCells(world, *features);
   std::vector<TrialResult> results(options.trials);
   std::atomic<int> next{0};
   std::mutex error_mutex;
@@ -136,7 +209,7 @@ std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model&
   const auto worker = [&]() {
     for (int k = next++; k < options.trials; k = next++) {
       try {
-        results[k] = RunTrial(world, model, features, route, clearance, options, k);
+        results[k] = RunTrial(world, model, features, route, clearance, goal_cells, options, k);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -149,6 +222,39 @@ std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model&
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   return results;
+}
+
+std::string ToString(Passage passage) {
+  switch (passage) {
+    case Passage::kNone: return "none";
+    case Passage::kBelow: return "below";
+    case Passage::kAbove: return "above";
+    case Passage::kBoth: return "both";
+  }
+  return "?";
+}
+
+std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterface& features) {
+  sim::SimOptions options;
+  options.noise_stddev_mm = 0.0;
+  options.dropout_probability = 0.0;
+  std::vector<int> cells;
+  for (int dx = -100; dx <= 100; dx += 50) {
+    for (int dy = -100; dy <= 100; dy += 50) {
+      for (int dt = -10; dt <= 10; dt += 5) {
+        const Pose2D pose{world.goal.pose.x_mm + dx, world.goal.pose.y_mm + dy, world.goal.pose.theta_deg + dt};
+        sim::Simulator sim(world, options);
+        if (!sim.PlaceRobot(pose)) continue;
+        const int64_t before = sim.scan_count();
+        while (sim.scan_count() == before) sim.Step();
+        const std::optional<int> cell = features.Cell(*sim.LatestScan());
+        if (cell) cells.push_back(*cell);
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
 }
 
 EvaluationSummary Summarize(const std::vector<TrialResult>& results) {

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -15,6 +16,7 @@
 
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/experiments/evaluation.h"
+#include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/sim/world.h"
 #include "evaluate_world.h"
 #include "tool_common.h"
@@ -29,12 +31,18 @@ Runs trials of a learned model in the simulator, headless and without a ROS
 master, on all cores, and classifies each trial:
   goal_reached  within the goal's position and heading tolerance and stopped,
                 before the time limit, without a bump
-  stopped_away  stopped (|v| < 20 mm/s, |w| < 5 deg/s for 3 s) outside the goal
+                (stopped: the true pose stayed within 50 mm and 10 deg for 2 s)
+  stopped_away  stopped for 4 s outside the goal (end_cell_is_goal_cell says
+                whether its scan fell in the goal pose's cell)
   lost          time limit, or no progress (along the route or towards the goal) for 20 s
   bumped        touched a wall or obstacle
   completed     (wall following only) still going at the time limit
 Wall following also reports laps, corners passed and the mean and standard
-deviation of the distance to the nearest (left) wall.
+deviation of the distance to the (left) wall, sampled on the straights only
+(600 mm of route or more from every corner, after the first corner), so a
+zigzag shows as a large sd.
+Diagnostics per trial: where it first left the route (more than 450 mm off)
+and in which cell, its end cell, and which way it passed the first obstacle.
 
   --world W            world name (scenario1, scenario2, scenario3) or YAML path
   --model M            model file (learn's or teach's output)
@@ -48,11 +56,17 @@ deviation of the distance to the nearest (left) wall.
   --dropout P          laser beam dropout probability (default: robot file)
   --lift-at S          lift the robot at S s and put it back at its start
   --fallback MODE      nearest (default) or stop for unseen cells
+  --operator           baseline: the scripted operator drives every trial (the
+                       model only names the cells); the teacher must not fail
   --csv FILE           one row per trial
   --summary FILE       append one summary row (header when the file is new)
   --label TEXT         label of the summary row (default: the model path)
   --trajectories N     with --trajectory-csv: poses of the first N trials
-  --trajectory-csv F   CSV trial,time_index,x_mm,y_mm,theta_deg
+  --trajectory-csv F   CSV trial,outcome,index,x_mm,y_mm,theta_deg
+  --route-csv FILE     the operator's route (ground truth) as x_mm,y_mm waypoints
+  --cells-csv FILE     per cell: the model's samples and the spread of its
+                       actions, the trials' decisions in it (all and failed
+                       trials), and trials whose first off-route scan was in it
   --help               this text
 Exit status 0 when the trials ran, 2 on bad arguments, 1 on bad files.
 )";
@@ -93,6 +107,7 @@ int Main(const ParsedArgs& args) {
       throw UsageError(std::string("--fallback: ") + e.what());
     }
   }
+  options.operator_drives = args.Has("--operator");
   if (auto v = args.Value("--trajectories")) options.keep_trajectories = static_cast<int>(ParseCountOption("--trajectories", *v));
 
   const sim::WorldSpec world = sim::LoadWorld(FindWorldFile(world_arg));
@@ -107,7 +122,8 @@ int Main(const ParsedArgs& args) {
     if (!csv) throw std::runtime_error(*path + ": cannot write");
     csv << "trial,start_x_mm,start_y_mm,start_theta_deg,outcome,detail,time_s,end_x_mm,end_y_mm,end_theta_deg,"
            "travelled_mm,route_progress,laps,corners,wall_mean_mm,wall_sd_mm,first_off_route_x_mm,"
-           "first_off_route_y_mm,first_off_route_cell,decisions,fallback_decisions\n";
+           "first_off_route_y_mm,first_off_route_cell,decisions,fallback_decisions,end_cell,end_cell_is_goal_cell,"
+           "first_obstacle\n";
     for (const auto& r : results) {
       csv << r.trial << "," << Fixed(r.start.x_mm, 1) << "," << Fixed(r.start.y_mm, 1) << ","
           << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << ",\"" << r.detail << "\","
@@ -118,7 +134,8 @@ int Main(const ParsedArgs& args) {
           << (r.first_off_route ? Fixed(r.first_off_route->x_mm, 1) : "") << ","
           << (r.first_off_route ? Fixed(r.first_off_route->y_mm, 1) : "") << ","
           << (r.first_off_route_cell ? std::to_string(*r.first_off_route_cell) : "") << "," << r.decisions << ","
-          << r.fallback_decisions << "\n";
+          << r.fallback_decisions << "," << (r.end_cell ? std::to_string(*r.end_cell) : "") << ","
+          << (r.end_cell_is_goal_cell ? 1 : 0) << "," << experiments::ToString(r.first_obstacle) << "\n";
     }
   }
   if (auto path = args.Value("--trajectory-csv")) {
@@ -130,6 +147,40 @@ int Main(const ParsedArgs& args) {
         csv << r.trial << "," << experiments::ToString(r.outcome) << "," << i << "," << Fixed(r.trajectory[i].x_mm, 1)
             << "," << Fixed(r.trajectory[i].y_mm, 1) << "," << Fixed(r.trajectory[i].theta_deg, 1) << "\n";
       }
+    }
+  }
+  if (auto path = args.Value("--route-csv")) {
+    std::ofstream csv(*path);
+    if (!csv) throw std::runtime_error(*path + ": cannot write");
+    const experiments::Route route = experiments::RouteForWorld(world);
+    csv << "x_mm,y_mm\n";
+    for (const auto& p : route.waypoints()) csv << Fixed(p.x_mm, 1) << "," << Fixed(p.y_mm, 1) << "\n";
+  }
+  if (auto path = args.Value("--cells-csv")) {
+    const int cells = model.table.CellCount();
+    std::vector<long long> all(cells, 0), failed(cells, 0), off(cells, 0);
+    for (const auto& r : results) {
+      const bool ok = r.outcome == experiments::TrialOutcome::kGoalReached ||
+                      r.outcome == experiments::TrialOutcome::kCompleted;
+      for (int c = 0; c < cells && c < static_cast<int>(r.cell_visits.size()); ++c) {
+        all[c] += r.cell_visits[c];
+        if (!ok) failed[c] += r.cell_visits[c];
+      }
+      if (r.first_off_route_cell && *r.first_off_route_cell >= 0 && *r.first_off_route_cell < cells) {
+        ++off[*r.first_off_route_cell];
+      }
+    }
+    const auto features = FeatureModelByName(model.feature_model);
+    std::ofstream csv(*path);
+    if (!csv) throw std::runtime_error(*path + ": cannot write");
+    csv << "cell,description,samples,trans_mean_mm_s,trans_sd_mm_s,rot_mean_deg_s,rot_sd_deg_s,"
+           "trial_decisions,failed_trial_decisions,first_off_route_trials\n";
+    for (int c = 0; c < cells; ++c) {
+      const CellStats& st = model.table.At(c);
+      csv << c << ",\"" << features->DescribeCell(c) << "\"," << st.translation_mm_s.n() << ","
+          << Fixed(st.translation_mm_s.mean(), 1) << "," << Fixed(std::sqrt(st.translation_mm_s.Variance()), 1) << ","
+          << Fixed(st.rotation_deg_s.mean(), 2) << "," << Fixed(std::sqrt(st.rotation_deg_s.Variance()), 2) << ","
+          << all[c] << "," << failed[c] << "," << off[c] << "\n";
     }
   }
   const double n = std::max(1, s.trials);
@@ -177,7 +228,8 @@ int main(int argc, char** argv) {
   spec.usage = kUsage;
   spec.value_options = {"--world", "--model", "--trials", "--starts", "--seed", "--threads", "--time-limit",
                         "--noise", "--dropout", "--lift-at", "--fallback", "--csv", "--summary", "--label",
-                        "--trajectories", "--trajectory-csv"};
+                        "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv"};
+  spec.flag_options = {"--operator"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, Main);
 }

@@ -1,8 +1,12 @@
 #include "bayes_imitation/experiments/evaluation.h"
 
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/paper_feature_model.h"
 
 #include "bayes_imitation/experiments/teaching.h"
 
@@ -92,6 +96,57 @@ TEST(EvaluationTest, WallFollowingCountsLapsAndCorners) {
     if (r.outcome == TrialOutcome::kCompleted) {
       // From q0 (3000, 450) westwards the first corner is at 2550 mm.
       EXPECT_EQ(r.corners, r.route_progress * 10800.0 >= 2550.0 ? (r.route_progress * 10800.0 >= 3750.0 ? 2 : 1) : 0);
+    }
+  }
+}
+
+// Scenario 1's qf (4700, 450) faces the south wall: the laser, 100 mm ahead
+// of the centre, reads 350 mm straight ahead (beam 80, cone 3; beam 79 reads
+// 350.05 in cone 2): D = lround(3.5) = 4, A = 5 * 3 + 2 = 17, cell 107.
+// Within 100 mm the laser is 250..450 mm from the wall: D 3..5 only.
+TEST(EvaluationTest, GoalCellsOfScenario1ByHand) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  const std::vector<int> cells = GoalCells(world, PaperFeatureModel());
+  EXPECT_TRUE(std::binary_search(cells.begin(), cells.end(), 107));
+  for (int cell : cells) {
+    EXPECT_GE(cell / 30 + 1, 3) << cell;
+    EXPECT_LE(cell / 30 + 1, 5) << cell;
+  }
+}
+
+// The teacher, judged by the evaluation itself: from q0 and from varied
+// starts it reaches every goal and stops in the goal pose's cell, goes below
+// the first obstacle (the lower corridor of scenario 2), and laps scenario 3
+// at its route's 450 mm from the wall without zigzag.
+TEST(EvaluationTest, OperatorAloneReachesEveryGoalAndLapsStraight) {
+  for (const std::string name : {"scenario1", "scenario2", "scenario3"}) {
+    SCOPED_TRACE(name);
+    const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
+    Model model;  // names the cells only
+    model.table = CellTable(180);
+    EvaluationOptions options;
+    options.trials = 6;
+    options.operator_drives = true;
+    options.seed = 4;
+    for (bool varied : {false, true}) {
+      SCOPED_TRACE(varied);
+      options.varied_starts = varied;
+      for (const TrialResult& r : RunEvaluation(world, model, options)) {
+        SCOPED_TRACE(r.trial);
+        EXPECT_EQ(r.fallback_decisions, 0);
+        if (name == "scenario3") {
+          EXPECT_EQ(r.outcome, TrialOutcome::kCompleted) << r.detail;
+          EXPECT_GE(r.laps, 2);
+          EXPECT_NEAR(r.wall_distance_mean_mm, 450.0, 30.0);
+          EXPECT_LT(r.wall_distance_sd_mm, 30.0);
+          EXPECT_EQ(r.first_obstacle, Passage::kNone);  // no obstacle
+        } else {
+          EXPECT_EQ(r.outcome, TrialOutcome::kGoalReached) << r.detail;
+          EXPECT_TRUE(r.end_cell_is_goal_cell) << (r.end_cell ? *r.end_cell : -1);
+          EXPECT_EQ(r.first_obstacle, Passage::kBelow);
+          EXPECT_FALSE(r.first_off_route.has_value());
+        }
+      }
     }
   }
 }

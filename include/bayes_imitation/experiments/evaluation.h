@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/experiments/scripted_operator.h"
 #include "bayes_imitation/experiments/trial_monitor.h"
 #include "bayes_imitation/sim/world.h"
 
@@ -28,7 +30,22 @@ struct EvaluationOptions {
   int keep_trajectories = 0;     // keep the poses of the first N trials (plots)
   // Robustness: lift the robot at this time and put it back at the start.
   std::optional<double> lift_and_replace_s;
+  // Baseline: the scripted operator drives every trial instead of the model
+  // (same starts, judging and diagnostics; the model only names the cells).
+  bool operator_drives = false;
+  OperatorOptions op;  // its seed is replaced per trial
+  // Wall following: the wall distance is sampled only on the straights, this
+  // far (route arc length) from every corner, so corners do not count as
+  // zigzag, and only once past the first corner (a start's approach neither).
+  double corner_margin_mm = 600.0;
 };
+
+// Which way a trajectory went round the world's first obstacle (scenario 2:
+// the lower or the upper corridor): with its centre inside the obstacle's x
+// extent, below or above its bounding box.
+enum class Passage { kNone, kBelow, kAbove, kBoth };
+// "none", "below", "above", "both".
+std::string ToString(Passage passage);
 
 // One trial's result (ground truth, for the CSV).
 struct TrialResult {
@@ -40,11 +57,19 @@ struct TrialResult {
   Pose2D end;
   double travelled_mm = 0.0;
   double route_progress = 0.0;  // best arc length / route length (laps for a loop)
-  // Wall following.
+  // Wall following: on the straights (see corner_margin_mm).
   int laps = 0;
   int corners = 0;
   double wall_distance_mean_mm = 0.0;
   double wall_distance_sd_mm = 0.0;
+  Passage first_obstacle = Passage::kNone;
+  // Where it ended: the cell of its last scan, and whether it is one of the
+  // goal's cells (GoalCells; a stop away from the goal in a goal cell is the
+  // paper's "goal configuration found along the path").
+  std::optional<int> end_cell;
+  bool end_cell_is_goal_cell = false;
+  // Decisions per scan cell over the trial (size: the model's cell count).
+  std::vector<int> cell_visits;
   // Diagnostics: first sample farther than off_route_mm from the route.
   std::optional<Pose2D> first_off_route;
   std::optional<int> first_off_route_cell;
@@ -68,6 +93,11 @@ struct EvaluationSummary {
   double mean_progress = 0.0;
 };
 EvaluationSummary Summarize(const std::vector<TrialResult>& results);
+
+// The goal's cells: those of the noise-free scans at the poses within 100 mm
+// (50 mm grid) and 10 deg (5 deg steps) of the world's goal pose - where a
+// robot that stops "at the goal" stops. Ascending, without repeats.
+std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterface& features);
 
 }  // namespace experiments
 }  // namespace bayes_imitation
