@@ -106,6 +106,7 @@ std::string CellText(const ImitationMarkerInput& input) {
   } else {
     out << "n=0 (cell never seen)\n";
   }
+  if (!input.taught_by.empty()) out << input.taught_by << "\n";
   if (input.decision) {
     const PolicyDecision& d = *input.decision;
     const bool fallback = d.source == PolicyDecision::Source::kNearestCell;

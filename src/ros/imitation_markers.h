@@ -30,6 +30,9 @@ struct ImitationMarkerInput {
   std::string cell_description;
   // Statistics shown for the cell (the used cell in run mode), if any.
   std::optional<CellStats> stats;
+  // Run mode: who taught that cell ("taught by session 3 at 02:15-02:40
+  // (100%)", DecisionExplainer::TaughtBy); "" shows no line.
+  std::string taught_by;
   // Run mode: the policy's decision; nullopt in learn mode.
   std::optional<PolicyDecision> decision;
   Driver driver = Driver::kOperator;
@@ -46,9 +49,9 @@ constexpr char kCommandNamespace[] = "command";
 
 // Builds the imitation view: six cones (triangle fans from the laser out to
 // each cone's nearest reading, coloured red near to green far), outlines of the
-// two chosen cones (a thick, b thin), a text with the cell, its statistics, the
-// fallback and who drives, and an arrow of the command (the chord of the arc
-// driven in one second). Starts with a DELETEALL so nothing stale remains.
+// two chosen cones (a thick, b thin), a text with the cell, its statistics, who
+// taught it (run mode), the fallback and who drives, and an arrow of the
+// command (the chord of the arc driven in one second). Starts with a DELETEALL so nothing stale remains.
 visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput& input);
 
 // The text of the cell marker (also logged by tools and tests).

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <std_msgs/String.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -40,8 +41,13 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
     }
     feature_model_ = feature_model;
     policy_ = std::make_unique<Policy>(feature_model_, model.table, options_.policy);
-    ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen", options_.model_path.c_str(),
-             model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount());
+    explainer_ = std::make_unique<DecisionExplainer>(model);
+    const std::string sessions =
+        model.has_provenance ? std::to_string(model.inputs.size()) + " teaching session(s)"
+                             : "no provenance (explanations say 'unknown')";
+    ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen, %s", options_.model_path.c_str(),
+             model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount(),
+             sessions.c_str());
   } else {
     feature_model_ = std::make_shared<PaperFeatureModel>();
     live_learner_ = std::make_unique<Learner>(feature_model_);
@@ -68,6 +74,8 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
   odom_subscriber_ =
       node_handle_.subscribe("odom", 10, &ImitationNode::HandleOdometry, this, no_delay);
   if (run) {
+    explanation_publisher_ =
+        node_handle_.advertise<std_msgs::String>("imitation/explanation", 1, /*latch=*/true);
     set_autonomy_server_ = node_handle_.advertiseService("imitation/set_autonomy",
                                                          &ImitationNode::HandleSetAutonomy, this);
     resume_server_ =
@@ -110,9 +118,19 @@ void ImitationNode::HandleScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     Record(scan, msg->header.stamp);
   }
   // After the command went out: the view is not on the scan -> cmd_vel path.
+  if (decision) PublishExplanation(*decision);
   if (options_.publish_markers && marker_publisher_.getNumSubscribers() > 0) {
     PublishMarkers(scan, *msg, decision, driver);
   }
+}
+
+void ImitationNode::PublishExplanation(const PolicyDecision& decision) {
+  std::string text = explainer_->Explain(decision);
+  if (text == last_explanation_) return;
+  std_msgs::String msg;
+  msg.data = text;
+  explanation_publisher_.publish(msg);
+  last_explanation_ = std::move(text);
 }
 
 Driver ImitationNode::RunStep(const Scan& scan, const ros::Time& now, PolicyDecision* decision) {
@@ -233,6 +251,7 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
   const CellTable& table = policy_ ? policy_->table() : live_learner_->table();
   const std::optional<int> shown = decision ? decision->used_cell : input.cell;
   if (shown && table.At(*shown).translation_mm_s.n() > 0) input.stats = table.At(*shown);
+  if (explainer_ && shown) input.taught_by = explainer_->TaughtBy(*shown);
   input.decision = decision;
   input.driver = driver;
   input.command_trans_mm_s = limiter_.last_trans_mm_s();
@@ -249,14 +268,13 @@ bool ImitationNode::LearnOnExit() {
   }
   try {
     // Learn from the log as written (integer XY pairs), exactly as the learn
-    // tool would from the same file.
+    // tool would from the same file: one teaching session, with provenance.
     ScanLogReader reader(options_.log_path);
-    Learner learner(feature_model_);
     Model model;
     model.feature_model = feature_model_->Name();
-    const ModelInput input = LearnFromSource(&reader, &learner);
-    model.inputs.push_back(input);
-    model.table = learner.table();
+    model.table = CellTable(feature_model_->CellCount());
+    model.has_provenance = true;
+    const ModelInput input = LearnSession(&reader, *feature_model_, &model);
     SaveModel(options_.model_path, model);
     ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen",
              options_.model_path.c_str(), static_cast<long long>(input.records),

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -12,6 +13,7 @@
 #include <std_srvs/Trigger.h>
 
 #include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/explain.h"
 #include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/policy.h"
@@ -25,7 +27,10 @@ namespace bayes_imitation {
 // commands, hands them to the core (log writer, policy, drive arbiter,
 // velocity limiter) and publishes cmd_vel and the rviz markers.
 //
-// Topics: scan, odom, teleop/cmd_vel in; cmd_vel, imitation/markers out.
+// Topics: scan, odom, teleop/cmd_vel in; cmd_vel, imitation/markers out, and
+// in run mode imitation/explanation (std_msgs/String, latched, sent when it
+// changes): which cell the command came from and which teaching sessions
+// taught it (DecisionExplainer), also shown in the rviz text.
 // Services: imitation/set_autonomy (SetBool: pause / resume),
 // imitation/resume (Trigger: end the operator's takeover now).
 class ImitationNode {
@@ -61,12 +66,15 @@ class ImitationNode {
   void Record(const Scan& scan, const ros::Time& stamp);
   void PublishMarkers(const Scan& scan, const sensor_msgs::LaserScan& msg,
                       const std::optional<PolicyDecision>& decision, Driver driver);
+  // Publishes the explanation of `decision` when it differs from the last one.
+  void PublishExplanation(const PolicyDecision& decision);
 
   const ImitationOptions options_;
   ros::NodeHandle node_handle_;
   std::shared_ptr<const FeatureModelInterface> feature_model_;
   const PaperFeatureModel* paper_model_ = nullptr;  // for the cones; null for other models
   std::unique_ptr<Policy> policy_;                  // run mode only
+  std::unique_ptr<DecisionExplainer> explainer_;    // run mode only
   std::unique_ptr<Learner> live_learner_;           // learn mode: statistics shown in rviz
   std::unique_ptr<ScanLogWriter> log_;
   DriveArbiter arbiter_;
@@ -74,6 +82,7 @@ class ImitationNode {
 
   ros::Publisher cmd_vel_publisher_;
   ros::Publisher marker_publisher_;
+  ros::Publisher explanation_publisher_;
   ros::Subscriber scan_subscriber_;
   ros::Subscriber operator_subscriber_;
   ros::Subscriber odom_subscriber_;
@@ -84,6 +93,7 @@ class ImitationNode {
   std::optional<nav_msgs::Odometry> last_odom_;
   std::optional<ros::Time> log_start_;
   std::optional<ros::Time> last_command_time_;
+  std::string last_explanation_;
   bool stopped_ = true;  // the last command sent was a stop (or none was sent)
   int64_t records_written_ = 0;
   int64_t next_scan_id_ = 1;

@@ -164,6 +164,12 @@ TEST_F(ImitationLearnTest, RecordsEveryScanWithTheOdometryVelocitiesAndLearnsOnE
   EXPECT_NEAR(model.table.At(75).translation_mm_s.mean(), -100.0, 1e-9);
   ASSERT_EQ(model.inputs.size(), 1u);
   EXPECT_EQ(model.inputs[0].records, 50);
+  // With provenance, as the learn tool writes it: one session, one segment
+  // (the scans came without a pause), so explain and unlearn work on it.
+  EXPECT_TRUE(model.has_provenance);
+  EXPECT_EQ(model.inputs[0].session, 1);
+  EXPECT_EQ(model.inputs[0].segments.size(), 1u);
+  EXPECT_EQ(model.contributions.size(), 2u);  // cells 75 and 150
 }
 
 TEST_F(ImitationLearnTest, CommandedVelocitiesWhenAskedFor) {

@@ -104,6 +104,18 @@ TEST(ImitationMarkersTest, TextNamesCellStatisticsFallbackAndDriver) {
   EXPECT_EQ(marker->text, text);
 }
 
+// Run mode: who taught the cell, on its own line after the statistics; no
+// line when nothing is given (learn mode).
+TEST(ImitationMarkersTest, TextSaysWhoTaughtTheCell) {
+  ImitationMarkerInput input = Cell75Input();
+  EXPECT_EQ(CellText(input).find("taught by"), std::string::npos);
+  input.taught_by = "taught by session 3 at 02:15-02:40 (100%)";
+  const std::string text = CellText(input);
+  EXPECT_NE(text.find("w 30 +- 0 deg/s\ntaught by session 3 at 02:15-02:40 (100%)\nfallback: no"),
+            std::string::npos)
+      << text;
+}
+
 TEST(ImitationMarkersTest, TextStandsWhereItIsPut) {
   ImitationMarkerInput input = Cell75Input();
   input.text_frame = "map";

@@ -14,9 +14,13 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/SetBool.h>
+#include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "bayes_imitation/core/welford.h"
 #include "test/ros/imitation_test_util.h"
@@ -47,6 +51,53 @@ std::string WriteKnownModel() {
   model.table.Mutable(75).translation_mm_s = Welford::FromMoments(10, kNearTrans, 0.0);
   model.table.Mutable(75).rotation_deg_s = Welford::FromMoments(10, kNearRot, 0.0);
   const std::string path = TempPath("known.model");
+  SaveModel(path, model);
+  return path;
+}
+
+// A model with provenance, learned as the learn tool does from two logs
+// written here. Session 1 (teach.log): cell 150 from 00:10 to 00:20, then
+// after a pause cell 75 from 02:15 to 02:40 (segment 2, 8 samples). Session 2
+// (fix.log): cell 75 at 00:00-00:01 (2 samples). Cell 75 keeps the known
+// model's v = -100 mm/s, w = 30 deg/s.
+std::string WriteTaughtModel() {
+  Scan far;
+  far.ranges_mm.fill(kMaxRangeMm);
+  Scan front = far;
+  front.ranges_mm[80] = 250.0;
+  const auto record = [](int64_t id, double time_s, const Scan& scan, double v, double w) {
+    ScanLogRecord r;
+    r.scan_id = id;
+    r.time_s = time_s;
+    r.scan = scan;
+    r.scan.time_s = time_s;
+    r.trans_mm_s = v;
+    r.rot_deg_s = w;
+    return r;
+  };
+  const std::string teach = TempPath("teach.log"), fix = TempPath("fix.log");
+  {
+    ScanLogWriter writer(teach);
+    for (int i = 0; i <= 10; ++i) writer.Write(record(1 + i, 10.0 + i, far, 400, 20));
+    for (int i = 0; i < 8; ++i) {
+      writer.Write(record(100 + i, 135.0 + 25.0 * i / 7.0, front, kNearTrans, kNearRot));
+    }
+  }
+  {
+    ScanLogWriter writer(fix);
+    writer.Write(record(1, 0.0, front, kNearTrans, kNearRot));
+    writer.Write(record(2, 1.0, front, kNearTrans, kNearRot));
+  }
+  Model model;
+  model.has_provenance = true;
+  const PaperFeatureModel paper;
+  SegmentOptions options;
+  options.gap_s = 30.0;  // learn --segment-gap 30: only the pause splits
+  for (const std::string& log : {teach, fix}) {
+    ScanLogReader reader(log);
+    LearnSession(&reader, paper, &model, options);
+  }
+  const std::string path = TempPath("taught.model");
   SaveModel(path, model);
   return path;
 }
@@ -292,6 +343,92 @@ TEST_F(ImitationRunTest, PauseStopsAndResumeDrivesAgain) {
   ASSERT_TRUE(ros::service::call("imitation/set_autonomy", resume));
   ASSERT_TRUE(ScanAndWait(PaperScan(true), &c));
   EXPECT_NEAR(c.linear, kNearTrans / 1000.0, 1e-9);
+}
+
+// Run mode explains each decision on imitation/explanation (only when it
+// changes) and in the rviz text: the cell and who taught it.
+TEST_F(ImitationRunTest, PublishesWhoTaughtTheCurrentCell) {
+  model_path_ = WriteTaughtModel();
+  std::mutex mutex;
+  std::vector<std::string> explanations;
+  std::string marker_text;
+  ros::Subscriber explanation_sub = nh_.subscribe<std_msgs::String>(
+      "imitation/explanation", 10, [&](const std_msgs::String::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        explanations.push_back(msg->data);
+      });
+  ros::Subscriber marker_sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "imitation/markers", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& m : msg->markers) {
+          if (m.ns == "cell_text") marker_text = m.text;
+        }
+      });
+  StartNode();
+  ASSERT_TRUE(WaitFor([&] { return explanation_sub.getNumPublishers() > 0; }, 10.0));
+  const auto explanation_count = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return explanations.size();
+  };
+  const auto explanation_at = [&](size_t i) {
+    std::lock_guard<std::mutex> lock(mutex);
+    return explanations.at(i);
+  };
+
+  Command c;
+  ASSERT_TRUE(ScanAndWait(PaperScan(false), &c));
+  ASSERT_TRUE(WaitFor([&] { return explanation_count() >= 1; }, 2.0));
+  EXPECT_EQ(explanation_at(0), "cell 150: taught by session 1.1 at 00:10-00:20 (100%)");
+  ASSERT_TRUE(ScanAndWait(PaperScan(true), &c));
+  EXPECT_NEAR(c.linear, kNearTrans / 1000.0, 1e-9);
+  ASSERT_TRUE(WaitFor([&] { return explanation_count() >= 2; }, 2.0));
+  EXPECT_EQ(explanation_at(1),
+            "cell 75: taught by session 1.2 at 02:15-02:40 (80%), "
+            "session 2 at 00:00-00:01 (20%)");
+  // The same cell again: nothing new is sent.
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(ScanAndWait(PaperScan(true), &c));
+  ros::WallDuration(0.3).sleep();
+  EXPECT_EQ(explanation_count(), 2u);
+
+  // The rviz text carries the same (markers go out once rviz listens).
+  const auto text_has = [&](const std::string& needle) {
+    std::lock_guard<std::mutex> lock(mutex);
+    return marker_text.find(needle) != std::string::npos;
+  };
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        scan_pub_.publish(PaperScan(true));
+        return text_has("taught by session 1.2 at 02:15-02:40 (80%)");
+      },
+      5.0))
+      << marker_text;
+  node_->Signal(SIGINT);
+  EXPECT_EQ(node_->WaitForExit(20.0), 0) << node_->Output();
+}
+
+// A model without provenance (as older learn tools wrote them) still runs;
+// the explanation says who taught the cell is unknown.
+TEST_F(ImitationRunTest, ExplanationOfAModelWithoutProvenance) {
+  std::mutex mutex;
+  std::string last;
+  ros::Subscriber sub = nh_.subscribe<std_msgs::String>(
+      "imitation/explanation", 10, [&](const std_msgs::String::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        last = msg->data;
+      });
+  StartNode();
+  ASSERT_TRUE(WaitFor([&] { return sub.getNumPublishers() > 0; }, 10.0));
+  Command c;
+  ASSERT_TRUE(ScanAndWait(PaperScan(false), &c));
+  EXPECT_TRUE(WaitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return last == "cell 150: taught by: unknown (model without provenance)";
+      },
+      2.0))
+      << last;
+  node_->Signal(SIGINT);
+  EXPECT_EQ(node_->WaitForExit(20.0), 0) << node_->Output();
 }
 
 TEST_F(ImitationRunTest, MissingModelExitsWithAClearError) {
