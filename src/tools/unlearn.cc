@@ -1,6 +1,7 @@
 // unlearn: removes what one teaching session (or one segment of it) taught.
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "bayes_imitation/core/learn_from_source.h"
@@ -40,7 +41,8 @@ const ToolSpec kSpec{
     "MODEL"};
 
 // Without provenance: learn the log alone and remove it with Unmerge.
-void UnlearnLog(const std::string& path, LoadedModel* loaded, const std::string& log) {
+// Returns what was removed, for the summary printed once NEW is written.
+std::string UnlearnLog(const std::string& path, LoadedModel* loaded, const std::string& log) {
   Model& model = loaded->model;
   if (model.has_provenance) {
     throw UsageError(path + " has provenance: use --session ID (see `explain " + path + "`)");
@@ -67,8 +69,8 @@ void UnlearnLog(const std::string& path, LoadedModel* loaded, const std::string&
     throw std::runtime_error(log + " was not learned into " + path + ": " + e.what());
   }
   model.inputs.erase(it);
-  std::cout << "unlearn: removed " << log << ": " << input.records << " records, "
-            << input.records - input.skipped_no_cell << " samples\n";
+  return "unlearn: removed " + log + ": " + std::to_string(input.records) + " records, " +
+         std::to_string(input.records - input.skipped_no_cell) + " samples\n";
 }
 
 int Unlearn(const ParsedArgs& args) {
@@ -80,8 +82,9 @@ int Unlearn(const ParsedArgs& args) {
   if (session.has_value() == log.has_value()) throw UsageError("give one of --session ID, --log LOG");
   LoadedModel loaded = LoadModelFile(path);
   Model& model = loaded.model;
+  std::ostringstream summary;
   if (log) {
-    UnlearnLog(path, &loaded, *log);
+    summary << UnlearnLog(path, &loaded, *log);
   } else {
     ContributionId id;
     try {
@@ -102,13 +105,13 @@ int Unlearn(const ParsedArgs& args) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(path + ": " + e.what());
     }
-    std::cout << "unlearn: removed " << what << ": " << removal.records << " records, "
-              << removal.samples << " samples from " << removal.cells.size() << " cell(s)";
-    if (removal.cells_emptied > 0) std::cout << ", " << removal.cells_emptied << " now unseen";
-    std::cout << "\n";
+    summary << "unlearn: removed " << what << ": " << removal.records << " records, "
+            << removal.samples << " samples from " << removal.cells.size() << " cell(s)";
+    if (removal.cells_emptied > 0) summary << ", " << removal.cells_emptied << " now unseen";
+    summary << "\n";
   }
-  SaveModel(*output, model);
-  std::cout << "unlearn: wrote " << *output << ", " << model.table.SeenCells() << " of "
+  SaveModel(*output, model);  // nothing is reported as removed unless NEW is written
+  std::cout << summary.str() << "unlearn: wrote " << *output << ", " << model.table.SeenCells() << " of "
             << model.table.CellCount() << " cells seen\n";
   return 0;
 }

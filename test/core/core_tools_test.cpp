@@ -504,6 +504,11 @@ TEST_F(ToolsTest, UnlearnAndExplainErrors) {
   EXPECT_NE(run.err.find("unlearn: error: " + model + ": no session 9 in the model (sessions: 1)"),
             std::string::npos)
       << run.err;
+  // NEW cannot be written: an error naming it, and nothing reported as removed.
+  run = Exec(UNLEARN_EXE, model + " --session 1 -o " + dir_.File("no/such/dir/x.yaml"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("no/such/dir/x.yaml:0: file: "), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("removed"), std::string::npos) << run.out;
   EXPECT_EQ(Exec(UNLEARN_EXE, model + " --session x -o " + dir_.File("x.yaml")).status, 2);
   EXPECT_EQ(Exec(UNLEARN_EXE, model + " --session 1").status, 2);  // no -o
   EXPECT_EQ(Exec(UNLEARN_EXE, model + " -o " + dir_.File("x.yaml")).status, 2);
