@@ -28,6 +28,7 @@
   <depend>box2d</depend>
   <depend>urdfdom</depend>
 
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
