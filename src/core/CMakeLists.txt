@@ -15,6 +15,7 @@ add_library(bayes_imitation_core
   robot_params.cc
   scan_log.cc
   scan_resampling.cc
+  side_weighted_feature_model.cc
   velocity_limiter.cc
   welford.cc
 )

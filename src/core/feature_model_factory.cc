@@ -1,10 +1,12 @@
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/side_weighted_feature_model.h"
 
 namespace bayes_imitation {
 
 std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& name) {
   if (name == "paper") return std::make_unique<PaperFeatureModel>();
+  if (name == "side_weighted") return std::make_unique<SideWeightedFeatureModel>();
   return nullptr;
 }
 

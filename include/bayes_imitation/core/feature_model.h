@@ -25,7 +25,8 @@ class FeatureModelInterface {
   virtual std::string DescribeCell(int cell) const = 0;
 };
 
-// Creates a feature model by name ("paper"); returns nullptr for an unknown name.
+// Creates a feature model by name ("paper", "side_weighted"); returns nullptr
+// for an unknown name.
 std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& name);
 
 }  // namespace bayes_imitation
