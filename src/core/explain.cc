@@ -51,6 +51,15 @@ std::vector<CellTeacher> TeachersOf(const Model& model, int cell) {
         t.last_scan_id = s->last_scan_id;
       }
     }
+    // When the segment was in this cell, if the model knows (it does for
+    // sessions learned with provenance): narrower than the whole segment.
+    if (c->range && c->session != 0) {
+      t.has_time = true;
+      t.start_s = c->range->first_s;
+      t.end_s = c->range->last_s;
+      t.first_scan_id = c->range->first_scan_id;
+      t.last_scan_id = c->range->last_scan_id;
+    }
     teachers.push_back(std::move(t));
   }
   std::stable_sort(teachers.begin(), teachers.end(), [](const CellTeacher& a, const CellTeacher& b) {

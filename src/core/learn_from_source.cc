@@ -48,6 +48,7 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
   // The current segment's samples per cell, flushed into contributions when
   // the next segment starts.
   std::vector<CellStats> segment_cells(static_cast<size_t>(feature_model.CellCount()));
+  std::vector<ContributionRange> segment_ranges(segment_cells.size());
   std::vector<int> segment_touched;
   std::vector<CellContribution> added;
   ModelSegment segment;
@@ -63,6 +64,7 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
       c.stats.translation_mm_s = Normalized(stats.translation_mm_s);
       c.stats.rotation_deg_s = Normalized(stats.rotation_deg_s);
       stats = CellStats();
+      c.range = segment_ranges[static_cast<size_t>(cell)];
       added.push_back(std::move(c));
     }
     segment_touched.clear();
@@ -92,7 +94,14 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
     const std::optional<int> cell = feature_model.Cell(record.scan);
     if (cell) {
       CellStats& stats = segment_cells[static_cast<size_t>(*cell)];
-      if (stats.translation_mm_s.n() == 0) segment_touched.push_back(*cell);
+      ContributionRange& range = segment_ranges[static_cast<size_t>(*cell)];
+      if (stats.translation_mm_s.n() == 0) {
+        segment_touched.push_back(*cell);
+        range.first_s = record.time_s;
+        range.first_scan_id = record.scan_id;
+      }
+      range.last_s = record.time_s;
+      range.last_scan_id = record.scan_id;
       stats.translation_mm_s.Add(record.trans_mm_s);
       stats.rotation_deg_s.Add(record.rot_deg_s);
     } else {

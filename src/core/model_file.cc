@@ -127,6 +127,14 @@ std::string EmitModel(const Model& model) {
       out << YAML::Key << "cell" << YAML::Value << c.cell;
       out << YAML::Key << "session" << YAML::Value << c.session;
       out << YAML::Key << "segment" << YAML::Value << c.segment;
+      if (c.range) {
+        out << YAML::Key << "first_s" << YAML::Value << c.range->first_s;
+        out << YAML::Key << "last_s" << YAML::Value << c.range->last_s;
+        out << YAML::Key << "first_scan_id" << YAML::Value
+            << static_cast<long long>(c.range->first_scan_id);
+        out << YAML::Key << "last_scan_id" << YAML::Value
+            << static_cast<long long>(c.range->last_scan_id);
+      }
       EmitWelford(&out, "translation", c.stats.translation_mm_s);
       EmitWelford(&out, "rotation", c.stats.rotation_deg_s);
       out << YAML::EndMap;
@@ -376,7 +384,9 @@ class ModelReader {
       const YAML::Node entry = node[i];
       const std::string prefix = "contributions[" + std::to_string(i) + "]";
       ExpectMap(entry, prefix);
-      CheckKeys(entry, prefix + ".", {"cell", "session", "segment", "translation", "rotation"});
+      CheckKeys(entry, prefix + ".",
+                {"cell", "session", "segment", "first_s", "last_s", "first_scan_id",
+                 "last_scan_id", "translation", "rotation"});
       CellContribution c;
       const YAML::Node cell_node = Require(entry, "cell", prefix + ".");
       c.cell = static_cast<int>(BoundedInt(cell_node, prefix + ".cell"));
@@ -388,6 +398,20 @@ class ModelReader {
                                               prefix + ".session"));
       c.segment = static_cast<int>(BoundedInt(Require(entry, "segment", prefix + "."),
                                               prefix + ".segment"));
+      // When the segment taught the cell: all four keys or none (session 0).
+      if (entry["first_s"] || entry["last_s"] || entry["first_scan_id"] ||
+          entry["last_scan_id"]) {
+        ContributionRange range;
+        range.first_s = Double(Require(entry, "first_s", prefix + "."), prefix + ".first_s");
+        const YAML::Node last = Require(entry, "last_s", prefix + ".");
+        range.last_s = Double(last, prefix + ".last_s");
+        if (range.last_s < range.first_s) Fail(last, prefix + ".last_s", "before first_s");
+        range.first_scan_id =
+            Int(Require(entry, "first_scan_id", prefix + "."), prefix + ".first_scan_id");
+        range.last_scan_id =
+            Int(Require(entry, "last_scan_id", prefix + "."), prefix + ".last_scan_id");
+        c.range = range;
+      }
       c.stats.translation_mm_s =
           ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
       c.stats.rotation_deg_s =

@@ -300,6 +300,10 @@ std::string CheckProvenance(const Model& model) {
       if (!input) return where + ": no such session in inputs";
       if (!FindSegment(*input, c.segment)) return where + ": no such segment in its session";
     }
+    if (c.range) {
+      if (c.session == 0) return where + ": session 0 has no time range";
+      if (c.range->last_s < c.range->first_s) return where + ": last_s before first_s";
+    }
     if (c.stats.translation_mm_s.n() <= 0) return where + ": n must be > 0";
     if (c.stats.translation_mm_s.n() != c.stats.rotation_deg_s.n()) {
       return where + ": translation n and rotation n differ";

@@ -382,7 +382,8 @@ TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
   const size_t bad_line = run.out.find("session 2.2");
   ASSERT_NE(bad_line, std::string::npos) << run.out;
   EXPECT_NE(run.out.find("14%", bad_line), std::string::npos) << run.out;  // 10 of 70
-  EXPECT_NE(run.out.find("-30.0 deg/s  02:15-02:16  scans 1020..1039", bad_line),
+  // Its obstacle records are the even i = 20..38: scans 1020..1038 at 135.0..136.8 s.
+  EXPECT_NE(run.out.find("-30.0 deg/s  02:15-02:16  scans 1020..1038", bad_line),
             std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("session 1 "), std::string::npos);

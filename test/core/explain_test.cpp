@@ -132,6 +132,28 @@ TEST(ExplainTest, DecisionExplanations) {
             "cell 75: taught by: unknown (model without provenance)");
 }
 
+// The time shown is when the segment was in the cell, not the whole segment.
+TEST(ExplainTest, TimeRangeIsWhenTheSegmentWasInTheCell) {
+  const Scan far = FarScan(), front = FarScan({{80, 250}});  // cells 150 and 75
+  // One segment 00:00-01:39 (a record a second); cell 75 from 00:40 to 00:49.
+  std::vector<ScanLogRecord> drive;
+  for (int i = 0; i < 100; ++i) {
+    drive.push_back(MakeRecord(i + 1, i, i >= 40 && i < 50 ? front : far, 300, 0));
+  }
+  Model model;
+  model.has_provenance = true;
+  VectorSource source("drive.log", drive);
+  SegmentOptions gap;
+  gap.gap_s = 2.0;
+  LearnSession(&source, PaperFeatureModel(), &model, gap);
+  ASSERT_EQ(model.inputs[0].segments.size(), 1u);
+  EXPECT_EQ(TaughtBySummary(model, 75), "taught by session 1 at 00:40-00:49 (100%)");
+  EXPECT_EQ(TaughtBySummary(model, 150), "taught by session 1 at 00:00-01:39 (100%)");
+  EXPECT_NE(ExplainCell(model, PaperFeatureModel(), 75).find("00:40-00:49  scans 41..50  drive.log"),
+            std::string::npos)
+      << ExplainCell(model, PaperFeatureModel(), 75);
+}
+
 TEST(ExplainTest, ClockFormat) {
   EXPECT_EQ(FormatClock(0.0), "00:00");
   EXPECT_EQ(FormatClock(59.99), "00:59");

@@ -267,8 +267,23 @@ TEST_F(ModelFileTest, ProvenanceRoundTripIsBitExact) {
   for (const char* needle : {"contributions:", "    session: 1", "    segments:",
                              "      - {segment: 2, records: 100, skipped_no_cell: 0, "
                              "first_scan_id: 200, last_scan_id: 299, start_s: 70",
-                             "  - {cell: 75, session: 1, segment: 1, translation: {n: "}) {
+                             "  - {cell: 75, session: 1, segment: 1, first_s: "}) {
     EXPECT_NE(text.find(needle), std::string::npos) << needle << "\n" << text.substr(0, 1500);
+  }
+  // When each segment taught each cell: between its first and last record,
+  // and exactly a record's time and scan id.
+  for (const CellContribution& c : loaded.contributions) {
+    ASSERT_TRUE(c.range.has_value()) << c.cell;
+    const ModelSegment& s = loaded.inputs[c.session - 1].segments[c.segment - 1];
+    EXPECT_GE(c.range->first_s, s.start_s);
+    EXPECT_LE(c.range->last_s, s.end_s);
+    EXPECT_LE(c.range->first_scan_id, c.range->last_scan_id);
+    EXPECT_GE(c.range->first_scan_id, s.first_scan_id);
+    EXPECT_LE(c.range->last_scan_id, s.last_scan_id);
+    const ContributionRange& saved = *model.contributions[&c - &loaded.contributions[0]].range;
+    EXPECT_TRUE(SameBits(c.range->first_s, saved.first_s));
+    EXPECT_TRUE(SameBits(c.range->last_s, saved.last_s));
+    EXPECT_EQ(c.range->last_scan_id, saved.last_scan_id);
   }
 }
 
@@ -304,9 +319,20 @@ TEST_F(ModelFileTest, ProvenanceValidation) {
     WriteText(path, text);
     return LoadError(path);
   };
+  // The first `from` after `anchor`.
+  const auto edit_after = [&](const std::string& anchor, const std::string& from,
+                              const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from, text.find(anchor));
+    EXPECT_NE(text.find(anchor), std::string::npos) << anchor;
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    WriteText(path, text);
+    return LoadError(path);
+  };
   // A contribution whose count does not add up to its cell's.
-  std::string error = edit("  - {cell: 75, session: 1, segment: 1, translation: {n: ",
-                           "  - {cell: 75, session: 1, segment: 1, translation: {n: 1");
+  std::string error = edit_after("  - {cell: 75, session: 1, segment: 1,", "translation: {n: ",
+                                 "translation: {n: 1");
   EXPECT_NE(error.find(": contributions["), std::string::npos) << error;
   EXPECT_NE(error.find("translation n and rotation n differ"), std::string::npos) << error;
   error = edit("  - {cell: 75, session: 1, segment: 1,", "  - {cell: 75, session: 9, segment: 1,");
@@ -316,6 +342,20 @@ TEST_F(ModelFileTest, ProvenanceValidation) {
   error = edit("  - {cell: 75, session: 1, segment: 1,", "  - {cell: 999, session: 1, segment: 1,");
   EXPECT_NE(error.find("contributions["), std::string::npos) << error;
   EXPECT_NE(error.find(".cell: 999 outside 0..179"), std::string::npos) << error;
+  error = edit_after("  - {cell: 75, session: 1, segment: 1,", "last_s: ", "last_s: -1");
+  EXPECT_NE(error.find("].last_s: before first_s"), std::string::npos) << error;
+  error = edit_after("  - {cell: 75, session: 1, segment: 1,", "first_scan_id: ", "first_scan_id: x");
+  EXPECT_NE(error.find("].first_scan_id: "), std::string::npos) << error;
+  {
+    // A range with first_s but no last_s: all four keys or none.
+    std::string text = good;
+    const size_t key = text.find("last_s: ", text.find("  - {cell: 75, session: 1, segment: 1,"));
+    ASSERT_NE(key, std::string::npos);
+    text.erase(key, text.find(", ", key) + 2 - key);
+    WriteText(path, text);
+    error = LoadError(path);
+    EXPECT_NE(error.find("].last_s: missing"), std::string::npos) << error;
+  }
   error = edit("    session: 1\n", "");
   EXPECT_NE(error.find(": inputs[0].session: missing"), std::string::npos) << error;
   error = edit("segment: 2, records: 100,", "segment: 2, records: 101,");

@@ -106,6 +106,20 @@ TEST_F(ProvenanceTest, SegmentsStartAtTimeGapsAndBackwardTime) {
   EXPECT_DOUBLE_EQ(c75[1]->stats.rotation_deg_s.mean(), -45.0);
   EXPECT_DOUBLE_EQ(c75[2]->stats.translation_mm_s.mean(), 600.0);
   EXPECT_EQ(ContributionsOf(model, 150).size(), 1u);
+  // When each segment was in the cell: cell 75 in segment 1 at scans 1, 2
+  // (0.0, 0.5 s), cell 150 at scan 3 (1.4 s) only, not the whole segment.
+  ASSERT_TRUE(c75[0]->range.has_value());
+  EXPECT_EQ(c75[0]->range->first_s, 0.0);
+  EXPECT_EQ(c75[0]->range->last_s, 0.5);
+  EXPECT_EQ(c75[0]->range->first_scan_id, 1);
+  EXPECT_EQ(c75[0]->range->last_scan_id, 2);
+  const CellContribution& c150 = *ContributionsOf(model, 150).front();
+  ASSERT_TRUE(c150.range.has_value());
+  EXPECT_EQ(c150.range->first_s, 1.4);
+  EXPECT_EQ(c150.range->last_s, 1.4);
+  EXPECT_EQ(c150.range->first_scan_id, 3);
+  EXPECT_EQ(c75[2]->range->first_scan_id, 9);  // segment 3: scan 9 only (10 has no cell)
+  EXPECT_EQ(c75[2]->range->last_scan_id, 9);
   EXPECT_EQ(model.table.At(75).translation_mm_s.n(), 5);
   EXPECT_DOUBLE_EQ(model.table.At(75).translation_mm_s.mean(), 360.0);  // (100 + 200 + 400 + 500 + 600) / 5
   EXPECT_EQ(CheckProvenance(model), "");

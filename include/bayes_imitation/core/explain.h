@@ -17,8 +17,10 @@ struct CellTeacher {
   int segment = 0;               // 0: session 0 (learned before provenance)
   std::string path;              // the session's input ("" for session 0 without inputs)
   bool has_time = false;         // start_s / end_s are known (not session 0)
-  double start_s = 0.0, end_s = 0.0;  // the segment's time range in its log
-  int64_t first_scan_id = 0, last_scan_id = 0;  // and its scan ids
+  // When in its log the segment taught the cell: its first and last record
+  // in the cell (the whole segment for a contribution without a range).
+  double start_s = 0.0, end_s = 0.0;
+  int64_t first_scan_id = 0, last_scan_id = 0;  // and their scan ids
   CellStats stats;               // what it taught the cell
   double share = 0.0;            // its samples / the cell's samples, 0..1
 };

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,12 +45,21 @@ struct ModelInput {
   std::vector<ModelSegment> segments;  // in time order; empty without provenance
 };
 
+// When within its segment a contribution was taught: the first and last
+// record of the segment that fell into the cell.
+struct ContributionRange {
+  double first_s = 0.0, last_s = 0.0;  // their time:, s since the start of the log
+  int64_t first_scan_id = 0, last_scan_id = 0;  // their scanIId:
+};
+
 // What one segment of one session taught one cell: its own accumulators.
 struct CellContribution {
   int cell = 0;
   int session = 0;  // ModelInput::session
   int segment = 0;  // ModelSegment::id; 0 for session 0
   CellStats stats;
+  // Unknown for session 0 (learned before provenance).
+  std::optional<ContributionRange> range;
 };
 
 // A learned CPT with the name of its feature model and where it came from.
