@@ -128,6 +128,7 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
                      std::tie(b.cell, b.session, b.segment);
             });
   RecomputeTotals(&updated, touched);
+  updated.next_session_id = input.session + 1;
   updated.inputs.push_back(std::move(input));
   *model = std::move(updated);
   return model->inputs.back();

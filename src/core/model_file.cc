@@ -74,6 +74,9 @@ std::string EmitModel(const Model& model) {
   out << YAML::Key << "translation" << YAML::Value << kTranslationUnit;
   out << YAML::Key << "rotation" << YAML::Value << kRotationUnit;
   out << YAML::EndMap;
+  if (model.has_provenance) {
+    out << YAML::Key << "next_session" << YAML::Value << NextSessionId(model);
+  }
   out << YAML::Key << "inputs" << YAML::Value << YAML::BeginSeq;
   for (const ModelInput& input : model.inputs) {
     out << YAML::BeginMap;
@@ -175,7 +178,8 @@ class ModelReader {
     // Version 1 had no provenance: its keys are unknown there.
     if (version >= 2) {
       CheckKeys(root, "",
-                {"format_version", "feature_model", "units", "inputs", "cells", "contributions"});
+                {"format_version", "feature_model", "units", "next_session", "inputs", "cells",
+                 "contributions"});
     } else {
       CheckKeys(root, "", {"format_version", "feature_model", "units", "inputs", "cells"});
     }
@@ -209,6 +213,17 @@ class ModelReader {
     model.has_provenance = static_cast<bool>(contributions);
     model.inputs = ReadInputs(Require(root, "inputs", ""), model.has_provenance);
     model.table = ReadCells(Require(root, "cells", ""), static_cast<int>(cell_count));
+    if (const YAML::Node next = root["next_session"]) {
+      if (!model.has_provenance) Fail(next, "next_session", "given without contributions");
+      model.next_session_id = static_cast<int>(BoundedInt(next, "next_session"));
+      for (const ModelInput& input : model.inputs) {
+        if (input.session >= model.next_session_id) {
+          Fail(next, "next_session",
+               std::to_string(model.next_session_id) + " is not above session " +
+                   std::to_string(input.session));
+        }
+      }
+    }
     if (model.has_provenance) {
       model.contributions = ReadContributions(contributions, static_cast<int>(cell_count));
       const std::string problem = CheckProvenance(model);

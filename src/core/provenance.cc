@@ -84,7 +84,7 @@ const ModelSegment* FindSegment(const ModelInput& input, int segment) {
 }
 
 int NextSessionId(const Model& model) {
-  int next = 1;
+  int next = std::max(1, model.next_session_id);
   for (const ModelInput& input : model.inputs) next = std::max(next, input.session + 1);
   for (const CellContribution& c : model.contributions) next = std::max(next, c.session + 1);
   return next;
@@ -153,6 +153,8 @@ Removal RemoveContribution(Model* model, const ContributionId& id) {
   // A session of one segment is that segment.
   const bool whole_session = !segment || input->segments.size() == 1;
 
+  // The removed id stays taken.
+  model->next_session_id = NextSessionId(*model);
   Removal removal;
   std::set<int> cells;
   std::vector<CellContribution> kept;
@@ -212,6 +214,7 @@ int MergeModelInto(Model* model, const Model& other) {
     return 0;
   }
   const int offset = NextSessionId(*model) - 1;
+  const int next = offset + NextSessionId(other);
   // Session 0 of both: one contribution per cell, merged.
   std::map<int, CellStats> legacy;
   std::vector<CellContribution> merged;
@@ -246,6 +249,7 @@ int MergeModelInto(Model* model, const Model& other) {
     if (input.session != 0) input.session += offset;
     model->inputs.push_back(std::move(input));
   }
+  model->next_session_id = next;
   std::vector<int> all(static_cast<size_t>(model->table.CellCount()));
   for (int c = 0; c < model->table.CellCount(); ++c) all[static_cast<size_t>(c)] = c;
   RecomputeTotals(model, all);
@@ -262,6 +266,10 @@ std::string CheckProvenance(const Model& model) {
     if (input.session == 0) {
       if (!input.segments.empty()) return "session 0 (before provenance) cannot have segments";
       continue;
+    }
+    if (model.next_session_id != 0 && input.session >= model.next_session_id) {
+      return "session " + std::to_string(input.session) + " is not below next_session " +
+             std::to_string(model.next_session_id);
     }
     if (!sessions.insert(input.session).second) {
       return "session " + std::to_string(input.session) + " appears twice";

@@ -323,7 +323,16 @@ TEST_F(ToolsTest, AddThenUnlearnIsTheIdentity) {
   EXPECT_EQ(LoadModel(model).inputs.size(), 2u);
   run = Exec(UNLEARN_EXE, model + " --session 2 -o " + back);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(ReadText(back), original);
+  // The same file but for the next session id: 2 is not given out again.
+  std::string expected = original;
+  const std::string next = "next_session: 2\n";
+  ASSERT_NE(expected.find(next), std::string::npos) << expected.substr(0, 800);
+  expected.replace(expected.find(next), next.size(), "next_session: 3\n");
+  EXPECT_EQ(ReadText(back), expected);
+  // Teaching again gives a new id.
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + back);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("session 3: " + b), std::string::npos) << run.out;
   // --add to a model that is not there, or of another feature model name.
   run = Exec(LEARN_EXE, "--add " + b + " -o " + dir_.File("none.yaml"));
   EXPECT_EQ(run.status, 1);

@@ -233,6 +233,7 @@ TEST_F(ModelFileTest, ProvenanceRoundTripIsBitExact) {
   SaveModel(path, model);
   const Model loaded = LoadModel(path);
   EXPECT_TRUE(loaded.has_provenance);
+  EXPECT_EQ(loaded.next_session_id, 3);  // sessions 1 and 2
   ASSERT_EQ(loaded.inputs.size(), 2u);
   EXPECT_EQ(loaded.inputs[1].path, "true");
   EXPECT_EQ(loaded.inputs[1].session, 2);
@@ -303,7 +304,8 @@ TEST_F(ModelFileTest, Version1FilesLoadWithoutProvenance) {
   std::string text = ReadText(with);
   text.replace(text.find("format_version: 2"), 17, "format_version: 1");
   WriteText(with, text);
-  EXPECT_NE(LoadError(with).find(": contributions: unknown key"), std::string::npos)
+  // The first provenance key of the file is refused.
+  EXPECT_NE(LoadError(with).find(":19: next_session: unknown key"), std::string::npos)
       << LoadError(with);
 }
 
@@ -356,6 +358,10 @@ TEST_F(ModelFileTest, ProvenanceValidation) {
     error = LoadError(path);
     EXPECT_NE(error.find("].last_s: missing"), std::string::npos) << error;
   }
+  // The next session id must be above every session's.
+  error = edit("next_session: 3\n", "next_session: 2\n");
+  // Line 19: comment, format_version, feature_model (3 + 9 parameters), units (3).
+  EXPECT_NE(error.find(":19: next_session: 2 is not above session 2"), std::string::npos) << error;
   error = edit("    session: 1\n", "");
   EXPECT_NE(error.find(": inputs[0].session: missing"), std::string::npos) << error;
   error = edit("segment: 2, records: 100,", "segment: 2, records: 101,");

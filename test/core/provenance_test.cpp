@@ -200,7 +200,11 @@ TEST_F(ProvenanceTest, AddingThenRemovingIsTheIdentity) {
     EXPECT_TRUE(
         SameWelford(model.table.At(cell).rotation_deg_s, before.table.At(cell).rotation_deg_s));
   }
-  EXPECT_EQ(NextSessionId(model), 3);
+  // Only the next id differs: 3 stays taken, the next session is 4.
+  EXPECT_EQ(NextSessionId(model), 4);
+  Learn(&model, "d.log", RandomSession(10, 7));
+  EXPECT_EQ(model.inputs.back().session, 4);
+  EXPECT_EQ(CheckProvenance(model), "");
 }
 
 // Removing one takeover (segment) equals learning the log without its records.
@@ -305,6 +309,7 @@ TEST_F(ProvenanceTest, MergeRenumbersSessions) {
   ASSERT_EQ(merged.inputs.size(), 3u);
   EXPECT_EQ(merged.inputs[2].session, 3);
   EXPECT_EQ(merged.inputs[2].path, "b1.log");
+  EXPECT_EQ(NextSessionId(merged), 4);
   EXPECT_EQ(CheckProvenance(merged), "");
   RemoveContribution(&merged, {3, 0});
   for (int cell : kCells) {

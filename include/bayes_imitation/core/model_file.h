@@ -73,6 +73,10 @@ struct Model {
   // by hand) `contributions` is empty and unused.
   bool has_provenance = false;
   std::vector<CellContribution> contributions;  // sorted by cell, session, segment
+  // With provenance: the id the next session gets. Ids are never reused, so
+  // after an unlearn "session 3" still means the removed one in notes and
+  // screenshots. 0: not recorded, derived from the sessions (NextSessionId).
+  int next_session_id = 0;
 };
 
 // A model file that cannot be written, read or is invalid. what() is

@@ -29,7 +29,9 @@ const ModelInput* FindSession(const Model& model, int session);
 // The segment `segment` of `input`, nullptr if there is none.
 const ModelSegment* FindSegment(const ModelInput& input, int segment);
 
-// The smallest session id above every id in the model (1 for a new model).
+// The id the next session gets: the smallest above every id in the model and
+// at least model.next_session_id (ids of removed sessions are not reused; 1
+// for a new model).
 int NextSessionId(const Model& model);
 
 // Gives a model without provenance one: its whole table becomes the single
@@ -58,7 +60,8 @@ struct Removal {
 // Un-teaches a session or a segment: drops its contributions, recomputes the
 // touched cells from the remaining ones (so the result equals learning
 // without it), and removes the session, or the segment and its records from
-// its session (the session too when no segment is left). Throws
+// its session (the session too when no segment is left). The removed
+// session's id is not given to a later session (next_session_id). Throws
 // std::invalid_argument when the model has no provenance or the id names
 // nothing (the message lists the sessions there are).
 Removal RemoveContribution(Model* model, const ContributionId& id);
