@@ -1,4 +1,5 @@
 // explain: which teaching sessions taught a cell, and what.
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -125,9 +126,13 @@ int Explain(const ParsedArgs& args) {
   std::cout << ExplainCell(model, *loaded.feature_model, cell);
   const CellConflict conflict = ConflictOf(model, cell);
   if (conflict.teachers >= 2) {
-    std::cout << "  conflict score " << FormatNumber(conflict.score) << " (translation "
-              << FormatNumber(conflict.translation_score) << ", rotation "
-              << FormatNumber(conflict.rotation_score) << "; from " << kConflictThreshold << " on the teachers disagree)\n";
+    char line[160];
+    std::snprintf(line, sizeof(line),
+                  "  conflict score %.3f (translation %.3f, rotation %.3f; from %.1f on the "
+                  "teachers disagree: see `inspect MODEL --conflicts`)\n",
+                  conflict.score, conflict.translation_score, conflict.rotation_score,
+                  kConflictThreshold);
+    std::cout << line;
   }
   std::cout.flush();
   if (!std::cout) {
