@@ -4,6 +4,8 @@
 //   publishes:  cell (std_msgs/Int32, -1 when the scan has no cell),
 //               cell_description (std_msgs/String, e.g. "D=3 A=15 (cones 3,0)")
 //   parameters: ~feature_model (string, default "paper")
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -15,7 +17,23 @@
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 
+namespace {
+
+constexpr char kUsage[] =
+    "usage: rosrun bayes_imitation cell_node [_feature_model:=paper]\n"
+    "Publishes the feature cell of every scan: subscribes scan (sensor_msgs/LaserScan),\n"
+    "publishes cell (std_msgs/Int32, -1 when the scan has no cell) and cell_description\n"
+    "(std_msgs/String, e.g. \"D=3 A=15 (cones 3,0)\").\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   ros::init(argc, argv, "cell_node");
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");

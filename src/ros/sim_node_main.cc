@@ -1,9 +1,31 @@
 // sim_node: the Box2D P3DX + URG simulator as a ROS node (see sim_node.h).
+#include <cstdio>
+#include <cstring>
+
 #include <ros/ros.h>
 
 #include "sim_node.h"
 
+namespace {
+
+constexpr char kUsage[] =
+    "usage: rosrun bayes_imitation sim_node [_world:=scenario1] [_seed:=0] [_start:=NAME]\n"
+    "       [_speed:=1.0] [_noise_stddev_mm:=0] [_dropout_probability:=0] [_reset_to:=NAME]\n"
+    "       [_cmd_vel_timeout:=0.6] [_odom_rate:=50] [_worlds_dir:=DIR]\n"
+    "The Box2D P3DX + URG simulator: subscribes cmd_vel, publishes scan, odom, tf,\n"
+    "ground_truth, bump, bumped, world_markers (and /clock with use_sim_time).\n"
+    "Services: ~reset (std_srvs/Trigger). Topics in: set_pose, initialpose.\n"
+    "Parameters are described in the README (section \"Simulator\").\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh;
   try {

@@ -1,0 +1,48 @@
+// Every node and the teleop script print their usage on --help and exit 0,
+// before contacting a ROS master (none runs in this test: ROS_MASTER_URI points
+// at a closed port, so a node that tried to register would hang or fail).
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+Result RunWithTimeout(const std::string& command) {
+  Result result;
+  const std::string line = "ROS_MASTER_URI=http://127.0.0.1:1 timeout 10 " + command + " 2>&1";
+  FILE* pipe = popen(line.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+void ExpectUsage(const std::string& command, const std::string& must_mention) {
+  const Result result = RunWithTimeout(command + " --help");
+  EXPECT_EQ(result.exit_code, 0) << command << "\n" << result.output;
+  EXPECT_NE(result.output.find("sage: rosrun bayes_imitation"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find(must_mention), std::string::npos) << result.output;
+}
+
+TEST(NodeHelpTest, CellNode) { ExpectUsage(CELL_NODE_PATH, "cell_description"); }
+TEST(NodeHelpTest, SimNode) { ExpectUsage(SIM_NODE_PATH, "_world:="); }
+TEST(NodeHelpTest, ImitationNode) { ExpectUsage(IMITATION_NODE_PATH, "_mode:=learn|run"); }
+TEST(NodeHelpTest, UrgDriverNode) { ExpectUsage(URG_DRIVER_NODE_PATH, "serial_port"); }
+TEST(NodeHelpTest, TeleopKeyboard) {
+  ExpectUsage(std::string("/usr/bin/python3 ") + TELEOP_KEYBOARD_PATH, "_key_timeout:=");
+}
+
+}  // namespace
