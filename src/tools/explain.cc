@@ -6,6 +6,7 @@
 
 #include "bayes_imitation/core/conflict.h"
 #include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/policy.h"
 #include "bayes_imitation/core/provenance.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "tool_common.h"
@@ -25,7 +26,9 @@ const ToolSpec kSpec{
     "segment that taught it: its id for `unlearn --session`, its share of the\n"
     "cell, its time range (mm:ss) and scan ids in its log, and its means. With\n"
     "--log the scan's own velocities are shown too (e.g. a run-mode log of the\n"
-    "misbehaviour: K is the scanIId: of the bad moment).\n"
+    "misbehaviour: K is the scanIId: of the bad moment). For a cell nobody\n"
+    "taught it names the cell the nearest-cell fallback drives with instead,\n"
+    "and who taught that one.\n"
     "\n"
     "  --cell C        cell number (0..179 for the paper model)\n"
     "  --log LOG       an ARIA-style scan log ...\n"
@@ -124,6 +127,17 @@ int Explain(const ParsedArgs& args) {
     cell = *scan_cell;
   }
   std::cout << ExplainCell(model, *loaded.feature_model, cell);
+  if (model.table.At(cell).translation_mm_s.n() == 0) {
+    // What the robot does there instead: the nearest seen cell's Gaussians.
+    const Policy policy(loaded.feature_model, model.table, PolicyOptions());
+    if (const std::optional<int> used = policy.CellUsedFor(cell)) {
+      std::cout << "with the nearest-cell fallback (the default of imitation_node and simulate) "
+                   "the robot drives as in cell "
+                << *used << ":\n"
+                << ExplainCell(model, *loaded.feature_model, *used);
+      cell = *used;
+    }
+  }
   const CellConflict conflict = ConflictOf(model, cell);
   if (conflict.teachers >= 2) {
     char line[160];

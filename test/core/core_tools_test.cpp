@@ -410,6 +410,13 @@ TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
   EXPECT_EQ(run.status, 0);
   EXPECT_EQ(run.out.find("session 2.2"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("rotation 30.0 deg/s (sd 0.0)"), std::string::npos) << run.out;
+  // Cell 45 (D 2, cones 3,0) is unseen: the nearest seen cell with the same
+  // Angle is 75 (one Distance up), so the robot drives as taught there.
+  run = Exec(EXPLAIN_EXE, fixed + " --cell 45");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("not taught"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("the robot drives as in cell 75:\ncell 75: D=3 A=15"), std::string::npos)
+      << run.out;
   run = Exec(EXPLAIN_EXE, fixed);  // the session listing
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("session 2  " + run_log + ": 20 records, 1 segment(s)"),
