@@ -77,7 +77,8 @@ std::string TeacherId(const Model& model, const CellTeacher& teacher) {
 }
 
 std::string FormatTimeRange(double start_s, double end_s) {
-  return FormatClock(start_s) + "-" + FormatClock(end_s);
+  const std::string start = FormatClock(start_s), end = FormatClock(end_s);
+  return start == end ? start : start + "-" + end;
 }
 
 std::string TaughtBySummary(const Model& model, int cell, int max_teachers) {

@@ -161,6 +161,7 @@ TEST(ExplainTest, ClockFormat) {
   EXPECT_EQ(FormatClock(3600.0 + 62.5), "1:01:02");
   EXPECT_EQ(FormatClock(-1.0), "00:00");
   EXPECT_EQ(FormatTimeRange(135.0, 160.0), "02:15-02:40");
+  EXPECT_EQ(FormatTimeRange(15.1, 15.9), "00:15");
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ std::string TeacherId(const Model& model, const CellTeacher& teacher);
 
 // "mm:ss" ("h:mm:ss" from an hour on), seconds rounded down.
 std::string FormatClock(double seconds);
-// "mm:ss-mm:ss".
+// "mm:ss-mm:ss", or one "mm:ss" when both are the same second.
 std::string FormatTimeRange(double start_s, double end_s);
 
 // One line for the rviz text: "taught by session 3 at 02:15-02:40 (80%),
