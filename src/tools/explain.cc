@@ -50,6 +50,14 @@ int64_t ParseInteger(const std::string& option, const std::string& text) {
   return value;
 }
 
+// "3", or "3.2" for a segment of a session of several (as unlearn takes it).
+std::string TeacherIdOf(const Model& model, int session, int segment) {
+  CellTeacher teacher;
+  teacher.session = session;
+  teacher.segment = segment;
+  return TeacherId(model, teacher);
+}
+
 void ListSessions(const std::string& path, const Model& model) {
   std::cout << "model " << path << ": " << model.table.SeenCells() << " of "
             << model.table.CellCount() << " cells seen\n";
@@ -74,11 +82,19 @@ void ListSessions(const std::string& path, const Model& model) {
                 << s.last_scan_id << ", " << s.records << " records\n";
     }
   }
-  const std::vector<CellConflict> conflicts = WorstConflicts(model, kConflictThreshold, 5);
+  const std::vector<CellConflict> conflicts =
+      WorstConflicts(model, kConflictThreshold, model.table.CellCount());
   if (!conflicts.empty()) {
-    std::cout << "cells whose teachers disagree (see `inspect " << path << " --conflicts`):";
-    for (const CellConflict& c : conflicts) std::cout << " " << c.cell;
-    std::cout << "\n";
+    std::cout << conflicts.size() << " cell(s) whose teachers disagree, worst first:";
+    for (size_t i = 0; i < conflicts.size() && i < 5; ++i) std::cout << " " << conflicts[i].cell;
+    std::cout << (conflicts.size() > 5 ? " ..." : "") << " (see `inspect " << path
+              << " --conflicts`)\n";
+    const std::vector<OddTeacher> odd = OddTeachers(conflicts);
+    if (!odd.empty()) {
+      std::cout << "most often the odd one out there: session "
+                << TeacherIdOf(model, odd[0].session, odd[0].segment) << " (" << odd[0].cells
+                << " cell(s))\n";
+    }
   }
 }
 
@@ -147,6 +163,11 @@ int Explain(const ParsedArgs& args) {
                   conflict.score, conflict.translation_score, conflict.rotation_score,
                   kConflictThreshold);
     std::cout << line;
+    if (conflict.has_odd_one_out && conflict.score >= kConflictThreshold) {
+      std::cout << "  odd one out: session "
+                << TeacherIdOf(model, conflict.odd_session, conflict.odd_segment)
+                << " (its mean is furthest from the other teachers')\n";
+    }
   }
   std::cout.flush();
   if (!std::cout) {

@@ -29,7 +29,9 @@ const ToolSpec kSpec{
     "                 (an unseen cell has n 0 and zeros; distance/angle -1 for\n"
     "                 feature models other than paper)\n"
     "  --conflicts    the cells whose session segments disagree (conflict\n"
-    "                 score >= 0.5, worst first) with what each segment taught:\n"
+    "                 score >= 0.5, worst first) with what each segment taught,\n"
+    "                 and the odd one out (of 3+ teachers, the one whose mean\n"
+    "                 is furthest from the others'), counted over all cells:\n"
     "                 score = between / (between + within + floor^2) of the\n"
     "                 segments' velocities, floors 50 mm/s and 5 deg/s\n"
     "  --top N        at most N cells in --conflicts (default 10)\n"
@@ -98,20 +100,46 @@ void PrintTable(const std::string& path, const LoadedModel& loaded) {
   }
 }
 
+// "3", or "3.2" for a segment of a session of several (as unlearn takes it).
+std::string IdOf(const Model& model, int session, int segment) {
+  CellTeacher teacher;
+  teacher.session = session;
+  teacher.segment = segment;
+  return TeacherId(model, teacher);
+}
+
 void PrintConflicts(const LoadedModel& loaded, size_t top) {
   const Model& model = loaded.model;
   if (!model.has_provenance) {
     std::cout << "conflicts: unknown, the model has no provenance (format version 1)\n";
     return;
   }
-  const std::vector<CellConflict> conflicts = WorstConflicts(model, kConflictThreshold, top);
-  std::cout << "conflicts (score >= " << kConflictThreshold << ", worst first): "
-            << conflicts.size() << (conflicts.size() == top ? " shown" : "") << "\n";
-  for (const CellConflict& c : conflicts) {
-    std::printf("cell %d  %s  score %.3f (translation %.3f, rotation %.3f), %d teachers\n",
+  const std::vector<CellConflict> all =
+      WorstConflicts(model, kConflictThreshold, model.table.CellCount());
+  std::cout << "conflicts: " << all.size() << " cell(s) with score >= " << kConflictThreshold;
+  if (all.size() > top) std::cout << ", the worst " << top << " shown";
+  std::cout << "\n";
+  // The session segment that most often commands the opposite of the others
+  // is the first suspect.
+  const std::vector<OddTeacher> odd = OddTeachers(all);
+  if (!odd.empty()) {
+    std::cout << "odd one out (mean furthest from the other teachers'):";
+    for (size_t i = 0; i < odd.size() && i < 5; ++i) {
+      std::cout << (i ? "," : "") << " session " << IdOf(model, odd[i].session, odd[i].segment)
+                << " in " << odd[i].cells << " cell(s)";
+    }
+    std::cout << "\n";
+  }
+  for (size_t i = 0; i < all.size() && i < top; ++i) {
+    const CellConflict& c = all[i];
+    std::printf("cell %d  %s  score %.3f (translation %.3f, rotation %.3f), %d teachers",
                 c.cell, loaded.feature_model->DescribeCell(c.cell).c_str(), c.score,
                 c.translation_score, c.rotation_score, c.teachers);
     std::fflush(stdout);
+    if (c.has_odd_one_out) {
+      std::cout << ", odd one out: session " << IdOf(model, c.odd_session, c.odd_segment);
+    }
+    std::cout << "\n";
     const std::string text = ExplainCell(model, *loaded.feature_model, c.cell);
     // The teacher lines of ExplainCell, without its header lines.
     std::istringstream lines(text);

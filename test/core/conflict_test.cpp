@@ -92,5 +92,39 @@ TEST(ConflictTest, WorstFirstAndLimited) {
   EXPECT_EQ(WorstConflicts(model, 0.5, 1).size(), 1u);
 }
 
+// Of three sessions the one turning the other way is the odd one out: its
+// mean -30 lies 60 from the others' +30; session 1's +30 lies only 30 from
+// the mean 0 of sessions 2 and 3.
+TEST(ConflictTest, OddOneOutIsTheMinority) {
+  const Model model = SessionsInCell75(
+      {std::vector<double>(10, 30.0), std::vector<double>(10, 30.0), std::vector<double>(5, -30.0)});
+  const CellConflict c = ConflictOf(model, 75);
+  EXPECT_EQ(c.teachers, 3);
+  ASSERT_TRUE(c.has_odd_one_out);
+  EXPECT_EQ(c.odd_session, 3);
+  EXPECT_EQ(c.odd_segment, 1);
+  // Two sessions: neither is a minority.
+  EXPECT_FALSE(
+      ConflictOf(SessionsInCell75({std::vector<double>(10, 30.0), std::vector<double>(3, -30.0)}), 75)
+          .has_odd_one_out);
+}
+
+TEST(ConflictTest, OddTeachersCountsCells) {
+  CellConflict a, b, c, d;
+  a.has_odd_one_out = b.has_odd_one_out = c.has_odd_one_out = true;
+  a.odd_session = 3;
+  b.odd_session = 1;
+  b.odd_segment = 2;
+  c.odd_session = 3;
+  d.odd_session = 1;  // no odd one out: not counted
+  const std::vector<OddTeacher> odd = OddTeachers({a, b, c, d});
+  ASSERT_EQ(odd.size(), 2u);
+  EXPECT_EQ(odd[0].session, 3);
+  EXPECT_EQ(odd[0].cells, 2);
+  EXPECT_EQ(odd[1].session, 1);
+  EXPECT_EQ(odd[1].segment, 2);
+  EXPECT_EQ(odd[1].cells, 1);
+}
+
 }  // namespace
 }  // namespace bayes_imitation

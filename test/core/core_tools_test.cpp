@@ -383,6 +383,14 @@ TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
   EXPECT_NE(run.out.find("cell 75  D=3 A=15 (cones 3,0)  score "), std::string::npos) << run.out;
   EXPECT_EQ(run.out.find("cell 150"), std::string::npos) << run.out;  // all agree there
   EXPECT_NE(run.out.find("session 2.2"), std::string::npos) << run.out;
+  // Of its three teachers takeover 2.2 is the odd one out: -30 lies 60 from
+  // the others' +30, session 1's +30 only 30 from the mean 0 of 2.1 and 2.2.
+  EXPECT_NE(run.out.find("conflicts: 1 cell(s) with score >= 0.5\n"
+                         "odd one out (mean furthest from the other teachers'): session 2.2 in "
+                         "1 cell(s)\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("3 teachers, odd one out: session 2.2\n"), std::string::npos) << run.out;
 
   // The robot misbehaved at scan 1030 of the run: who taught that?
   run = Exec(EXPLAIN_EXE, model + " --log " + run_log + " --scan 1030");
@@ -397,6 +405,14 @@ TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
       << run.out;
   EXPECT_NE(run.out.find("session 1 "), std::string::npos);
   EXPECT_NE(run.out.find("conflict score"), std::string::npos);
+  EXPECT_NE(run.out.find("  odd one out: session 2.2 (its mean"), std::string::npos) << run.out;
+  run = Exec(EXPLAIN_EXE, model);  // the session listing names the suspect too
+  EXPECT_NE(run.out.find("1 cell(s) whose teachers disagree, worst first: 75 (see"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("most often the odd one out there: session 2.2 (1 cell(s))"),
+            std::string::npos)
+      << run.out;
 
   run = Exec(UNLEARN_EXE, model + " --session 2.2 -o " + fixed);
   ASSERT_EQ(run.status, 0) << run.err;

@@ -28,12 +28,25 @@ struct ConflictOptions {
 // each segment is consistent but they command different things (one turns
 // left where another turns right: the Gaussian's mean is then a command none
 // of them gave). The cell's score is the larger of the two velocities'.
+//
+// The odd one out is the teacher whose mean, in the velocity with the higher
+// score, lies furthest from the mean of all the other teachers' samples
+// (ties: fewer samples, then session and segment order). It is only named
+// with three or more teachers: of two that disagree, neither is a minority.
 struct CellConflict {
   int cell = 0;
   int teachers = 0;  // contributions (session segments) of the cell
   double translation_score = 0.0;
   double rotation_score = 0.0;
   double score = 0.0;  // max of the two
+  bool has_odd_one_out = false;
+  int odd_session = 0, odd_segment = 0;  // CellContribution::session / segment
+};
+
+// How often a teacher is the odd one out of the flagged cells.
+struct OddTeacher {
+  int session = 0, segment = 0;
+  int cells = 0;  // flagged cells where it is the odd one out
 };
 
 // The conflict of one cell; all zeros without provenance.
@@ -43,6 +56,11 @@ CellConflict ConflictOf(const Model& model, int cell, const ConflictOptions& opt
 // max_cells of them.
 std::vector<CellConflict> WorstConflicts(const Model& model, double min_score, size_t max_cells,
                                          const ConflictOptions& options = {});
+
+// Over `conflicts` (e.g. all of WorstConflicts): the teachers that are the
+// odd one out, most cells first (ties: session, segment order). The first is
+// the demonstration to look at first.
+std::vector<OddTeacher> OddTeachers(const std::vector<CellConflict>& conflicts);
 
 }  // namespace bayes_imitation
 
