@@ -146,6 +146,14 @@ int Learn(const ParsedArgs& args) {
   int64_t records = 0, no_cell = 0, bad = 0;
   std::vector<std::string> session_lines;
   for (const auto& source : sources) {
+    // Teaching the same file twice counts its samples twice: say so.
+    for (const ModelInput& earlier : model.inputs) {
+      if (earlier.path == source->Description() && earlier.bytes == source->Bytes()) {
+        std::cerr << "learn: warning: " << earlier.path << " is already session "
+                  << earlier.session << " of the model; learning it again counts it twice\n";
+        break;
+      }
+    }
     const ModelInput& input =
         LearnSession(source.get(), *feature_model, &model, segment_options, std::ref(progress));
     const std::vector<std::string>& messages = source->bad_record_messages();

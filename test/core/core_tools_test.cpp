@@ -333,6 +333,13 @@ TEST_F(ToolsTest, AddThenUnlearnIsTheIdentity) {
   run = Exec(LEARN_EXE, "--add " + b + " -o " + back);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("session 3: " + b), std::string::npos) << run.out;
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
+  // The same file once more is learned, with a warning.
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + back);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("learn: warning: " + b + " is already session 3 of the model"),
+            std::string::npos)
+      << run.err;
   // --add to a model that is not there, or of another feature model name.
   run = Exec(LEARN_EXE, "--add " + b + " -o " + dir_.File("none.yaml"));
   EXPECT_EQ(run.status, 1);
