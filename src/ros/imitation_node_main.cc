@@ -24,7 +24,8 @@ constexpr char kUsage[] =
     "usage: rosrun bayes_imitation imitation_node [_mode:=learn|run] [_log:=FILE] "
     "[_model:=FILE] [_learn_on_exit:=true] [_velocity_source:=odom|command] ...\n"
     "Teaches (learn) or runs (run) the paper's imitation policy.\n"
-    "Topics: scan, odom, teleop/cmd_vel -> cmd_vel, imitation/markers.\n"
+    "Topics: scan, odom, teleop/cmd_vel -> cmd_vel, imitation/markers, and in run mode\n"
+    "imitation/explanation (std_msgs/String: the cell and who taught it, docs/explain.md).\n"
     "Services (run): imitation/set_autonomy (std_srvs/SetBool), imitation/resume "
     "(std_srvs/Trigger).\n"
     "All parameters are listed in the README (section \"Teach and run\").\n";
