@@ -42,7 +42,7 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
-  --feature-model NAME   feature model (default paper)
+  --feature-model NAME   feature model: paper (default) or side_weighted
   --quiet                no progress lines
   --help                 this text
 )";

@@ -1,11 +1,17 @@
 #include "bayes_imitation/experiments/evaluation.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/scan_log.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 
 #include "bayes_imitation/experiments/teaching.h"
@@ -149,6 +155,37 @@ TEST(EvaluationTest, OperatorAloneReachesEveryGoalAndLapsStraight) {
       }
     }
   }
+}
+
+// The operator's demonstrations are ordinary ARIA-style logs: learning the
+// log with the core's reader (what `learn` does with a human session) gives
+// the table teach learned, up to the log's whole-mm XY pairs: a reading
+// comes back up to 1 mm longer, which moves a scan whose two nearest cones
+// tie (a flat wall) or whose nearest reading sits at a Distance boundary.
+TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {1.5};
+  options.seed = 5;
+  options.log_path = testing::TempDir() + "/teaching_log_test.log";
+  const Model taught = RunTeaching(world, options).back().model;
+  Learner learner(std::shared_ptr<const FeatureModelInterface>(CreateFeatureModel("paper")));
+  ScanLogReader reader(options.log_path);
+  const ModelInput input = LearnFromSource(&reader, &learner);
+  std::remove(options.log_path.c_str());
+  EXPECT_EQ(input.records, 900);  // 90 s of operator-driven scans at 10 Hz
+  int64_t total = 0, moved = 0;
+  for (int cell = 0; cell < taught.table.CellCount(); ++cell) {
+    const CellStats& a = taught.table.At(cell);
+    const CellStats& b = learner.table().At(cell);
+    total += a.translation_mm_s.n();
+    moved += std::abs(a.translation_mm_s.n() - b.translation_mm_s.n());
+    if (a.translation_mm_s.n() >= 50) {
+      EXPECT_NEAR(a.translation_mm_s.mean(), b.translation_mm_s.mean(), 10.0) << cell;
+    }
+  }
+  EXPECT_EQ(total, 900);
+  EXPECT_LE(moved, 2 * 45);  // each moved scan counts twice; at most 5 % of the scans move
 }
 
 }  // namespace
