@@ -37,6 +37,7 @@ OperatorDriveResult DriveWithOperator(const sim::WorldSpec& world, const Operato
       result.max_lateral_mm = std::max(result.max_lateral_mm, tracker.lateral_mm());
       result.min_clearance_mm = std::min(result.min_clearance_mm, clearance.FootprintClearanceMm(pose));
       const sim::Twist2D command = op.Command(sim.time_s(), pose);
+      if (command.trans_mm_s < -20.0) result.reversing_s += 1.0 / world.robot.laser.rate_hz;
       sim.SetVel(command.trans_mm_s);
       sim.SetRotVel(command.rot_deg_s);
       if (route.loop() ? tracker.best_s_mm() >= lap_end : op.Done()) {

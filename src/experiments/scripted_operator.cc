@@ -38,14 +38,26 @@ sim::Twist2D ScriptedOperator::Intended(double time_s, const Pose2D& pose) {
   s_mm_ = route_.ProjectNear(p, s_mm_, 300.0, 800.0).s_mm;
   const double c = clearance_->FootprintClearanceMm(pose);
 
+  // Backing away from something in front, a person also turns the robot
+  // back towards the route, so that driving on does not close in again
+  // (backing straight along a wall it is nearly parallel to gains little
+  // clearance and ends in a loop of short back-ups). The back-up ends with
+  // enough clearance, or once the route lies ahead and driving on opens the gap.
+  const auto back_up = [&]() -> sim::Twist2D {
+    const sim::PointMm carrot = route_.PointAt(route_.loop() ? s_mm_ + options_.lookahead_mm
+                                                             : std::min(s_mm_ + options_.lookahead_mm, route_.Length()));
+    const double bearing = std::atan2(carrot.y_mm - p.y_mm, carrot.x_mm - p.x_mm) * 180.0 / M_PI;
+    const double err = sim::AngleDiffDeg(bearing, pose.theta_deg);
+    return {-100.0, Clamp(options_.turn_gain * err, -options_.max_rot_deg_s / 2, options_.max_rot_deg_s / 2)};
+  };
+  const bool closing_in = clearance_->FootprintClearanceMm(Ahead(pose, 30.0)) < c;
   if (phase_ == OperatorPhase::kBackUp) {
-    if (c >= 2.0 * options_.backup_clearance_mm) phase_ = OperatorPhase::kFollow;
-    else return {-100.0, 0.0};
+    if (c >= 2.0 * options_.backup_clearance_mm || !closing_in) phase_ = OperatorPhase::kFollow;
+    else return back_up();
   }
-  if (phase_ == OperatorPhase::kFollow && c < options_.backup_clearance_mm &&
-      clearance_->FootprintClearanceMm(Ahead(pose, 30.0)) < c) {
+  if (phase_ == OperatorPhase::kFollow && c < options_.backup_clearance_mm && closing_in) {
     phase_ = OperatorPhase::kBackUp;
-    return {-100.0, 0.0};
+    return back_up();
   }
 
   const double dist_goal = std::hypot(goal_.pose.x_mm - p.x_mm, goal_.pose.y_mm - p.y_mm);

@@ -66,6 +66,21 @@ TEST(ScriptedOperatorTest, FollowsTheLeftWallForLaps) {
   }
 }
 
+// Taking over a robot that drifted against the central obstacle of scenario
+// 2, nearly parallel to it and closing in (footprint 51 mm from its lower
+// edge at y = 700: 480 + 150 cos 8 + 150 sin 8 = 649), the operator backs off
+// turning back to the route, briefly, instead of a loop of straight back-ups
+// along the edge (that once made a fifth of scenario 2's teaching data).
+TEST(ScriptedOperatorTest, BacksOffAnEdgeBrieflyAndDrivesOn) {
+  const sim::WorldSpec world = World("scenario2");
+  OperatorOptions options;
+  options.seed = 3;
+  const OperatorDriveResult r = DriveWithOperator(world, options, Pose2D{2000, 480, 8});
+  ExpectReachesGoal(world, r);
+  EXPECT_GT(r.reversing_s, 0.0);
+  EXPECT_LT(r.reversing_s, 2.0);
+}
+
 TEST(ScriptedOperatorTest, ReactionDelayKeepsWhatTheRobotDidThenActs) {
   const sim::WorldSpec world = World("box");
   const ClearanceMap clearance(world);

@@ -22,6 +22,7 @@ struct OperatorDriveResult {
   double max_lateral_mm = 0.0;   // farthest from the route
   double min_clearance_mm = 0.0; // closest footprint gap to a wall or obstacle
   int64_t scans = 0;
+  double reversing_s = 0.0;  // time it commanded driving backwards (< -20 mm/s)
 };
 
 // The operator alone drives the robot from `start` (the world's first start
