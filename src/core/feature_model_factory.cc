@@ -10,4 +10,6 @@ std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& nam
   return nullptr;
 }
 
+std::string KnownFeatureModelNames() { return "paper, side_weighted"; }
+
 }  // namespace bayes_imitation

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   const std::unique_ptr<bayes_imitation::FeatureModelInterface> model =
       bayes_imitation::CreateFeatureModel(model_name);
   if (!model) {
-    ROS_FATAL("cell_node: unknown ~feature_model '%s' (known: paper)", model_name.c_str());
+    ROS_FATAL("cell_node: unknown ~feature_model '%s' (known: %s)", model_name.c_str(),
+              bayes_imitation::KnownFeatureModelNames().c_str());
     return 1;
   }
   ROS_INFO("cell_node: feature_model=%s (%d cells)", model_name.c_str(), model->CellCount());

@@ -12,14 +12,14 @@ namespace {
 
 const ToolSpec kSpec{
     "cells",
-    "Usage: cells LOG [--csv] [--feature-model paper] [--skip-bad-records]\n"
+    "Usage: cells LOG [--csv] [--feature-model NAME] [--skip-bad-records]\n"
     "\n"
     "Prints, for every record of an ARIA-style scan log, the features of its\n"
     "scan: Distance (1..6), Angle (0..29) and cell (0..179) of the paper.\n"
     "\n"
     "  --csv                    CSV: scan_id,distance,angle,cell (a scan with\n"
     "                           no cell prints -1 for all three)\n"
-    "  --feature-model NAME     feature model (default: paper)\n"
+    "  --feature-model NAME     feature model: paper (default) or side_weighted\n"
     "  --skip-bad-records       drop malformed records (reported on stderr)\n"
     "  -h, --help               this help\n"
     "\n"
@@ -56,11 +56,6 @@ int Cells(const ParsedArgs& args) {
   }
   for (const std::string& message : reader.bad_record_messages()) {
     std::cerr << "cells: skipped bad record: " << message << "\n";
-  }
-  std::cout.flush();
-  if (!std::cout) {
-    std::cerr << "cells: error: cannot write to standard output\n";
-    return 1;
   }
   return 0;
 }

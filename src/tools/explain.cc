@@ -169,11 +169,6 @@ int Explain(const ParsedArgs& args) {
                 << " (its mean is furthest from the other teachers')\n";
     }
   }
-  std::cout.flush();
-  if (!std::cout) {
-    std::cerr << "explain: error: cannot write to standard output\n";
-    return 1;
-  }
   return 0;
 }
 

@@ -172,11 +172,6 @@ int Inspect(const ParsedArgs& args) {
   } else {
     PrintTable(path, loaded);
   }
-  std::cout.flush();
-  if (!std::cout) {
-    std::cerr << "inspect: error: cannot write to standard output\n";
-    return 1;
-  }
   return 0;
 }
 

@@ -23,7 +23,7 @@ constexpr int kMaxBadMessages = 10;               // bad records listed by name
 
 const ToolSpec kSpec{
     "learn",
-    "Usage: learn LOG... -o MODEL [--feature-model paper] [--skip-bad-records]\n"
+    "Usage: learn LOG... -o MODEL [--feature-model NAME] [--skip-bad-records]\n"
     "       learn [LOG...] --bag FILE [--scan-topic scan] [--vel-topic odom] -o MODEL\n"
     "       learn --add LOG... -o MODEL     (teach more: add sessions to MODEL)\n"
     "\n"

@@ -73,7 +73,15 @@ int RunTool(const ToolSpec& spec, int argc, char** argv,
     }
   }
   try {
-    return body(ParseArgs(spec, argc, argv));
+    const int status = body(ParseArgs(spec, argc, argv));
+    // A tool's output is its result: a full disk or a closed pipe must not
+    // look like success.
+    std::cout.flush();
+    if (status == 0 && !std::cout) {
+      std::cerr << spec.name << ": error: cannot write to standard output\n";
+      return 1;
+    }
+    return status;
   } catch (const UsageError& e) {
     std::cerr << spec.name << ": error: " << e.what() << "\n"
               << "Try '" << spec.name << " --help'.\n";
@@ -86,7 +94,8 @@ int RunTool(const ToolSpec& spec, int argc, char** argv,
 
 std::shared_ptr<const FeatureModelInterface> FeatureModelByName(const std::string& name) {
   std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel(name);
-  if (!model) throw UsageError("unknown feature model '" + name + "' (known: paper)");
+  if (!model) throw UsageError("unknown feature model '" + name + "' (known: " +
+                               KnownFeatureModelNames() + ")");
   return model;
 }
 

@@ -97,13 +97,29 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   EXPECT_NE(run.err.find("missing -o MODEL"), std::string::npos) << run.err;
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("unknown feature model 'fancy'"), std::string::npos);
+  EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted)"),
+            std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("unknown option --bogus"), std::string::npos);
   EXPECT_EQ(Exec(INSPECT_EXE, "a b").status, 2);
   EXPECT_EQ(Exec(MERGE_EXE, "x.yaml").status, 2);  // no -o
   EXPECT_EQ(Exec(CELLS_EXE, "").status, 2);
+}
+
+// A tool whose result is its output must fail when the output cannot be
+// written (a full disk: /dev/full refuses every write).
+TEST_F(ToolsTest, OutputThatCannotBeWrittenIsAnError) {
+  const std::string log = MakeLog("out.log", 0, 20, 3);
+  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + dir_.File("out.yaml")).status, 0);
+  for (const std::string& command :
+       {std::string(CELLS_EXE) + " " + log + " --csv", std::string(INSPECT_EXE) + " " +
+        dir_.File("out.yaml"), std::string(EXPLAIN_EXE) + " " + dir_.File("out.yaml")}) {
+    const ToolRun run = Exec(command, ">/dev/full");
+    EXPECT_EQ(run.status, 1) << command;
+    EXPECT_NE(run.err.find("error: cannot write to standard output"), std::string::npos)
+        << command << ": " << run.err;
+  }
 }
 
 TEST_F(ToolsTest, LearnReportsBadInputWithFileLineField) {

@@ -29,6 +29,10 @@ class FeatureModelInterface {
 // for an unknown name.
 std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& name);
 
+// The names CreateFeatureModel knows, comma separated ("paper, side_weighted"),
+// for error messages that list the choices.
+std::string KnownFeatureModelNames();
+
 }  // namespace bayes_imitation
 
 #endif  // BAYES_IMITATION_CORE_FEATURE_MODEL_H_
