@@ -38,6 +38,7 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --operator-noise X     scale of the operator's command noise (default 1: 10 mm/s, 2 deg/s)
   --reaction-delay S     operator reaction delay in s (default 0.3)
   --cruise MM_S          operator straight-line speed (default 300)
+  --hold-at-goal S       how long the operator holds still at qf (default 3)
   --no-takeover          ablation: only full demonstrations from q0, no autonomous runs
   --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
@@ -65,6 +66,8 @@ int Main(const ParsedArgs& args) {
   }
   if (auto v = args.Value("--reaction-delay")) options.op.reaction_delay_s = ParseDoubleOption("--reaction-delay", *v);
   if (auto v = args.Value("--cruise")) options.op.cruise_mm_s = ParseDoubleOption("--cruise", *v);
+  if (auto v = args.Value("--hold-at-goal")) options.op.hold_at_goal_s = ParseDoubleOption("--hold-at-goal", *v);
+  if (!(options.op.hold_at_goal_s >= 0)) throw UsageError("--hold-at-goal must not be negative");
   if (auto v = args.Value("--lost-no-progress")) options.lost.no_progress_s = ParseDoubleOption("--lost-no-progress", *v);
   if (auto v = args.Value("--lost-off-route")) options.lost.off_route_mm = ParseDoubleOption("--lost-off-route", *v);
   if (auto v = args.Value("--lost-touch")) options.lost.about_to_touch_mm = ParseDoubleOption("--lost-touch", *v);
@@ -117,7 +120,7 @@ int main(int argc, char** argv) {
   spec.name = "teach";
   spec.usage = kUsage;
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
-                        "--operator-noise", "--reaction-delay", "--cruise", "--lost-no-progress",
+                        "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
                         "--lost-off-route", "--lost-touch", "--feature-model"};
   spec.flag_options = {"--no-takeover", "--quiet"};
   spec.max_positional = 0;
