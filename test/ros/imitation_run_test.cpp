@@ -23,6 +23,7 @@
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "bayes_imitation/core/welford.h"
+#include "test/core/core_test_util.h"
 #include "test/ros/imitation_test_util.h"
 
 namespace bayes_imitation {
@@ -65,16 +66,7 @@ std::string WriteTaughtModel() {
   far.ranges_mm.fill(kMaxRangeMm);
   Scan front = far;
   front.ranges_mm[80] = 250.0;
-  const auto record = [](int64_t id, double time_s, const Scan& scan, double v, double w) {
-    ScanLogRecord r;
-    r.scan_id = id;
-    r.time_s = time_s;
-    r.scan = scan;
-    r.scan.time_s = time_s;
-    r.trans_mm_s = v;
-    r.rot_deg_s = w;
-    return r;
-  };
+  const auto& record = testing_util::MakeRecord;
   const std::string teach = TempPath("teach.log"), fix = TempPath("fix.log");
   {
     ScanLogWriter writer(teach);
