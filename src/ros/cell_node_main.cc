@@ -4,8 +4,6 @@
 //   publishes:  cell (std_msgs/Int32, -1 when the scan has no cell),
 //               cell_description (std_msgs/String, e.g. "D=3 A=15 (cones 3,0)")
 //   parameters: ~feature_model (string, default "paper")
-#include <cstdio>
-#include <cstring>
 #include <memory>
 #include <string>
 
@@ -16,6 +14,7 @@
 
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/ros/msg_conversion.h"
+#include "bayes_imitation/ros/node_usage.h"
 
 namespace {
 
@@ -28,12 +27,7 @@ constexpr char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-  }
+  if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "cell_node");
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");

@@ -2,13 +2,12 @@
 // Parameters: see src/ros/imitation_options.h and the README.
 #include <atomic>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
 #include <exception>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_usage.h"
 #include "src/ros/imitation_node.h"
 #include "src/ros/imitation_options.h"
 
@@ -33,12 +32,7 @@ constexpr char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-  }
+  if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "imitation_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);

@@ -1,9 +1,7 @@
 // sim_node: the Box2D P3DX + URG simulator as a ROS node (see sim_node.h).
-#include <cstdio>
-#include <cstring>
-
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_usage.h"
 #include "sim_node.h"
 
 namespace {
@@ -20,12 +18,7 @@ constexpr char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-  }
+  if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh;
   try {

@@ -3,27 +3,26 @@
 
 #include <ros/ros.h>
 
-#include <cstdio>
-#include <cstring>
-
+#include "bayes_imitation/ros/node_usage.h"
 #include "urg_driver_node.h"
 
+namespace {
+
+constexpr char kUsage[] =
+    "Usage: rosrun bayes_imitation urg_driver_node [_serial_port:=/dev/ttyACM0] ...\n"
+    "Hokuyo URG (SCIP 2.0) driver. Publishes sensor_msgs/LaserScan on scan and\n"
+    "diagnostic_msgs/DiagnosticArray on /diagnostics.\n"
+    "Private parameters (urg_node's names):\n"
+    "  serial_port (/dev/ttyACM0)  serial_baud (115200: 19200, 38400, 57600, 115200)\n"
+    "  frame_id (laser)  angle_min (-3.15 rad)  angle_max (3.15 rad), clamped to the\n"
+    "  sensor  cluster (1)  skip (0)  time_offset (0 s)  error_limit (4 consecutive\n"
+    "  bad scans before a reconnect)  read_timeout (1 s)  reconnect_max (4 s)\n"
+    "  diagnostics_period (1 s)\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf(
-          "Usage: rosrun bayes_imitation urg_driver_node [_serial_port:=/dev/ttyACM0] ...\n"
-          "Hokuyo URG (SCIP 2.0) driver. Publishes sensor_msgs/LaserScan on scan and\n"
-          "diagnostic_msgs/DiagnosticArray on /diagnostics.\n"
-          "Private parameters (urg_node's names):\n"
-          "  serial_port (/dev/ttyACM0)  serial_baud (115200: 19200, 38400, 57600, 115200)\n"
-          "  frame_id (laser)  angle_min (-3.15 rad)  angle_max (3.15 rad), clamped to the\n"
-          "  sensor  cluster (1)  skip (0)  time_offset (0 s)  error_limit (4 consecutive\n"
-          "  bad scans before a reconnect)  read_timeout (1 s)  reconnect_max (4 s)\n"
-          "  diagnostics_period (1 s)\n");
-      return 0;
-    }
-  }
+  if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "urg_driver_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
