@@ -91,6 +91,35 @@ TEST(ConesFeatureModelTest, HandComputedCells) {
   EXPECT_EQ(model.Cell(mixed, At(1500, 500, 0)), 552);
 }
 
+// The spec's paper examples as cones cells.
+TEST(ConesFeatureModelTest, PaperExamples) {
+  const ConesFeatureModel model;
+  // r[0] = 700 (cone 0 -> 1), r[160] = 450 (cone 5 -> 0), the rest 2:
+  // 1 + 2 (3 + 9 + 27 + 81) + 0 * 243 = 1 + 240 = 241 (paper cell 145).
+  EXPECT_EQ(model.Cell(FarScan({{0, 700}, {160, 450}})), 241);
+  // r[26] = 300, r[27] = 310: cones 0 and 1 -> 0, the rest 2:
+  // 2 (9 + 27 + 81 + 243) = 720 (paper cell 60).
+  EXPECT_EQ(model.Cell(FarScan({{26, 300}, {27, 310}})), 720);
+}
+
+// Why cones has no coarse model: one cones cell holds scans of two paper
+// cells, and one paper cell scans of two cones cells.
+TEST(ConesFeatureModelTest, DoesNotDetermineThePaperCell) {
+  const ConesFeatureModel cones;
+  const PaperFeatureModel paper;
+  // r[80] = 250 and 450: both cone 3 level 0 (674); paper D = 3 (75) and
+  // D = lround(4.5) = 5 (30 * 4 + 15 = 135).
+  EXPECT_EQ(cones.Cell(FarScan({{80, 250}})), 674);
+  EXPECT_EQ(cones.Cell(FarScan({{80, 450}})), 674);
+  EXPECT_EQ(paper.Cell(FarScan({{80, 250}})), 75);
+  EXPECT_EQ(paper.Cell(FarScan({{80, 450}})), 135);
+  // Nothing near and r[0] = 700: both paper 150 (D clipped to 6, a = 0,
+  // b = 1); cones 728 and 728 - 1 = 727 (cone 0 level 1).
+  EXPECT_EQ(paper.Cell(FarScan({{0, 700}})), 150);
+  EXPECT_EQ(cones.Cell(FarScan({{0, 700}})), 727);
+  EXPECT_EQ(cones.Cell(FarScan()), 728);
+}
+
 TEST(ConesFeatureModelTest, DescribeCell) {
   const ConesFeatureModel model;
   // 552 in base 3, digit k = cone k: 552 = 0 + 1*3 + 1*9 + 2*27 + 0*81 + 2*243.
