@@ -2,14 +2,20 @@
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
 add_library(bayes_imitation_core
   cell_table.cc
+  cell_tracker.cc
+  cones_feature_model.cc
+  config_feature_model.cc
   conflict.cc
   drive_arbiter.cc
   explain.cc
   feature_model_factory.cc
   learn_from_source.cc
   learner.cc
+  memory_feature_model.cc
+  mixture_feature_model.cc
   model_file.cc
   paper_feature_model.cc
+  phase_feature_model.cc
   policy.cc
   provenance.cc
   robot_params.cc

@@ -124,9 +124,16 @@ std::string DecisionExplainer::Explain(const PolicyDecision& decision) const {
     case Source::kCell:
       return scan_cell + ": " + TaughtBy(decision.used_cell.value_or(-1));
     case Source::kNearestCell:
+      if (decision.used_coarse_cell) {
+        return scan_cell + " and its coarse cell unseen, using coarse cell " +
+               std::to_string(*decision.used_coarse_cell);
+      }
       return scan_cell + " unseen, using cell " +
              std::to_string(decision.used_cell.value_or(-1)) + ": " +
              TaughtBy(decision.used_cell.value_or(-1));
+    case Source::kBackOff:
+      return scan_cell + " thin, using coarse cell " + std::to_string(decision.used_coarse_cell.value_or(-1)) +
+             " (the merge of its fine cells)";
     case Source::kStopUnseenCell:
       return scan_cell + " unseen: stop, nothing taught it";
     case Source::kStopNoCell:

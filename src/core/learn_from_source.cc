@@ -12,13 +12,30 @@
 
 namespace bayes_imitation {
 
+StepContext LogContext::Next(const ScanLogRecord& record) {
+  StepContext context;
+  context.odometry = record.robot_global;
+  const bool new_run = !started_ || record.time_s < last_s_ || record.time_s - last_s_ > gap_s_;
+  if (new_run) {
+    run_start_s_ = record.time_s;
+  } else {
+    context.previous = last_;
+  }
+  context.run_time_s = record.time_s - run_start_s_;
+  started_ = true;
+  last_s_ = record.time_s;
+  last_ = Velocities{record.trans_mm_s, record.rot_deg_s};
+  return context;
+}
+
 ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
                            const LearnProgress& progress) {
   const int64_t skipped_before = learner->skipped_no_cell();
   ScanLogRecord record;
   int64_t count = 0;
+  LogContext context;
   while (source->Next(&record)) {
-    learner->Add(record.scan, record.trans_mm_s, record.rot_deg_s);
+    learner->Add(record.scan, context.Next(record), record.trans_mm_s, record.rot_deg_s);
     if (progress && ++count % kLearnProgressEvery == 0) progress(*source);
   }
   ModelInput input;
@@ -73,6 +90,7 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
 
   ScanLogRecord record;
   int64_t records = 0;
+  LogContext context(options.gap_s);
   while (source->Next(&record)) {
     if (!std::isfinite(record.trans_mm_s) || !std::isfinite(record.rot_deg_s)) {
       throw std::invalid_argument(source->Description() + ": scan " +
@@ -91,7 +109,8 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
     segment.last_scan_id = record.scan_id;
     segment.end_s = record.time_s;
     ++segment.records;
-    const std::optional<int> cell = feature_model.Cell(record.scan);
+    const std::optional<int> cell = LearningCell(feature_model, record.scan, context.Next(record),
+                                                 {record.trans_mm_s, record.rot_deg_s});
     if (cell) {
       CellStats& stats = segment_cells[static_cast<size_t>(*cell)];
       ContributionRange& range = segment_ranges[static_cast<size_t>(*cell)];

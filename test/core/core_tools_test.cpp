@@ -97,7 +97,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   EXPECT_NE(run.err.find("missing -o MODEL"), std::string::npos) << run.err;
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted)"),
+  EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted, cones, memory, config, mixture, phase)"),
             std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);

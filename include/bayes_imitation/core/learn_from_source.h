@@ -21,13 +21,32 @@ constexpr int64_t kLearnProgressEvery = 1024;
 ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
                            const LearnProgress& progress = {});
 
-// Where the segments of a session start.
+// Where the segments of a session start (a segment is also a run for the
+// step context: see LogContext).
 struct SegmentOptions {
   // A record more than gap_s after the one before it starts a new segment:
   // in run mode the node records only while the operator drives, so each
   // takeover is a segment; in learn mode a pause of the drive is one. A
   // record whose time goes backwards (logs concatenated) starts one too.
   double gap_s = 1.0;
+};
+
+// Rebuilds the StepContext of each record of a log, in order
+// (docs/models.md, "Context from a log"): a record starts a new run when it
+// is the first, its time goes backwards or it comes more than gap_s after
+// the one before; run_time_s counts from the run's first record, previous
+// is the record before's velocities within the run, odometry is robotGlobal.
+class LogContext {
+ public:
+  explicit LogContext(double gap_s = 1.0) : gap_s_(gap_s) {}
+  StepContext Next(const ScanLogRecord& record);
+
+ private:
+  double gap_s_;
+  bool started_ = false;
+  double run_start_s_ = 0.0;
+  double last_s_ = 0.0;
+  Velocities last_;
 };
 
 // Learns every record of `source` as a new teaching session of `model`:

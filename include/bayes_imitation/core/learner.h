@@ -10,6 +10,11 @@
 
 namespace bayes_imitation {
 
+// The cell a taught sample goes to: Cell(scan, context), plus the component
+// of its velocities for a mixture model; nullopt when the scan has no cell.
+std::optional<int> LearningCell(const FeatureModelInterface& model, const Scan& scan,
+                                const StepContext& context, const Velocities& taught);
+
 // Learning phase of the paper: each (scan, velocities) sample goes into the
 // accumulators of the scan's cell. Works with any feature model.
 class Learner {
@@ -21,6 +26,10 @@ class Learner {
   // Throws std::invalid_argument for non-finite velocities, which would
   // poison the cell's mean and variance.
   bool Add(const Scan& scan, double trans_mm_s, double rot_deg_s);
+  // The same with the step's context, for models with parents beyond the
+  // scan (docs/models.md): the sample goes to Cell(scan, context), and for a
+  // mixture model to the component its velocities belong to.
+  bool Add(const Scan& scan, const StepContext& context, double trans_mm_s, double rot_deg_s);
 
   const FeatureModelInterface& model() const { return *model_; }
   const CellTable& table() const { return table_; }

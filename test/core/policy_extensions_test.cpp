@@ -1,0 +1,335 @@
+// The policy and learner steps of the models beyond the paper
+// (docs/models.md): back-off to a coarse model, mixture components, the
+// step context and per-run trackers. Small hand-made models, so every
+// expectation is computed by hand in the comments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/policy.h"
+#include "core_test_util.h"
+
+namespace bayes_imitation {
+namespace {
+
+using testing_util::FarScan;
+using testing_util::MakeRecord;
+
+// The scan's "key": reading 0 in metres, rounded (0..3), so tests pick a cell
+// with FarScan({{0, 1000 * key}}) ... and keys above 3 give no cell.
+std::optional<int> Key(const Scan& scan) {
+  const int key = static_cast<int>(std::lround(scan.ranges_mm[0] / 1000.0));
+  if (key < 0 || key > 3) return std::nullopt;
+  return key;
+}
+Scan KeyScan(int key) { return FarScan({{0, 1000.0 * key}}); }
+
+// Two coarse cells: key / 2.
+class CoarseModel : public FeatureModelInterface {
+ public:
+  std::string Name() const override { return "coarse2"; }
+  int CellCount() const override { return 2; }
+  std::optional<int> Cell(const Scan& scan) const override {
+    const std::optional<int> k = Key(scan);
+    if (!k) return std::nullopt;
+    return *k / 2;
+  }
+  std::string DescribeCell(int cell) const override { return "coarse " + std::to_string(cell); }
+};
+
+// Four fine cells (the key) refining CoarseModel: CoarseCell(c) = c / 2.
+class FineModel : public FeatureModelInterface {
+ public:
+  std::string Name() const override { return "fine4"; }
+  int CellCount() const override { return 4; }
+  std::optional<int> Cell(const Scan& scan) const override { return Key(scan); }
+  std::string DescribeCell(int cell) const override { return "fine " + std::to_string(cell); }
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return coarse_; }
+  int CoarseCell(int cell) const override { return cell / 2; }
+
+ private:
+  std::shared_ptr<const FeatureModelInterface> coarse_ = std::make_shared<CoarseModel>();
+};
+
+// Two keys (0, 1) x three components by the sign of the taught rotation:
+// cell = 3 key + component. No coarse model.
+class MixModel : public FeatureModelInterface {
+ public:
+  std::string Name() const override { return "mix"; }
+  int CellCount() const override { return 6; }
+  std::optional<int> Cell(const Scan& scan) const override {
+    const std::optional<int> k = Key(scan);
+    if (!k || *k > 1) return std::nullopt;
+    return 3 * *k;
+  }
+  std::string DescribeCell(int cell) const override { return "mix " + std::to_string(cell); }
+  int Components() const override { return 3; }
+  int Component(const Velocities& taught) const override {
+    return taught.rot_deg_s < -5 ? 0 : taught.rot_deg_s > 5 ? 2 : 1;
+  }
+};
+
+// The cell is 1 when the context has a previous action, else 0; 2 when
+// run_time_s >= 10.
+class ContextModel : public FeatureModelInterface {
+ public:
+  std::string Name() const override { return "context3"; }
+  int CellCount() const override { return 3; }
+  std::optional<int> Cell(const Scan& scan) const override { return Cell(scan, StepContext()); }
+  std::optional<int> Cell(const Scan&, const StepContext& context) const override {
+    if (context.run_time_s >= 10.0) return 2;
+    return context.previous ? 1 : 0;
+  }
+  std::string DescribeCell(int cell) const override { return std::to_string(cell); }
+};
+
+// A tracker that counts its updates and returns count % 2.
+class CountingModel : public FeatureModelInterface {
+ public:
+  class Tracker : public CellTrackerInterface {
+   public:
+    std::optional<int> Update(const Scan&, const StepContext&) override { return count_++ % 2; }
+    std::string Describe() const override { return "updates " + std::to_string(count_); }
+
+   private:
+    int count_ = 0;
+  };
+  std::string Name() const override { return "counting"; }
+  int CellCount() const override { return 2; }
+  std::optional<int> Cell(const Scan&) const override { return 0; }
+  std::string DescribeCell(int cell) const override { return std::to_string(cell); }
+  std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable&) const override {
+    return std::make_unique<Tracker>();
+  }
+};
+
+void AddTimes(CellTable* table, int cell, int n, double v, double w) {
+  for (int i = 0; i < n; ++i) table->Add(cell, v, w);
+}
+
+// Fine cell 0: 10 x (100 mm/s, 10 deg/s); fine cell 1: 2 x (300, 0);
+// cells 2, 3 unseen.
+CellTable FineTable() {
+  CellTable table(4);
+  AddTimes(&table, 0, 10, 100.0, 10.0);
+  AddTimes(&table, 1, 2, 300.0, 0.0);
+  return table;
+}
+
+TEST(CoarseTableTest, IsTheExactMergeOfTheFineCells) {
+  const CellTable coarse = CoarseTable(FineModel(), FineTable());
+  ASSERT_EQ(coarse.CellCount(), 2);
+  const CellStats& c0 = coarse.At(0);
+  // 12 samples: translation mean (10 * 100 + 2 * 300) / 12 = 133.33...,
+  // M2 = 10 (100 - 133.33)^2 + 2 (300 - 133.33)^2 = 11111.1 + 55555.6 = 66666.67.
+  EXPECT_EQ(c0.translation_mm_s.n(), 12);
+  EXPECT_NEAR(c0.translation_mm_s.mean(), 1600.0 / 12.0, 1e-9);
+  EXPECT_NEAR(c0.translation_mm_s.m2(), 10 * std::pow(100 - 1600.0 / 12, 2) + 2 * std::pow(300 - 1600.0 / 12, 2),
+              1e-6);
+  // Rotation: mean 100 / 12 = 8.33.
+  EXPECT_NEAR(c0.rotation_deg_s.mean(), 100.0 / 12.0, 1e-9);
+  EXPECT_EQ(coarse.At(1).translation_mm_s.n(), 0);
+}
+
+TEST(CoarseTableTest, RejectsAModelWithoutCoarseOrAWrongTable) {
+  EXPECT_THROW(CoarseTable(CoarseModel(), CellTable(2)), std::invalid_argument);
+  EXPECT_THROW(CoarseTable(FineModel(), CellTable(3)), std::invalid_argument);
+}
+
+TEST(BackOffTest, AThickFineCellIsUsedItself) {
+  Policy policy(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  const PolicyDecision d = policy.Decide(KeyScan(0));  // cell 0 has 10 >= 5 samples
+  EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
+  EXPECT_EQ(d.used_cell, 0);
+  EXPECT_FALSE(d.used_coarse_cell);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 100.0);  // sd 0
+  EXPECT_DOUBLE_EQ(d.rot_deg_s, 10.0);
+}
+
+TEST(BackOffTest, AThinFineCellDrawsFromItsCoarseCell) {
+  Policy policy(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  // Cell 1 has 2 < 5 samples: coarse cell 0 (mean 133.33, sd sqrt(66666.67 / 12) = 74.5).
+  double sum = 0.0;
+  const int draws = 4000;
+  for (int i = 0; i < draws; ++i) {
+    const PolicyDecision d = policy.Decide(KeyScan(1));
+    ASSERT_EQ(d.source, PolicyDecision::Source::kBackOff);
+    ASSERT_EQ(d.used_coarse_cell, 0);
+    ASSERT_FALSE(d.used_cell);
+    sum += d.trans_mm_s;
+  }
+  // The mean of 4000 draws has sd 74.5 / sqrt(4000) = 1.18: 5 is > 4 sd.
+  EXPECT_NEAR(sum / draws, 1600.0 / 12.0, 5.0);
+  EXPECT_FALSE(policy.CellUsedFor(1));
+  EXPECT_EQ(policy.CellUsedFor(0), 0);
+}
+
+TEST(BackOffTest, MinSamplesOneUsesEverySeenFineCell) {
+  PolicyOptions options;
+  options.backoff_min_samples = 1;
+  Policy policy(std::make_shared<FineModel>(), FineTable(), options);
+  const PolicyDecision d = policy.Decide(KeyScan(1));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
+}
+
+TEST(BackOffTest, AnUnseenCoarseCellFallsBackToTheNearestCoarseCell) {
+  Policy nearest(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  // Key 3: fine cell 3 unseen, coarse cell 1 unseen, nearest coarse cell 0.
+  const PolicyDecision d = nearest.Decide(KeyScan(3));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kNearestCell);
+  EXPECT_EQ(d.used_coarse_cell, 0);
+  PolicyOptions stop_options;
+  stop_options.fallback = FallbackMode::kStop;
+  Policy stop(std::make_shared<FineModel>(), FineTable(), stop_options);
+  const PolicyDecision s = stop.Decide(KeyScan(3));
+  EXPECT_EQ(s.source, PolicyDecision::Source::kStopUnseenCell);
+  EXPECT_EQ(s.trans_mm_s, 0.0);
+}
+
+TEST(BackOffTest, RejectsMinSamplesBelowOne) {
+  PolicyOptions options;
+  options.backoff_min_samples = 0;
+  EXPECT_THROW(Policy(std::make_shared<FineModel>(), FineTable(), options), std::invalid_argument);
+}
+
+TEST(MixtureTest, LearningPutsASampleIntoItsComponent) {
+  Learner learner(std::make_shared<MixModel>());
+  EXPECT_TRUE(learner.Add(KeyScan(1), StepContext(), 200.0, -20.0));  // 3 * 1 + 0
+  EXPECT_TRUE(learner.Add(KeyScan(1), StepContext(), 200.0, 0.0));    // 3 * 1 + 1
+  EXPECT_TRUE(learner.Add(KeyScan(1), StepContext(), 200.0, 5.01));   // 3 * 1 + 2
+  EXPECT_TRUE(learner.Add(KeyScan(0), 200.0, 20.0));                  // 3 * 0 + 2
+  EXPECT_EQ(learner.table().At(3).translation_mm_s.n(), 1);
+  EXPECT_EQ(learner.table().At(4).translation_mm_s.n(), 1);
+  EXPECT_EQ(learner.table().At(5).translation_mm_s.n(), 1);
+  EXPECT_EQ(learner.table().At(2).translation_mm_s.n(), 1);
+  EXPECT_FALSE(learner.Add(KeyScan(3), StepContext(), 200.0, 0.0));
+}
+
+// Draws `draws` decisions on key 0 and counts them per component (the
+// component is told by its rotation: -20, 0 or +20 deg/s with sd 0).
+std::vector<int> ComponentCounts(const CellTable& table, int draws) {
+  Policy policy(std::make_shared<MixModel>(), table, PolicyOptions());
+  std::vector<int> counts(3, 0);
+  for (int i = 0; i < draws; ++i) {
+    const PolicyDecision d = policy.Decide(KeyScan(0));
+    EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
+    EXPECT_EQ(d.scan_cell, 0);
+    const int k = d.rot_deg_s < -10 ? 0 : d.rot_deg_s > 10 ? 2 : 1;
+    EXPECT_EQ(d.used_cell, k);
+    ++counts[k];
+  }
+  return counts;
+}
+
+TEST(MixtureTest, DrawsComponentsByWeight) {
+  CellTable table(6);
+  AddTimes(&table, 0, 60, 200.0, -20.0);
+  AddTimes(&table, 1, 30, 200.0, 0.0);
+  AddTimes(&table, 2, 10, 200.0, 20.0);  // 10 % of 100: kept
+  const std::vector<int> counts = ComponentCounts(table, 10000);
+  // Binomial sd for p = 0.6 / 0.3 / 0.1 over 10000: 49, 46, 30; tolerance > 4 sd.
+  EXPECT_NEAR(counts[0], 6000, 200);
+  EXPECT_NEAR(counts[1], 3000, 200);
+  EXPECT_NEAR(counts[2], 1000, 150);
+}
+
+TEST(MixtureTest, DropsComponentsBelowTheShareOrCount) {
+  CellTable table(6);
+  AddTimes(&table, 0, 60, 200.0, -20.0);
+  AddTimes(&table, 1, 30, 200.0, 0.0);
+  AddTimes(&table, 2, 9, 200.0, 20.0);  // 9 / 99 = 9.1 % < 10 %: dropped
+  const std::vector<int> counts = ComponentCounts(table, 9000);
+  // Kept: 60 and 30, so 2/3 and 1/3 (binomial sd 45).
+  EXPECT_EQ(counts[2], 0);
+  EXPECT_NEAR(counts[0], 6000, 200);
+  CellTable few(6);
+  AddTimes(&few, 0, 2, 200.0, -20.0);  // 2 < mixture_min_samples = 3: dropped
+  AddTimes(&few, 1, 3, 200.0, 0.0);
+  const std::vector<int> only = ComponentCounts(few, 500);
+  EXPECT_EQ(only[1], 500);
+}
+
+TEST(StepContextTest, DecideWithoutContextPassesThePreviousDecisionAndRunTime) {
+  CellTable table(3);
+  AddTimes(&table, 0, 1, 100.0, 0.0);
+  AddTimes(&table, 1, 1, 200.0, 0.0);
+  AddTimes(&table, 2, 1, 300.0, 0.0);
+  Policy policy(std::make_shared<ContextModel>(), table, PolicyOptions());
+  Scan scan = KeyScan(0);
+  scan.time_s = 5.0;
+  EXPECT_EQ(policy.Decide(scan).scan_cell, 0);  // first step: no previous action
+  scan.time_s = 5.1;
+  EXPECT_EQ(policy.Decide(scan).scan_cell, 1);  // then the last decision is the previous one
+  scan.time_s = 15.0;
+  EXPECT_EQ(policy.Decide(scan).scan_cell, 2);  // 10 s after the first scan
+  StepContext explicit_context;                 // the caller's context wins
+  EXPECT_EQ(policy.Decide(scan, explicit_context).scan_cell, 0);
+}
+
+TEST(StepContextTest, EachPolicyHasItsOwnTracker) {
+  CellTable table(2);
+  AddTimes(&table, 0, 1, 100.0, 0.0);
+  AddTimes(&table, 1, 1, 200.0, 0.0);
+  Policy a(std::make_shared<CountingModel>(), table, PolicyOptions());
+  Policy b(std::make_shared<CountingModel>(), table, PolicyOptions());
+  EXPECT_EQ(a.Decide(KeyScan(0)).scan_cell, 0);
+  EXPECT_EQ(a.Decide(KeyScan(0)).scan_cell, 1);
+  EXPECT_EQ(b.Decide(KeyScan(0)).scan_cell, 0);
+  EXPECT_EQ(a.TrackerState(), "updates 2");
+  EXPECT_EQ(b.TrackerState(), "updates 1");
+  Policy stateless(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  EXPECT_EQ(stateless.TrackerState(), "");
+}
+
+TEST(LogContextTest, RunsStartAtTheFirstRecordAGapOrTimeGoingBack) {
+  LogContext context(1.0);
+  ScanLogRecord r = MakeRecord(1, 10.0, KeyScan(0), 100.0, 5.0);
+  r.robot_global = {1.0, 2.0, 3.0};
+  StepContext c = context.Next(r);
+  EXPECT_FALSE(c.previous);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 0.0);
+  ASSERT_TRUE(c.odometry);
+  EXPECT_DOUBLE_EQ(c.odometry->y_mm, 2.0);
+
+  c = context.Next(MakeRecord(2, 10.5, KeyScan(0), 200.0, -7.0));
+  ASSERT_TRUE(c.previous);
+  EXPECT_DOUBLE_EQ(c.previous->trans_mm_s, 100.0);
+  EXPECT_DOUBLE_EQ(c.previous->rot_deg_s, 5.0);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 0.5);
+
+  c = context.Next(MakeRecord(3, 11.5, KeyScan(0), 0.0, 0.0));  // gap 1.0: not more than 1 s
+  ASSERT_TRUE(c.previous);
+  EXPECT_DOUBLE_EQ(c.previous->rot_deg_s, -7.0);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 1.5);
+
+  c = context.Next(MakeRecord(4, 12.6, KeyScan(0), 0.0, 0.0));  // gap 1.1 s: a new run
+  EXPECT_FALSE(c.previous);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 0.0);
+
+  c = context.Next(MakeRecord(5, 12.0, KeyScan(0), 0.0, 0.0));  // time goes back: a new run
+  EXPECT_FALSE(c.previous);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 0.0);
+}
+
+TEST(LogContextTest, LearnFromSourceLearnsWithTheRebuiltContext) {
+  // ContextModel: cell 0 for a run's first record, 1 after, 2 from 10 s on.
+  std::vector<ScanLogRecord> records = {MakeRecord(1, 0.0, KeyScan(0), 100.0, 0.0),
+                                        MakeRecord(2, 0.5, KeyScan(0), 100.0, 0.0),
+                                        MakeRecord(3, 10.2, KeyScan(0), 100.0, 0.0),  // gap: new run
+                                        MakeRecord(4, 10.7, KeyScan(0), 100.0, 0.0)};
+  testing_util::VectorSource source("mem", records);
+  Learner learner(std::make_shared<ContextModel>());
+  LearnFromSource(&source, &learner);
+  EXPECT_EQ(learner.table().At(0).translation_mm_s.n(), 2);
+  EXPECT_EQ(learner.table().At(1).translation_mm_s.n(), 2);
+  EXPECT_EQ(learner.table().At(2).translation_mm_s.n(), 0);
+}
+
+}  // namespace
+}  // namespace bayes_imitation
