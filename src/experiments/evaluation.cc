@@ -80,6 +80,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   policy_options.max_trans_mm_s = world.robot.max_trans_mm_s;
   policy_options.max_rot_deg_s = world.robot.max_rot_deg_s;
   policy_options.fallback = options.fallback;
+  policy_options.backoff_min_samples = options.backoff_min_samples;
   policy_options.seed = MixSeed(options.seed, 3 * k + 2);
   Policy policy(features, model.table, policy_options);
   PolicyLoop loop(&policy, &sim, &sim);
@@ -141,7 +142,10 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         below = below || pose.y_mm < box.y0;
       }
       const std::optional<Scan> scan = sim.LatestScan();
-      const std::optional<int> cell = scan ? features->Cell(*scan) : std::nullopt;
+      StepContext context;  // the diagnostics' cell: odometry and run time, no previous action
+      context.odometry = sim.GetPose();
+      context.run_time_s = t;
+      const std::optional<int> cell = scan ? features->Cell(*scan, context) : std::nullopt;
       if (!result.first_off_route && tracker->lateral_mm() > options.off_route_mm) {
         result.first_off_route = pose;
         result.first_off_route_cell = cell;
@@ -247,7 +251,9 @@ std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterf
         if (!sim.PlaceRobot(pose)) continue;
         const int64_t before = sim.scan_count();
         while (sim.scan_count() == before) sim.Step();
-        const std::optional<int> cell = features.Cell(*sim.LatestScan());
+        StepContext context;  // a model that needs odometry bins the goal's own pose
+        context.odometry = pose;
+        const std::optional<int> cell = features.Cell(*sim.LatestScan(), context);
         if (cell) cells.push_back(*cell);
       }
     }

@@ -81,6 +81,7 @@ class Session {
       policy_options.max_trans_mm_s = world_.robot.max_trans_mm_s;
       policy_options.max_rot_deg_s = world_.robot.max_rot_deg_s;
       policy_options.fallback = options_.fallback;
+      policy_options.backoff_min_samples = options_.backoff_min_samples;
       policy_options.seed = MixSeed(options_.seed, 1000003 + episode);
       policy = std::make_unique<Policy>(features_, learner_->table(), policy_options);
       loop = std::make_unique<PolicyLoop>(policy.get(), &sim, &sim);
@@ -97,6 +98,9 @@ class Session {
     const double scan_period_s = 1.0 / world_.robot.laser.rate_hz;
 
     int64_t handled_scans = 0;
+    // The action in force when each scan arrives (the memory model's parent),
+    // whoever drove.
+    std::optional<Velocities> previous;
     // The evaluation's rule for "reached the goal and stopped"; its other
     // verdicts are the lost detector's business here.
     ClassifierOptions goal_rule;
@@ -139,14 +143,16 @@ class Session {
             op.TakeOver(t, pose, {sim.GetVel(), sim.GetRotVel()}, tracker.s_mm());
             result = "lost (" + ToString(reason) + ") at t=" + std::to_string(t);
           } else {
-            loop->Step();
+            if (const std::optional<PolicyDecision> d = loop->Step()) previous = Velocities{d->trans_mm_s, d->rot_deg_s};
           }
         }
         if (operator_driving) {
           const sim::Twist2D command = op.Command(t, pose);
           sim.SetVel(command.trans_mm_s);
           sim.SetRotVel(command.rot_deg_s);
-          if (op.InControl(t)) Record(sim, handled_scans);
+          const std::optional<Velocities> before = previous;
+          previous = Velocities{command.trans_mm_s, command.rot_deg_s};
+          if (op.InControl(t)) Record(sim, before, t);
           if (snapshots_.size() >= options_.budgets_min.size()) return result + ", budget reached";
           const bool finished = route_.loop() ? tracker.best_s_mm() >= lap_end_s : op.Done();
           if (finished) return kind == EpisodeKind::kDemonstration ? "demonstrated" : result + ", operator finished";
@@ -157,8 +163,10 @@ class Session {
     return result;
   }
 
-  // One operator-driven scan: what the log of a human session holds.
-  void Record(const sim::Simulator& sim, int64_t scan_id) {
+  // One operator-driven scan: what the log of a human session holds. Its
+  // context: the odometry, the action in force before it, and the time since
+  // the episode started (the run clock of the phase model).
+  void Record(const sim::Simulator& sim, const std::optional<Velocities>& previous, double run_time_s) {
     ScanLogRecord record;
     record.scan_id = ++logged_;
     record.time_s = session_time_s_ + sim.time_s();
@@ -166,12 +174,15 @@ class Session {
     record.rot_deg_s = sim.GetRotVel();
     record.robot_global = sim.GetPose();
     record.scan = *sim.LatestScan();
-    (void)scan_id;
     if (log_) {
       record.scan.time_s = record.time_s;
       log_->Write(record);
     }
-    if (!learner_->Add(record.scan, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
+    StepContext context;
+    context.odometry = record.robot_global;
+    context.previous = previous;
+    context.run_time_s = run_time_s;
+    if (!learner_->Add(record.scan, context, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
     ++stats_.operator_samples;
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;
     const size_t next = snapshots_.size();

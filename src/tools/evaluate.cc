@@ -56,6 +56,9 @@ and in which cell, its end cell, and which way it passed the first obstacle.
   --dropout P          laser beam dropout probability (default: robot file)
   --lift-at S          lift the robot at S s and put it back at its start
   --fallback MODE      nearest (default) or stop for unseen cells
+  --backoff N          models with a coarse model (docs/models.md): a cell with
+                       fewer than N samples draws from its coarse cell
+                       (default 5; 1 = only unseen cells back off)
   --operator           baseline: the scripted operator drives every trial (the
                        model only names the cells); the teacher must not fail
   --csv FILE           one row per trial
@@ -106,6 +109,10 @@ int Main(const ParsedArgs& args) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--fallback: ") + e.what());
     }
+  }
+  if (auto v = args.Value("--backoff")) {
+    options.backoff_min_samples = static_cast<int>(ParseCountOption("--backoff", *v));
+    if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
   options.operator_drives = args.Has("--operator");
   if (auto v = args.Value("--trajectories")) options.keep_trajectories = static_cast<int>(ParseCountOption("--trajectories", *v));
@@ -227,7 +234,7 @@ int main(int argc, char** argv) {
   spec.name = "evaluate";
   spec.usage = kUsage;
   spec.value_options = {"--world", "--model", "--trials", "--starts", "--seed", "--threads", "--time-limit",
-                        "--noise", "--dropout", "--lift-at", "--fallback", "--csv", "--summary", "--label",
+                        "--noise", "--dropout", "--lift-at", "--fallback", "--backoff", "--csv", "--summary", "--label",
                         "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv"};
   spec.flag_options = {"--operator"};
   spec.max_positional = 0;

@@ -42,8 +42,9 @@ const ToolSpec kSpec{
     "  --add                    MODEL exists: keep its sessions and add the\n"
     "                           inputs as new ones (a model without provenance\n"
     "                           keeps its samples as session 0)\n"
-    "  --feature-model NAME     feature model (default: paper; with --add the\n"
-    "                           model's own)\n"
+    "  --feature-model NAME     feature model of docs/models.md: paper, side,\n"
+    "                           cones, memory, config, mixture or phase\n"
+    "                           (default: paper; with --add the model's own)\n"
     "  --segment-gap S          seconds without a record that start a new\n"
     "                           segment (default 1)\n"
     "  --skip-bad-records       drop malformed records (counted and reported)\n"
@@ -133,7 +134,7 @@ int Learn(const ParsedArgs& args) {
                        model.feature_model + "'");
     }
   } else {
-    model.feature_model = args.ValueOr("--feature-model", "paper");
+    model.feature_model = args.ValueOr("--feature-model", kDefaultFeatureModel);
     model.table = CellTable(FeatureModelByName(model.feature_model)->CellCount());
     model.has_provenance = true;
   }

@@ -43,7 +43,10 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
-  --feature-model NAME   feature model: paper (default) or side_weighted
+  --feature-model NAME   feature model of docs/models.md: paper, side, cones, memory,
+                         config, mixture or phase (default: paper)
+  --backoff N            models with a coarse model: in the autonomous runs a cell
+                         with fewer than N samples draws from its coarse cell (default 5)
   --quiet                no progress lines
   --help                 this text
 )";
@@ -72,6 +75,10 @@ int Main(const ParsedArgs& args) {
   if (auto v = args.Value("--lost-off-route")) options.lost.off_route_mm = ParseDoubleOption("--lost-off-route", *v);
   if (auto v = args.Value("--lost-touch")) options.lost.about_to_touch_mm = ParseDoubleOption("--lost-touch", *v);
   if (auto v = args.Value("--feature-model")) options.feature_model = FeatureModelByName(*v)->Name();
+  if (auto v = args.Value("--backoff")) {
+    options.backoff_min_samples = static_cast<int>(ParseCountOption("--backoff", *v));
+    if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
+  }
   options.takeover = !args.Has("--no-takeover");
   if (options.laser_noise_mm && *options.laser_noise_mm < 0) throw UsageError("--laser-noise must not be negative");
   if (options.laser_dropout && (*options.laser_dropout < 0 || *options.laser_dropout > 1)) {
@@ -121,7 +128,7 @@ int main(int argc, char** argv) {
   spec.usage = kUsage;
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
-                        "--lost-off-route", "--lost-touch", "--feature-model"};
+                        "--lost-off-route", "--lost-touch", "--feature-model", "--backoff"};
   spec.flag_options = {"--no-takeover", "--quiet"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, [](const ParsedArgs& args) {

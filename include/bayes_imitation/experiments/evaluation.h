@@ -25,6 +25,7 @@ struct EvaluationOptions {
   std::optional<double> laser_noise_mm;  // default: the robot file
   std::optional<double> laser_dropout;
   FallbackMode fallback = FallbackMode::kNearest;
+  int backoff_min_samples = PolicyOptions().backoff_min_samples;  // docs/models.md
   ClassifierOptions classifier;  // classifier.loop is set from the world's route
   double off_route_mm = 450.0;   // diagnostics: where a trajectory first left the route
   int keep_trajectories = 0;     // keep the poses of the first N trials (plots)

@@ -31,8 +31,9 @@ struct TeachingOptions {
   bool takeover = true;            // false: only full demonstrations (ablation)
   double episode_limit_s = 300.0;  // one episode never runs longer
   int laps_per_demonstration = 1;  // loop worlds: a demonstration ends back at q0
-  std::string feature_model = "paper";
+  std::string feature_model = kDefaultFeatureModel;
   FallbackMode fallback = FallbackMode::kNearest;
+  int backoff_min_samples = PolicyOptions().backoff_min_samples;  // docs/models.md
   std::string log_path;  // if set: every operator-driven record as an ARIA-style log
 };
 
