@@ -24,6 +24,12 @@ double YawDeg(const geometry_msgs::Quaternion& q) {
   return kRadToDeg * tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
 }
 
+// The odometry pose in ARIA units (mm, deg), as logs and models keep it.
+Pose2D OdometryPose(const nav_msgs::Odometry& odom) {
+  const geometry_msgs::Pose& pose = odom.pose.pose;
+  return {1000.0 * pose.position.x, 1000.0 * pose.position.y, YawDeg(pose.orientation)};
+}
+
 }  // namespace
 
 ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle node_handle)
@@ -48,8 +54,12 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
     ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen, %s", options_.model_path.c_str(),
              model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount(),
              sessions.c_str());
+    if (feature_model_->NeedsOdometry()) {
+      ROS_INFO("Feature model %s bins the odometry pose: it needs nav_msgs/Odometry on '%s'",
+               model.feature_model.c_str(), node_handle_.resolveName("odom").c_str());
+    }
   } else {
-    feature_model_ = std::make_shared<PaperFeatureModel>();
+    feature_model_ = CreateFeatureModel(options_.feature_model);  // checked by the options
     live_learner_ = std::make_unique<Learner>(feature_model_);
   }
   paper_model_ = dynamic_cast<const PaperFeatureModel*>(feature_model_.get());
@@ -134,7 +144,18 @@ void ImitationNode::PublishExplanation(const PolicyDecision& decision) {
 }
 
 Driver ImitationNode::RunStep(const Scan& scan, const ros::Time& now, PolicyDecision* decision) {
-  *decision = policy_->Decide(scan);
+  // The step's context (docs/models.md): odometry, the command in force,
+  // and the time since the run's first scan.
+  StepContext context;
+  if (last_odom_) context.odometry = OdometryPose(*last_odom_);
+  if (last_command_time_) context.previous = Velocities{limiter_.last_trans_mm_s(), limiter_.last_rot_deg_s()};
+  if (!first_run_scan_) first_run_scan_ = now;
+  context.run_time_s = (now - *first_run_scan_).toSec();
+  if (feature_model_->NeedsOdometry() && !context.odometry) {
+    ROS_WARN_THROTTLE(1.0, "Feature model %s needs odometry and none arrived on '%s': stopping",
+                      feature_model_->Name().c_str(), node_handle_.resolveName("odom").c_str());
+  }
+  *decision = policy_->Decide(scan, context);
   if (decision->scan_cell) arbiter_.OnValidScan(now.toSec());
   const Driver driver = arbiter_.CurrentDriver(now.toSec());
   if (driver == Driver::kPaused) {
@@ -214,12 +235,7 @@ void ImitationNode::Record(const Scan& scan, const ros::Time& stamp) {
                       record.trans_mm_s, record.rot_deg_s);
     return;
   }
-  if (last_odom_) {
-    const geometry_msgs::Pose& pose = last_odom_->pose.pose;
-    record.robot_global.x_mm = 1000.0 * pose.position.x;
-    record.robot_global.y_mm = 1000.0 * pose.position.y;
-    record.robot_global.theta_deg = YawDeg(pose.orientation);
-  }
+  if (last_odom_) record.robot_global = OdometryPose(*last_odom_);
   const ros::Time time = stamp.isZero() ? ros::Time::now() : stamp;
   if (!log_start_) log_start_ = time;
   record.scan_id = next_scan_id_++;
@@ -228,7 +244,9 @@ void ImitationNode::Record(const Scan& scan, const ros::Time& stamp) {
   record.scan.time_s = record.time_s;
   log_->Write(record);  // flushed: Ctrl-C or a crash loses nothing written
   ++records_written_;
-  if (live_learner_) live_learner_->Add(record.scan, record.trans_mm_s, record.rot_deg_s);
+  if (live_learner_) {
+    live_learner_->Add(record.scan, live_context_.Next(record), record.trans_mm_s, record.rot_deg_s);
+  }
 }
 
 void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserScan& msg,
@@ -248,8 +266,11 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
         input.features ? std::optional<int>(input.features->cell) : feature_model_->Cell(scan);
   }
   if (input.cell) input.cell_description = feature_model_->DescribeCell(*input.cell);
+  if (policy_ && !policy_->TrackerState().empty()) {
+    input.cell_description += " | " + policy_->TrackerState();
+  }
   const CellTable& table = policy_ ? policy_->table() : live_learner_->table();
-  const std::optional<int> shown = decision ? decision->used_cell : input.cell;
+  const std::optional<int> shown = decision ? decision->used_cell : input.cell;  // unset on back-off
   if (shown && table.At(*shown).translation_mm_s.n() > 0) input.stats = table.At(*shown);
   if (explainer_ && shown) input.taught_by = explainer_->TaughtBy(*shown);
   input.decision = decision;

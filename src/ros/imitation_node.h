@@ -14,6 +14,7 @@
 
 #include "bayes_imitation/core/drive_arbiter.h"
 #include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/policy.h"
@@ -93,6 +94,8 @@ class ImitationNode {
   std::optional<nav_msgs::Odometry> last_odom_;
   std::optional<ros::Time> log_start_;
   std::optional<ros::Time> last_command_time_;
+  std::optional<ros::Time> first_run_scan_;  // run mode: the run clock of the step context
+  LogContext live_context_;                  // learn mode: the step context of each record
   std::string last_explanation_;
   bool stopped_ = true;  // the last command sent was a stop (or none was sent)
   int64_t records_written_ = 0;

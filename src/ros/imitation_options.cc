@@ -108,6 +108,11 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   options.velocity_source = ParseVelocitySource(nh, ReadString(nh, "velocity_source", "odom"));
   options.learn_on_exit = ReadBool(nh, "learn_on_exit", false);
   options.model_path = ReadString(nh, "model", "");
+  options.feature_model = ReadString(nh, "feature_model", kDefaultFeatureModel);
+  if (!CreateFeatureModel(options.feature_model)) {
+    throw ImitationOptionsError("parameter " + nh.resolveName("feature_model") + ": unknown model '" +
+                                options.feature_model + "' (known: " + KnownFeatureModelNames() + ")");
+  }
   if (options.model_path.empty() && (!learn || options.learn_on_exit)) {
     throw ImitationOptionsError("parameter " + nh.resolveName("model") + ": required " +
                                 (learn ? "with learn_on_exit" : "in run mode"));
@@ -170,6 +175,7 @@ std::string ToString(const ImitationOptions& o) {
       << "velocity_source: " << ToString(o.velocity_source) << "\n"
       << "model: " << (o.model_path.empty() ? "(none)" : o.model_path) << "\n"
       << "learn_on_exit: " << (o.learn_on_exit ? "true" : "false") << "\n"
+      << "feature_model (learn mode): " << o.feature_model << "\n"
       << "robot_file: " << (o.robot_file.empty() ? "(built-in p3dx defaults)" : o.robot_file)
       << "\n"
       << "max speed: " << o.limits.max_trans_mm_s << " mm/s, " << o.limits.max_rot_deg_s

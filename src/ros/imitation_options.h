@@ -7,6 +7,7 @@
 #include <ros/node_handle.h>
 
 #include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/policy.h"
 #include "bayes_imitation/core/velocity_limiter.h"
 
@@ -36,6 +37,9 @@ struct ImitationOptions {
   // Learn mode: learn `model_path` from the log on exit. Run mode: the model.
   bool learn_on_exit = false;
   std::string model_path;
+  // Learn mode: the feature model learned (docs/models.md). Run mode: the
+  // model file says which.
+  std::string feature_model = kDefaultFeatureModel;
   // Robot file the limits came from (default: the package's robots/p3dx.yaml;
   // "" = built-in P3DX defaults).
   std::string robot_file;
