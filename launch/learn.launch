@@ -10,6 +10,7 @@
   <arg name="log" default="" doc="scan log to write; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="model" default="" doc="learn this model from the log on exit; empty: do not learn"/>
+  <arg name="feature_model" default="paper" doc="feature model learned (docs/models.md): paper, side_weighted, cones, memory, config, mixture, phase"/>
   <arg name="rviz" default="true"/>
   <arg name="start" default="" doc="start pose name of the world; empty: its first"/>
   <arg name="robot" default="p3dx" doc="robots/NAME.yaml and urdf/NAME.urdf (p3dx or p3dx_aria)"/>
@@ -34,6 +35,7 @@
     <param name="overwrite_log" value="$(arg overwrite_log)"/>
     <param name="model" value="$(arg model)"/>
     <param name="learn_on_exit" value="$(eval arg('model') != '')"/>
+    <param name="feature_model" value="$(arg feature_model)"/>
     <param name="velocity_source" value="$(arg velocity_source)"/>
     <param name="robot_file" value="$(find bayes_imitation)/robots/$(arg robot).yaml"/>
     <param name="text_frame" value="map"/>

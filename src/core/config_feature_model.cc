@@ -33,8 +33,8 @@ std::optional<int> ConfigFeatureModel::PoseBin(const Pose2D& odometry) {
   // fmod by a full turn first keeps lround in range for any heading; it is
   // exact and keeps the sign, so the rounding (halves away from zero) and
   // the result mod 4 are those of lround(theta / 90).
-  const long quarter = std::lround(std::fmod(odometry.theta_deg, 360.0) / 90.0);
-  const int hb = static_cast<int>((quarter % kHeadings + kHeadings) % kHeadings);
+  const long step = std::lround(std::fmod(odometry.theta_deg, 360.0) / kHeadingStepDeg);
+  const int hb = static_cast<int>((step % kHeadings + kHeadings) % kHeadings);
   return kYBins * kHeadings * xb + kHeadings * yb + hb;
 }
 
@@ -58,11 +58,12 @@ std::string ConfigFeatureModel::DescribeCell(int cell) const {
     out << "invalid cell " << cell;
     return out.str();
   }
-  static const char* const kHeadingNames[kHeadings] = {"east", "north", "west", "south"};
+  static const char* const kHeadingNames[8] = {"east",  "north-east", "north", "north-west",
+                                               "west",  "south-west", "south", "south-east"};
   const int pose = cell % kPoseBins;
   const int xb = pose / (kYBins * kHeadings), yb = pose / kHeadings % kYBins, hb = pose % kHeadings;
   out << paper_->DescribeCell(CoarseCell(cell)) << " | pose x " << RangeText(xb, kXBins - 1) << " mm, y "
-      << RangeText(yb, kYBins - 1) << " mm, heading " << kHeadingNames[hb];
+      << RangeText(yb, kYBins - 1) << " mm, heading " << kHeadingNames[hb * 8 / kHeadings];
   return out.str();
 }
 

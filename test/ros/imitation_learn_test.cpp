@@ -221,6 +221,34 @@ TEST_F(ImitationLearnTest, SigintWhileScansStreamLosesNoHandledScan) {
   }
 }
 
+TEST_F(ImitationLearnTest, LearnsTheFeatureModelItIsGiven) {
+  // mixture (docs/models.md): cell 3 P + rb(taught rotation).
+  StartNode({"_learn_on_exit:=true", "_model:=" + model_path_, "_feature_model:=mixture"});
+  PublishOdometry(0.25, 0.5);  // 0.5 rad/s = 28.6 deg/s > 5: component 2 (left)
+  PublishScansAcked(30, false);  // paper cell 150
+  PublishOdometry(-0.1, 0.0);  // component 1 (straight)
+  PublishScansAcked(20, true);  // paper cell 75
+  node_->Signal(SIGINT);
+  ASSERT_EQ(node_->WaitForExit(20.0), 0) << node_->Output();
+  const Model model = LoadModel(model_path_);
+  EXPECT_EQ(model.feature_model, "mixture");
+  EXPECT_EQ(model.table.CellCount(), 540);
+  EXPECT_EQ(model.table.SeenCells(), 2);
+  EXPECT_EQ(model.table.At(3 * 150 + 2).translation_mm_s.n(), 30);
+  EXPECT_EQ(model.table.At(3 * 75 + 1).translation_mm_s.n(), 20);
+}
+
+TEST_F(ImitationLearnTest, UnknownFeatureModelExitsNamingTheParameter) {
+  NodeProcess node(IMITATION_NODE_PATH,
+                   {"__name:=imitation_learn_badmodel", "_mode:=learn", "_log:=" + log_path_,
+                    "_overwrite_log:=true", "_feature_model:=fancy"},
+                   TempPath("badmodel.out"));
+  EXPECT_EQ(node.WaitForExit(20.0), 2);
+  EXPECT_NE(node.Output().find("/imitation_learn_badmodel/feature_model: unknown model 'fancy'"),
+            std::string::npos)
+      << node.Output();
+}
+
 TEST_F(ImitationLearnTest, AnExistingLogIsNeverOverwrittenUnlessAsked) {
   std::ofstream(log_path_) << "# an earlier session\n";
   NodeProcess node(IMITATION_NODE_PATH,

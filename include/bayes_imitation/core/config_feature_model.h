@@ -21,7 +21,8 @@ class ConfigFeatureModel : public FeatureModelInterface {
  public:
   static constexpr int kXBins = 8;
   static constexpr int kYBins = 4;
-  static constexpr int kHeadings = 4;  // 0 east, 1 north, 2 west, 3 south
+  static constexpr int kHeadings = 4;  // 0 east, 1 north, 2 west, 3 south (4 or 8)
+  static constexpr double kHeadingStepDeg = 360.0 / kHeadings;
   static constexpr double kBinMm = 1000.0;
   static constexpr int kPoseBins = kXBins * kYBins * kHeadings;
   static constexpr int kCells = PaperFeatureModel::kCells * kPoseBins;
