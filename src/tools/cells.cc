@@ -2,6 +2,8 @@
 #include <iostream>
 #include <string>
 
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "tool_common.h"
@@ -19,7 +21,8 @@ const ToolSpec kSpec{
     "\n"
     "  --csv                    CSV: scan_id,distance,angle,cell (a scan with\n"
     "                           no cell prints -1 for all three)\n"
-    "  --feature-model NAME     feature model: paper (default) or side_weighted\n"
+    "  --feature-model NAME     feature model of docs/models.md (default: paper);\n"
+    "                           context models use the log's own context\n"
     "  --skip-bad-records       drop malformed records (reported on stderr)\n"
     "  -h, --help               this help\n"
     "\n"
@@ -32,15 +35,18 @@ const ToolSpec kSpec{
 
 int Cells(const ParsedArgs& args) {
   const std::shared_ptr<const FeatureModelInterface> model =
-      FeatureModelByName(args.ValueOr("--feature-model", "paper"));
+      FeatureModelByName(args.ValueOr("--feature-model", kDefaultFeatureModel));
   ScanLogReaderOptions options;
   options.skip_bad_records = args.Has("--skip-bad-records");
   ScanLogReader reader(args.positional[0], options);
   const bool csv = args.Has("--csv");
   if (csv) std::cout << "scan_id,distance,angle,cell\n";
   ScanLogRecord record;
+  LogContext context;  // previous action, run time, odometry (docs/models.md)
   while (reader.Next(&record)) {
-    const std::optional<int> cell = model->Cell(record.scan);
+    // The cell the record is learned into (for a mixture: its component).
+    const std::optional<int> cell =
+        LearningCell(*model, record.scan, context.Next(record), {record.trans_mm_s, record.rot_deg_s});
     const int distance = PaperDistanceOf(*model, cell);
     const int angle = PaperAngleOf(*model, cell);
     if (csv) {

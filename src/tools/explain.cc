@@ -1,4 +1,5 @@
 // explain: which teaching sessions taught a cell, and what.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -6,6 +7,8 @@
 
 #include "bayes_imitation/core/conflict.h"
 #include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/policy.h"
 #include "bayes_imitation/core/provenance.h"
 #include "bayes_imitation/core/scan_log.h"
@@ -123,27 +126,48 @@ int Explain(const ParsedArgs& args) {
     const int64_t scan_id = ParseInteger("--scan", *scan_text);
     ScanLogReader reader(*log);
     ScanLogRecord record;
+    // The records before it give its context (previous action, run time;
+    // docs/models.md), as when the log was learned.
+    LogContext log_context;
+    StepContext context;
     bool found = false;
     while (reader.Next(&record)) {
+      context = log_context.Next(record);
       if (record.scan_id == scan_id) {
         found = true;
         break;
       }
     }
     if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
-    const std::optional<int> scan_cell = loaded.feature_model->Cell(record.scan);
+    // The cell this record was learned into (for a mixture: its component).
+    const std::optional<int> scan_cell = LearningCell(*loaded.feature_model, record.scan, context,
+                                                      {record.trans_mm_s, record.rot_deg_s});
     std::cout << "scan " << scan_id << " of " << *log << " at "
               << FormatClock(record.time_s)
               << ": velocities " << record.trans_mm_s << " mm/s, " << record.rot_deg_s
               << " deg/s\n";
     if (!scan_cell) {
-      std::cout << "  no cell (fewer than half of the readings valid): the policy stops\n";
+      std::cout << (loaded.feature_model->NeedsOdometry() && !context.odometry
+                        ? "  no cell (the model needs odometry): the policy stops\n"
+                        : "  no cell (fewer than half of the readings valid): the policy stops\n");
       return 0;
     }
     cell = *scan_cell;
   }
   std::cout << ExplainCell(model, *loaded.feature_model, cell);
-  if (model.table.At(cell).translation_mm_s.n() == 0) {
+  const PolicyOptions defaults;
+  if (loaded.feature_model->Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
+    // Back-off: the robot draws from the merge of the coarse cell's fine cells.
+    const int coarse_cell = loaded.feature_model->CoarseCell(cell);
+    const CellStats& c = CoarseTable(*loaded.feature_model, model.table).At(coarse_cell);
+    std::printf("fewer than %d samples: the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
+                "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
+                defaults.backoff_min_samples, coarse_cell,
+                loaded.feature_model->Coarse()->DescribeCell(coarse_cell).c_str(),
+                static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
+                std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
+                std::sqrt(c.rotation_deg_s.Variance()));
+  } else if (model.table.At(cell).translation_mm_s.n() == 0) {
     // What the robot does there instead: the nearest seen cell's Gaussians.
     const Policy policy(loaded.feature_model, model.table, PolicyOptions());
     if (const std::optional<int> used = policy.CellUsedFor(cell)) {

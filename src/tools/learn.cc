@@ -134,7 +134,8 @@ int Learn(const ParsedArgs& args) {
                        model.feature_model + "'");
     }
   } else {
-    model.feature_model = args.ValueOr("--feature-model", kDefaultFeatureModel);
+    // The canonical name ("side" is stored as "side_weighted").
+    model.feature_model = FeatureModelByName(args.ValueOr("--feature-model", kDefaultFeatureModel))->Name();
     model.table = CellTable(FeatureModelByName(model.feature_model)->CellCount());
     model.has_provenance = true;
   }

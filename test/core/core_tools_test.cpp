@@ -296,6 +296,41 @@ TEST_F(ToolsTest, CellsCsvOfTheWorkedExamples) {
   EXPECT_NE(readable.out.find("scan 99: no cell"), std::string::npos) << readable.out;
 }
 
+// Models with a context (docs/models.md) get it from the log: memory's cell is
+// 3 P + rb(previous record's rotation), none at a run's start (the first
+// record, or after a gap of more than 1 s).
+TEST_F(ToolsTest, CellsAndExplainUseTheLogsContext) {
+  const std::string log = dir_.File("memory.log");
+  {
+    ScanLogWriter writer(log);
+    const double times[] = {0.0, 0.1, 0.2, 1.5};
+    const double rotations[] = {-10.0, 20.0, 0.0, 0.0};
+    for (int i = 0; i < 4; ++i) {
+      ScanLogRecord r;
+      r.scan_id = i + 1;
+      r.time_s = times[i];
+      r.scan = FarScan({{80, 250}});  // paper cell 75
+      r.trans_mm_s = 100.0;
+      r.rot_deg_s = rotations[i];
+      writer.Write(r);
+    }
+  }
+  // 1: no previous -> 3 * 75 + 1 = 226; 2: previous -10 -> 225; 3: previous +20 -> 227;
+  // 4: gap 1.3 s, a new run -> 226.
+  const ToolRun run = Exec(CELLS_EXE, log + " --csv --feature-model memory");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "scan_id,distance,angle,cell\n1,-1,-1,226\n2,-1,-1,225\n3,-1,-1,227\n4,-1,-1,226\n");
+  const std::string model = dir_.File("memory.yaml");
+  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + model + " --feature-model memory").status, 0);
+  const ToolRun explain = Exec(EXPLAIN_EXE, model + " --log " + log + " --scan 3");
+  ASSERT_EQ(explain.status, 0) << explain.err;
+  EXPECT_NE(explain.out.find("cell 227: D=3 A=15 (cones 3,0) | previous: left"), std::string::npos) << explain.out;
+  // One sample < 5: the robot backs off to paper cell 75, the merge of 225, 226 (x2) and 227.
+  EXPECT_NE(explain.out.find("backs off to coarse cell 75"), std::string::npos) << explain.out;
+  EXPECT_NE(explain.out.find("n 4; translation 100.0 mm/s (sd 0.0); rotation 2.5 deg/s"), std::string::npos)
+      << explain.out;
+}
+
 // The test through the tools: unlearn --session 2 of a b c gives the
 // model of a c (the same CSV, digit for digit).
 TEST_F(ToolsTest, UnlearnASessionEqualsLearningWithoutIt) {
