@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -12,12 +13,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "bayes_imitation/core/conflict.h"
 #include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/policy.h"
 
 extern char** environ;
 
@@ -82,11 +86,48 @@ std::string CoverageCsv(const LoadedModel& loaded) {
   return csv.str();
 }
 
-void PlotCoverage(const LoadedModel& loaded, const std::string& out_png) {
-  if (!dynamic_cast<const PaperFeatureModel*>(loaded.feature_model.get())) {
-    throw std::runtime_error("--plot draws the 6 x 30 cells of the paper model; this model is '" +
-                             loaded.model.feature_model + "'");
+// A model that refines the paper's (memory, config, mixture, phase) seen as
+// the paper model: each paper cell the merge of its fine cells, and each
+// teacher's contributions merged per paper cell, so conflicts are per paper
+// cell too.
+LoadedModel PaperView(const LoadedModel& loaded) {
+  const FeatureModelInterface& fine = *loaded.feature_model;
+  LoadedModel view;
+  view.feature_model = fine.Coarse();
+  view.model = loaded.model;
+  view.model.feature_model = view.feature_model->Name();
+  view.model.table = CoarseTable(fine, loaded.model.table);
+  std::map<std::tuple<int, int, int>, CellContribution> merged;
+  for (const CellContribution& c : loaded.model.contributions) {
+    const int cell = fine.CoarseCell(c.cell);
+    CellContribution& into = merged[{cell, c.session, c.segment}];
+    if (into.stats.translation_mm_s.n() == 0) {
+      into = c;
+      into.cell = cell;
+      continue;
+    }
+    into.stats.translation_mm_s.Merge(c.stats.translation_mm_s);
+    into.stats.rotation_deg_s.Merge(c.stats.rotation_deg_s);
+    if (into.range && c.range) {
+      into.range->first_s = std::min(into.range->first_s, c.range->first_s);
+      into.range->last_s = std::max(into.range->last_s, c.range->last_s);
+      into.range->first_scan_id = std::min(into.range->first_scan_id, c.range->first_scan_id);
+      into.range->last_scan_id = std::max(into.range->last_scan_id, c.range->last_scan_id);
+    }
   }
+  view.model.contributions.clear();
+  for (auto& entry : merged) view.model.contributions.push_back(std::move(entry.second));
+  return view;
+}
+
+void PlotCoverage(const LoadedModel& given, const std::string& out_png) {
+  const bool refines_paper = given.feature_model->Coarse() &&
+                             dynamic_cast<const PaperFeatureModel*>(given.feature_model->Coarse().get());
+  if (!dynamic_cast<const PaperFeatureModel*>(given.feature_model.get()) && !refines_paper) {
+    throw std::runtime_error("--plot draws the 6 x 30 cells of the paper model or of a model that refines it; "
+                             "this model is '" + given.model.feature_model + "'");
+  }
+  const LoadedModel loaded = refines_paper ? PaperView(given) : given;
   const std::string script = PlotCoverageScript();
   if (!IsFile(script)) {
     throw std::runtime_error("plot script not found: " + script +

@@ -528,6 +528,17 @@ TEST_F(ToolsTest, InspectPlotWritesA1200By900Png) {
   const ToolRun bad = Exec(INSPECT_EXE, model + " --plot " + dir_.File("no/such/dir/x.png"));
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("inspect: error: "), std::string::npos);
+  // A model refining the paper's is drawn per paper cell; one that does not is refused.
+  const std::string mixture = dir_.File("mixture.yaml"), cones = dir_.File("cones.yaml");
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + mixture + " --feature-model mixture").status, 0);
+  const ToolRun refined = Exec(INSPECT_EXE, mixture + " --plot " + dir_.File("mixture.png"));
+  ASSERT_EQ(refined.status, 0) << refined.err;
+  ASSERT_TRUE(PngSize(ReadText(dir_.File("mixture.png")), &width, &height));
+  EXPECT_EQ(width, 1200u);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + cones + " --feature-model cones").status, 0);
+  const ToolRun refused = Exec(INSPECT_EXE, cones + " --plot " + dir_.File("cones.png"));
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("this model is 'cones'"), std::string::npos) << refused.err;
 }
 
 // Models of format version 1 (no provenance): explain says so, unlearn needs
