@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -18,6 +19,7 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "bayes_imitation/core/config_feature_model.h"
 #include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/paper_feature_model.h"
@@ -195,6 +197,48 @@ TEST_F(ImitationRunTest, EveryScanGetsASampleOfItsCellsGaussians) {
     EXPECT_NEAR(c.angular, kNearRot * kRadPerDeg, 1e-9);
   }
   EXPECT_EQ(CommandCount(), static_cast<size_t>(kScans + 20)) << "one command per scan";
+}
+
+// A config model (docs/models.md): paper cell 150 (nothing near) taught
+// 200 mm/s at (1.5 m, 0.5 m) heading east and 100 mm/s, 10 deg/s at
+// (3.5 m, 0.5 m), 10 samples each without spread; the node drives by the
+// odometry it receives on `odom`.
+TEST_F(ImitationRunTest, AConfigModelDrivesByTheOdometry) {
+  Model model;
+  model.feature_model = "config";
+  model.table = CellTable(ConfigFeatureModel::kCells);
+  // pose bin 16 xb + 4 yb + hb: x 1500 -> xb 1, y 500 -> yb 0, east -> 0: 16; x 3500 -> 48.
+  model.table.Mutable(128 * 150 + 16).translation_mm_s = Welford::FromMoments(10, 200.0, 0.0);
+  model.table.Mutable(128 * 150 + 16).rotation_deg_s = Welford::FromMoments(10, 0.0, 0.0);
+  model.table.Mutable(128 * 150 + 48).translation_mm_s = Welford::FromMoments(10, 100.0, 0.0);
+  model.table.Mutable(128 * 150 + 48).rotation_deg_s = Welford::FromMoments(10, 10.0, 0.0);
+  model_path_ = TempPath("config.model");
+  SaveModel(model_path_, model);
+  ros::Publisher odom_pub = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+  StartNode();
+  ASSERT_TRUE(WaitFor([&] { return odom_pub.getNumSubscribers() > 0; }, 20.0)) << node_->Output();
+
+  Command c;
+  ASSERT_TRUE(ScanAndWait(PaperScan(false), &c));  // no odometry yet: no cell, stop
+  EXPECT_EQ(c.linear, 0.0);
+  EXPECT_EQ(c.angular, 0.0);
+
+  const auto odom_at = [&](double x_m, double y_m) {
+    nav_msgs::Odometry odom;
+    odom.pose.pose.position.x = x_m;
+    odom.pose.pose.position.y = y_m;
+    odom.pose.pose.orientation.w = 1.0;  // heading east
+    odom_pub.publish(odom);
+    ros::WallDuration(0.2).sleep();  // the node sees it before the next scan
+  };
+  odom_at(1.5, 0.5);
+  ASSERT_TRUE(ScanAndWait(PaperScan(false), &c));
+  EXPECT_NEAR(c.linear, 0.2, 1e-9);
+  EXPECT_NEAR(c.angular, 0.0, 1e-9);
+  odom_at(3.5, 0.5);
+  ASSERT_TRUE(ScanAndWait(PaperScan(false), &c));
+  EXPECT_NEAR(c.linear, 0.1, 1e-9);
+  EXPECT_NEAR(c.angular, 10.0 * kRadPerDeg, 1e-9);
 }
 
 TEST_F(ImitationRunTest, WatchdogStopsTheRobotWithinSixTenthsOfASecond) {
