@@ -23,7 +23,7 @@ constexpr char kUsage[] =
     "usage: rosrun bayes_imitation imitation_node [_mode:=learn|run] [_log:=FILE] "
     "[_model:=FILE] [_learn_on_exit:=true] [_feature_model:=NAME] [_velocity_source:=odom|command] ...\n"
     "Teaches (learn) or runs (run) the paper's imitation policy, with any feature model of\n"
-    "docs/models.md (learn mode: _feature_model, default paper; run mode: the model file's).\n"
+    "docs/models.md (learn mode: _feature_model, default config; run mode: the model file's).\n"
     "Topics: scan, odom, teleop/cmd_vel -> cmd_vel, imitation/markers, and in run mode\n"
     "imitation/explanation (std_msgs/String: the cell and who taught it, docs/explain.md).\n"
     "Services (run): imitation/set_autonomy (std_srvs/SetBool), imitation/resume "

@@ -21,7 +21,8 @@ const ToolSpec kSpec{
     "\n"
     "  --csv                    CSV: scan_id,distance,angle,cell (a scan with\n"
     "                           no cell prints -1 for all three)\n"
-    "  --feature-model NAME     feature model of docs/models.md (default: paper);\n"
+    "  --feature-model NAME     feature model of docs/models.md (default: paper,\n"
+    "                           whose Distance and Angle the columns show);\n"
     "                           context models use the log's own context\n"
     "  --skip-bad-records       drop malformed records (reported on stderr)\n"
     "  -h, --help               this help\n"
@@ -35,7 +36,7 @@ const ToolSpec kSpec{
 
 int Cells(const ParsedArgs& args) {
   const std::shared_ptr<const FeatureModelInterface> model =
-      FeatureModelByName(args.ValueOr("--feature-model", kDefaultFeatureModel));
+      FeatureModelByName(args.ValueOr("--feature-model", "paper"));
   ScanLogReaderOptions options;
   options.skip_bad_records = args.Has("--skip-bad-records");
   ScanLogReader reader(args.positional[0], options);

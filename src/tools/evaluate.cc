@@ -58,7 +58,7 @@ and in which cell, its end cell, and which way it passed the first obstacle.
   --fallback MODE      nearest (default) or stop for unseen cells
   --backoff N          models with a coarse model (docs/models.md): a cell with
                        fewer than N samples draws from its coarse cell
-                       (default 5; 1 = only unseen cells back off)
+                       (default 1: only unseen cells back off)
   --operator           baseline: the scripted operator drives every trial (the
                        model only names the cells); the teacher must not fail
   --csv FILE           one row per trial

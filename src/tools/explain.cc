@@ -160,7 +160,7 @@ int Explain(const ParsedArgs& args) {
     // Back-off: the robot draws from the merge of the coarse cell's fine cells.
     const int coarse_cell = loaded.feature_model->CoarseCell(cell);
     const CellStats& c = CoarseTable(*loaded.feature_model, model.table).At(coarse_cell);
-    std::printf("fewer than %d samples: the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
+    std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
                 "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
                 defaults.backoff_min_samples, coarse_cell,
                 loaded.feature_model->Coarse()->DescribeCell(coarse_cell).c_str(),

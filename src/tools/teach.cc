@@ -44,9 +44,10 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
   --feature-model NAME   feature model of docs/models.md: paper, side, cones, memory,
-                         config, mixture or phase (default: paper)
+                         config, mixture or phase (default: config, the best measured)
   --backoff N            models with a coarse model: in the autonomous runs a cell
-                         with fewer than N samples draws from its coarse cell (default 5)
+                         with fewer than N samples draws from its coarse cell (default 1:
+                         only unseen cells)
   --quiet                no progress lines
   --help                 this text
 )";

@@ -92,7 +92,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   ToolRun run = Exec(LEARN_EXE, "");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("learn: error: missing LOG"), std::string::npos) << run.err;
-  run = Exec(LEARN_EXE, MakeLog("a.log", 0, 3, 1));
+  run = Exec(LEARN_EXE, MakeLog("a.log", 0, 3, 1) + " --feature-model paper");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("missing -o MODEL"), std::string::npos) << run.err;
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
@@ -111,7 +111,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
 // written (a full disk: /dev/full refuses every write).
 TEST_F(ToolsTest, OutputThatCannotBeWrittenIsAnError) {
   const std::string log = MakeLog("out.log", 0, 20, 3);
-  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + dir_.File("out.yaml")).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + dir_.File("out.yaml") + " --feature-model paper").status, 0);
   for (const std::string& command :
        {std::string(CELLS_EXE) + " " + log + " --csv", std::string(INSPECT_EXE) + " " +
         dir_.File("out.yaml"), std::string(EXPLAIN_EXE) + " " + dir_.File("out.yaml")}) {
@@ -131,13 +131,13 @@ TEST_F(ToolsTest, LearnReportsBadInputWithFileLineField) {
   const std::string bad = dir_.File("bad.log");
   WriteText(bad, text);
   const std::string model = dir_.File("m.yaml");
-  ToolRun run = Exec(LEARN_EXE, bad + " -o " + model);
+  ToolRun run = Exec(LEARN_EXE, bad + " -o " + model + " --feature-model paper");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("learn: error: " + bad + ":14: velocities: "), std::string::npos)
       << run.err;
   EXPECT_FALSE(std::ifstream(model).good());  // nothing written
 
-  run = Exec(LEARN_EXE, bad + " -o " + model + " --skip-bad-records");
+  run = Exec(LEARN_EXE, bad + " -o " + model + " --skip-bad-records" + " --feature-model paper");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("skipped bad record: " + bad + ":14: velocities:"), std::string::npos);
   EXPECT_NE(run.out.find("4 read"), std::string::npos) << run.out;
@@ -148,7 +148,7 @@ TEST_F(ToolsTest, LearnReportsBadInputWithFileLineField) {
   EXPECT_EQ(loaded.inputs[0].skipped_bad, 1);
   EXPECT_EQ(loaded.inputs[0].bytes, text.size());
 
-  run = Exec(LEARN_EXE, dir_.File("missing.log") + " -o " + model);
+  run = Exec(LEARN_EXE, dir_.File("missing.log") + " -o " + model + " --feature-model paper");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find(dir_.File("missing.log") + ":0: file: cannot open"), std::string::npos);
 }
@@ -166,10 +166,10 @@ TEST_F(ToolsTest, MergeEqualsLearningOnTheConcatenation) {
     AppendRecords(&writer, 700, 500, 4);
   }
   const auto m = [&](const char* name) { return dir_.File(name); };
-  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + m("a.yaml")).status, 0);
-  ASSERT_EQ(Exec(LEARN_EXE, b + " -o " + m("b.yaml")).status, 0);
-  ASSERT_EQ(Exec(LEARN_EXE, ab + " -o " + m("ab.yaml")).status, 0);
-  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + m("a_b.yaml")).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + m("a.yaml") + " --feature-model paper").status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, b + " -o " + m("b.yaml") + " --feature-model paper").status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, ab + " -o " + m("ab.yaml") + " --feature-model paper").status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + m("a_b.yaml") + " --feature-model paper").status, 0);
   const ToolRun run = Exec(MERGE_EXE, m("a.yaml") + " " + m("b.yaml") + " -o " + m("merged.yaml"));
   ASSERT_EQ(run.status, 0) << run.err;
 
@@ -201,11 +201,11 @@ TEST_F(ToolsTest, MergeEqualsLearningOnTheConcatenation) {
 // Inputs of 16 MiB and more get progress lines on stderr; small ones none.
 TEST_F(ToolsTest, LearnPrintsProgressOnBigInputs) {
   const std::string small = MakeLog("small.log", 0, 100, 8);
-  ToolRun run = Exec(LEARN_EXE, small + " -o " + dir_.File("s.yaml"));
+  ToolRun run = Exec(LEARN_EXE, small + " -o " + dir_.File("s.yaml") + " --feature-model paper");
   EXPECT_EQ(run.status, 0);
   EXPECT_EQ(run.err, "");
   const std::string big = MakeLog("big.log", 0, 10000, 9);  // about 19 MB
-  run = Exec(LEARN_EXE, big + " -o " + dir_.File("b.yaml"));
+  run = Exec(LEARN_EXE, big + " -o " + dir_.File("b.yaml") + " --feature-model paper");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("learn: " + big + ": 10% ("), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("learn: " + big + ": 90% ("), std::string::npos) << run.err;
@@ -215,7 +215,7 @@ TEST_F(ToolsTest, LearnPrintsProgressOnBigInputs) {
 TEST_F(ToolsTest, InspectCsvIsExact) {
   const std::string log = MakeLog("a.log", 0, 400, 5);
   const std::string model = dir_.File("m.yaml");
-  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + model).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + model + " --feature-model paper").status, 0);
   const ToolRun run = Exec(INSPECT_EXE, model + " --csv");
   ASSERT_EQ(run.status, 0) << run.err;
   std::istringstream lines(run.out);
@@ -279,7 +279,7 @@ TEST_F(ToolsTest, CellsCsvOfTheWorkedExamples) {
     none.scan.ranges_mm.fill(0.0);  // all invalid: no cell
     writer.Write(none);
   }
-  const ToolRun run = Exec(CELLS_EXE, log + " --csv");
+  const ToolRun run = Exec(CELLS_EXE, log + " --csv" + " --feature-model paper");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out,
             "scan_id,distance,angle,cell\n"
@@ -291,7 +291,7 @@ TEST_F(ToolsTest, CellsCsvOfTheWorkedExamples) {
             "6,1,15,15\n"
             "7,6,0,150\n"
             "99,-1,-1,-1\n");
-  const ToolRun readable = Exec(CELLS_EXE, log);
+  const ToolRun readable = Exec(CELLS_EXE, log + " --feature-model paper");
   EXPECT_EQ(readable.status, 0);
   EXPECT_NE(readable.out.find("scan 99: no cell"), std::string::npos) << readable.out;
 }
@@ -304,7 +304,7 @@ TEST_F(ToolsTest, CellsAndExplainUseTheLogsContext) {
   {
     ScanLogWriter writer(log);
     const double times[] = {0.0, 0.1, 0.2, 1.5};
-    const double rotations[] = {-10.0, 20.0, 0.0, 0.0};
+    const double rotations[] = {-10.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < 4; ++i) {
       ScanLogRecord r;
       r.scan_id = i + 1;
@@ -315,20 +315,24 @@ TEST_F(ToolsTest, CellsAndExplainUseTheLogsContext) {
       writer.Write(r);
     }
   }
-  // 1: no previous -> 3 * 75 + 1 = 226; 2: previous -10 -> 225; 3: previous +20 -> 227;
+  // 1: no previous -> 3 * 75 + 1 = 226; 2: previous -10 -> 225; 3: previous 0 -> 226;
   // 4: gap 1.3 s, a new run -> 226.
   const ToolRun run = Exec(CELLS_EXE, log + " --csv --feature-model memory");
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, "scan_id,distance,angle,cell\n1,-1,-1,226\n2,-1,-1,225\n3,-1,-1,227\n4,-1,-1,226\n");
+  EXPECT_EQ(run.out, "scan_id,distance,angle,cell\n1,-1,-1,226\n2,-1,-1,225\n3,-1,-1,226\n4,-1,-1,226\n");
   const std::string model = dir_.File("memory.yaml");
   ASSERT_EQ(Exec(LEARN_EXE, log + " -o " + model + " --feature-model memory").status, 0);
-  const ToolRun explain = Exec(EXPLAIN_EXE, model + " --log " + log + " --scan 3");
+  const ToolRun explain = Exec(EXPLAIN_EXE, model + " --log " + log + " --scan 2");
   ASSERT_EQ(explain.status, 0) << explain.err;
-  EXPECT_NE(explain.out.find("cell 227: D=3 A=15 (cones 3,0) | previous: left"), std::string::npos) << explain.out;
-  // One sample < 5: the robot backs off to paper cell 75, the merge of 225, 226 (x2) and 227.
-  EXPECT_NE(explain.out.find("backs off to coarse cell 75"), std::string::npos) << explain.out;
-  EXPECT_NE(explain.out.find("n 4; translation 100.0 mm/s (sd 0.0); rotation 2.5 deg/s"), std::string::npos)
-      << explain.out;
+  EXPECT_NE(explain.out.find("cell 225: D=3 A=15 (cones 3,0) | previous: right"), std::string::npos) << explain.out;
+  EXPECT_EQ(explain.out.find("backs off"), std::string::npos) << explain.out;  // seen: used itself
+  // Cell 227 (previous: left) is unseen: the robot backs off to paper cell 75, the
+  // merge of 225 and 226 (x3): n 4, rotation (-10 + 0 + 0 + 0) / 4 = -2.5.
+  const ToolRun unseen = Exec(EXPLAIN_EXE, model + " --cell 227");
+  ASSERT_EQ(unseen.status, 0) << unseen.err;
+  EXPECT_NE(unseen.out.find("backs off to coarse cell 75"), std::string::npos) << unseen.out;
+  EXPECT_NE(unseen.out.find("n 4; translation 100.0 mm/s (sd 0.0); rotation -2.5 deg/s"), std::string::npos)
+      << unseen.out;
 }
 
 // The test through the tools: unlearn --session 2 of a b c gives the
@@ -337,8 +341,8 @@ TEST_F(ToolsTest, UnlearnASessionEqualsLearningWithoutIt) {
   const std::string a = MakeLog("a.log", 0, 600, 21), b = MakeLog("b.log", 0, 400, 22),
                     c = MakeLog("c.log", 0, 300, 23);
   const auto m = [&](const char* name) { return dir_.File(name); };
-  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " " + c + " -o " + m("abc.yaml")).status, 0);
-  ASSERT_EQ(Exec(LEARN_EXE, a + " " + c + " -o " + m("ac.yaml")).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " " + c + " -o " + m("abc.yaml") + " --feature-model paper").status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + c + " -o " + m("ac.yaml") + " --feature-model paper").status, 0);
   const ToolRun run = Exec(UNLEARN_EXE, m("abc.yaml") + " --session 2 -o " + m("minus_b.yaml"));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("removed session 2 (" + b + "): 400 records, 400 samples from 4 cell(s)"),
@@ -365,9 +369,9 @@ TEST_F(ToolsTest, UnlearnASessionEqualsLearningWithoutIt) {
 TEST_F(ToolsTest, AddThenUnlearnIsTheIdentity) {
   const std::string a = MakeLog("a.log", 0, 500, 24), b = MakeLog("b.log", 0, 300, 25);
   const std::string model = dir_.File("m.yaml"), back = dir_.File("back.yaml");
-  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model + " --feature-model paper").status, 0);
   const std::string original = ReadText(model);
-  ToolRun run = Exec(LEARN_EXE, "--add " + b + " -o " + model);
+  ToolRun run = Exec(LEARN_EXE, "--add " + b + " -o " + model + " --feature-model paper");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("session 2: " + b + ", 300 records, 1 segment(s)"), std::string::npos)
       << run.out;
@@ -381,18 +385,18 @@ TEST_F(ToolsTest, AddThenUnlearnIsTheIdentity) {
   expected.replace(expected.find(next), next.size(), "next_session: 3\n");
   EXPECT_EQ(ReadText(back), expected);
   // Teaching again gives a new id.
-  run = Exec(LEARN_EXE, "--add " + b + " -o " + back);
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + back + " --feature-model paper");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("session 3: " + b), std::string::npos) << run.out;
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
   // The same file once more is learned, with a warning.
-  run = Exec(LEARN_EXE, "--add " + b + " -o " + back);
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + back + " --feature-model paper");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("learn: warning: " + b + " is already session 3 of the model"),
             std::string::npos)
       << run.err;
   // --add to a model that is not there, or of another feature model name.
-  run = Exec(LEARN_EXE, "--add " + b + " -o " + dir_.File("none.yaml"));
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + dir_.File("none.yaml") + " --feature-model paper");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("none.yaml:0: file: cannot open"), std::string::npos) << run.err;
 }
@@ -432,7 +436,7 @@ TEST_F(ToolsTest, FindAndRemoveTheDemonstrationOfAWrongTurn) {
     }
   }
   const std::string model = dir_.File("m.yaml"), fixed = dir_.File("fixed.yaml");
-  ASSERT_EQ(Exec(LEARN_EXE, good + " " + run_log + " -o " + model).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, good + " " + run_log + " -o " + model + " --feature-model paper").status, 0);
   EXPECT_NEAR(LoadModel(model).table.At(75).rotation_deg_s.mean(), (50 * 30 + 10 * 30 - 10 * 30) / 70.0,
               1e-12);
 
@@ -517,7 +521,7 @@ bool PngSize(const std::string& bytes, uint32_t* width, uint32_t* height) {
 TEST_F(ToolsTest, InspectPlotWritesA1200By900Png) {
   const std::string a = MakeLog("a.log", 0, 300, 26), b = MakeLog("b.log", 0, 300, 27);
   const std::string model = dir_.File("m.yaml"), png = dir_.File("coverage map.png");
-  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + model).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " " + b + " -o " + model + " --feature-model paper").status, 0);
   const ToolRun run = Exec(INSPECT_EXE, model + " --plot '" + png + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("inspect: wrote " + png), std::string::npos);
@@ -570,7 +574,7 @@ TEST_F(ToolsTest, OldModelsWithoutProvenance) {
 
   run = Exec(UNLEARN_EXE, v1 + " --log " + b + " -o " + dir_.File("minus_b.yaml"));
   ASSERT_EQ(run.status, 0) << run.err;
-  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + dir_.File("a.yaml")).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + dir_.File("a.yaml") + " --feature-model paper").status, 0);
   const Model got = LoadModel(dir_.File("minus_b.yaml")), want = LoadModel(dir_.File("a.yaml"));
   ASSERT_EQ(got.inputs.size(), 1u);
   for (int cell = 0; cell < 180; ++cell) {
@@ -590,7 +594,7 @@ TEST_F(ToolsTest, OldModelsWithoutProvenance) {
   EXPECT_NE(run.err.find(b + " is not among the inputs of"), std::string::npos) << run.err;
 
   // learn --add keeps the old samples as session 0.
-  run = Exec(LEARN_EXE, "--add " + b + " -o " + v1);
+  run = Exec(LEARN_EXE, "--add " + b + " -o " + v1 + " --feature-model paper");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("its earlier samples are now session 0"), std::string::npos) << run.out;
   run = Exec(EXPLAIN_EXE, v1 + " --cell 75");
@@ -600,7 +604,7 @@ TEST_F(ToolsTest, OldModelsWithoutProvenance) {
 TEST_F(ToolsTest, UnlearnAndExplainErrors) {
   const std::string a = MakeLog("a.log", 0, 50, 30);
   const std::string model = dir_.File("m.yaml");
-  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model).status, 0);
+  ASSERT_EQ(Exec(LEARN_EXE, a + " -o " + model + " --feature-model paper").status, 0);
   ToolRun run = Exec(UNLEARN_EXE, model + " --session 9 -o " + dir_.File("x.yaml"));
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("unlearn: error: " + model + ": no session 9 in the model (sessions: 1)"),

@@ -141,8 +141,15 @@ TEST(CoarseTableTest, RejectsAModelWithoutCoarseOrAWrongTable) {
   EXPECT_THROW(CoarseTable(FineModel(), CellTable(3)), std::invalid_argument);
 }
 
+// Back-off when a fine cell has fewer than 5 samples (--backoff 5).
+PolicyOptions BackOff5() {
+  PolicyOptions options;
+  options.backoff_min_samples = 5;
+  return options;
+}
+
 TEST(BackOffTest, AThickFineCellIsUsedItself) {
-  Policy policy(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  Policy policy(std::make_shared<FineModel>(), FineTable(), BackOff5());
   const PolicyDecision d = policy.Decide(KeyScan(0));  // cell 0 has 10 >= 5 samples
   EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
   EXPECT_EQ(d.used_cell, 0);
@@ -152,7 +159,7 @@ TEST(BackOffTest, AThickFineCellIsUsedItself) {
 }
 
 TEST(BackOffTest, AThinFineCellDrawsFromItsCoarseCell) {
-  Policy policy(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
+  Policy policy(std::make_shared<FineModel>(), FineTable(), BackOff5());
   // Cell 1 has 2 < 5 samples: coarse cell 0 (mean 133.33, sd sqrt(66666.67 / 12) = 74.5).
   double sum = 0.0;
   const int draws = 4000;
@@ -169,10 +176,9 @@ TEST(BackOffTest, AThinFineCellDrawsFromItsCoarseCell) {
   EXPECT_EQ(policy.CellUsedFor(0), 0);
 }
 
-TEST(BackOffTest, MinSamplesOneUsesEverySeenFineCell) {
-  PolicyOptions options;
-  options.backoff_min_samples = 1;
-  Policy policy(std::make_shared<FineModel>(), FineTable(), options);
+TEST(BackOffTest, TheDefaultUsesEverySeenFineCell) {
+  EXPECT_EQ(PolicyOptions().backoff_min_samples, 1);
+  Policy policy(std::make_shared<FineModel>(), FineTable(), PolicyOptions());
   const PolicyDecision d = policy.Decide(KeyScan(1));
   EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
   EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);

@@ -167,6 +167,7 @@ TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
   TeachingOptions options;
   options.budgets_min = {1.5};
   options.seed = 5;
+  options.feature_model = "paper";
   options.log_path = testing::TempDir() + "/teaching_log_test.log";
   const Model taught = RunTeaching(world, options).back().model;
   Learner learner(std::shared_ptr<const FeatureModelInterface>(CreateFeatureModel("paper")));

@@ -49,7 +49,7 @@ TEST(LearnBagTest, LearnsEachScanWithTheLatestOdometry) {
     bag.write("/base_scan", ros::Time(1.4), Scan(1.4, true));
   }
   const std::string command = std::string(LEARN_PATH) + " --bag " + bag_path +
-                              " --scan-topic base_scan --vel-topic /odom -o " + model_path +
+                              " --scan-topic base_scan --vel-topic /odom --feature-model paper -o " + model_path +
                               " > " + base + ".out 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 

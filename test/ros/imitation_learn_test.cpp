@@ -114,7 +114,7 @@ class ImitationLearnTest : public ::testing::Test {
 };
 
 TEST_F(ImitationLearnTest, RecordsEveryScanWithTheOdometryVelocitiesAndLearnsOnExit) {
-  StartNode({"_learn_on_exit:=true", "_model:=" + model_path_});
+  StartNode({"_learn_on_exit:=true", "_model:=" + model_path_, "_feature_model:=paper"});
   // The operator's command goes through to the base.
   geometry_msgs::Twist op;
   op.linear.x = 0.3;

@@ -80,7 +80,7 @@ class CellTrackerInterface {
 
 // The model `learn`, `teach` and learn.launch use unless told otherwise: the
 // one that measured best over the three scenarios (docs/results/models.md).
-inline constexpr const char* kDefaultFeatureModel = "paper";
+inline constexpr const char* kDefaultFeatureModel = "config";
 
 // Creates a feature model by name (see KnownFeatureModelNames(); "side" is
 // accepted for "side_weighted"); returns nullptr for an unknown name.

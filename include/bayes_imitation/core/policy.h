@@ -26,9 +26,10 @@ struct PolicyOptions {
   FallbackMode fallback = FallbackMode::kNearest;
   uint64_t seed = 0;  // same seed, table and scans: same decisions
   // Back-off (docs/models.md): for a model with a coarse model, a fine cell
-  // with fewer samples than this draws from its coarse cell instead. 1 means
-  // "only unseen fine cells back off". Ignored by models without one.
-  int backoff_min_samples = 5;
+  // with fewer samples than this draws from its coarse cell instead. 1 (the
+  // default, the best measured: docs/results/models) means "only unseen fine
+  // cells back off". Ignored by models without one.
+  int backoff_min_samples = 1;
   // Mixtures: a component is kept when it has at least this many samples and
   // at least this share of its group's samples.
   int mixture_min_samples = 3;
