@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "bayes_imitation/core/cell_table.h"
 #include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/policy.h"
 #include "core_test_util.h"
 
@@ -335,6 +337,45 @@ TEST(LogContextTest, LearnFromSourceLearnsWithTheRebuiltContext) {
   EXPECT_EQ(learner.table().At(0).translation_mm_s.n(), 2);
   EXPECT_EQ(learner.table().At(1).translation_mm_s.n(), 2);
   EXPECT_EQ(learner.table().At(2).translation_mm_s.n(), 0);
+}
+
+// For every model that refines the paper's, merging its fine cells per paper
+// cell gives the paper model learned from the same samples: the same counts,
+// means and M2 (to rounding), whatever the context.
+TEST(CoarseTableTest, EveryRefiningModelMergesToThePaperModel) {
+  const Scan scans[] = {FarScan(), FarScan({{80, 250}}), FarScan({{0, 700}, {160, 450}}),
+                        FarScan({{26, 300}, {27, 310}}), FarScan({{79, 120}, {80, 580}})};
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> v(250.0, 80.0), w(0.0, 20.0), pos(2500.0, 1500.0), heading(0.0, 120.0);
+  std::uniform_real_distribution<double> run_time(0.0, 150.0);
+  for (const char* name : {"memory", "config", "mixture", "phase"}) {
+    SCOPED_TRACE(name);
+    const std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel(name);
+    ASSERT_TRUE(model && model->Coarse());
+    Learner fine(model), paper(std::make_shared<PaperFeatureModel>());
+    for (int i = 0; i < 2000; ++i) {
+      StepContext context;
+      context.odometry = Pose2D{pos(rng), pos(rng) / 2.0, heading(rng)};
+      if (i % 7 != 0) context.previous = Velocities{v(rng), w(rng)};
+      context.run_time_s = run_time(rng);
+      const Scan& scan = scans[rng() % 5];
+      const double tv = v(rng), tw = w(rng);
+      ASSERT_TRUE(fine.Add(scan, context, tv, tw));
+      ASSERT_TRUE(paper.Add(scan, tv, tw));
+    }
+    const CellTable merged = CoarseTable(*model, fine.table());
+    ASSERT_EQ(merged.CellCount(), PaperFeatureModel::kCells);
+    for (int c = 0; c < PaperFeatureModel::kCells; ++c) {
+      const CellStats& a = merged.At(c);
+      const CellStats& b = paper.table().At(c);
+      ASSERT_EQ(a.translation_mm_s.n(), b.translation_mm_s.n()) << c;
+      if (b.translation_mm_s.n() == 0) continue;
+      EXPECT_NEAR(a.translation_mm_s.mean(), b.translation_mm_s.mean(), 1e-9) << c;
+      EXPECT_NEAR(a.rotation_deg_s.mean(), b.rotation_deg_s.mean(), 1e-9) << c;
+      EXPECT_NEAR(a.translation_mm_s.m2(), b.translation_mm_s.m2(), 1e-9 * b.translation_mm_s.m2()) << c;
+      EXPECT_NEAR(a.rotation_deg_s.m2(), b.rotation_deg_s.m2(), 1e-9 * b.rotation_deg_s.m2()) << c;
+    }
+  }
 }
 
 }  // namespace
