@@ -61,7 +61,9 @@ std::string EmitModel(const Model& model) {
   out.SetDoublePrecision(17);  // "%.17g": a load gives back the same bits
   out << YAML::Comment("bayes_imitation model: the learned CPT (shared/spec/features.md)");
   out << YAML::BeginMap;
-  out << YAML::Key << "format_version" << YAML::Value << kModelFormatVersion;
+  const bool sparse = model.table.CellCount() > kDenseCellLimit;
+  out << YAML::Key << "format_version" << YAML::Value
+      << (sparse ? kModelFormatVersion : kDenseModelFormatVersion);
   out << YAML::Key << "feature_model" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << model.feature_model;
   out << YAML::Key << "cell_count" << YAML::Value << model.table.CellCount();
@@ -109,10 +111,13 @@ std::string EmitModel(const Model& model) {
   }
   out << YAML::EndSeq;
   out << YAML::Key << "cells" << YAML::Value;
-  out << YAML::Comment("per cell: n, mean and M2 (sum of squared deviations); variance = M2 / n");
+  out << YAML::Comment(sparse ? "the seen cells: n, mean and M2 (sum of squared deviations); variance = M2 / n; "
+                                "a cell not listed has no samples"
+                              : "per cell: n, mean and M2 (sum of squared deviations); variance = M2 / n");
   out << YAML::BeginSeq;
   for (int c = 0; c < model.table.CellCount(); ++c) {
     const CellStats& stats = model.table.At(c);
+    if (sparse && stats.translation_mm_s.n() == 0) continue;
     out << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "cell" << YAML::Value << c;
     EmitWelford(&out, "translation", stats.translation_mm_s);
@@ -212,7 +217,8 @@ class ModelReader {
     const YAML::Node contributions = root["contributions"];
     model.has_provenance = static_cast<bool>(contributions);
     model.inputs = ReadInputs(Require(root, "inputs", ""), model.has_provenance);
-    model.table = ReadCells(Require(root, "cells", ""), static_cast<int>(cell_count));
+    model.table = version >= 3 ? ReadSeenCells(Require(root, "cells", ""), static_cast<int>(cell_count))
+                               : ReadCells(Require(root, "cells", ""), static_cast<int>(cell_count));
     if (const YAML::Node next = root["next_session"]) {
       if (!model.has_provenance) Fail(next, "next_session", "given without contributions");
       model.next_session_id = static_cast<int>(BoundedInt(next, "next_session"));
@@ -455,6 +461,41 @@ class ModelReader {
     return Welford::FromMoments(n, mean, m2);
   }
 
+  // Version 3: only the seen cells, strictly ascending; the others are empty.
+  CellTable ReadSeenCells(const YAML::Node& node, int cell_count) const {
+    if (!node.IsSequence()) Fail(node, "cells", "expected a list");
+    CellTable table(cell_count);
+    int64_t previous = -1;
+    for (size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node entry = node[i];
+      const std::string prefix = "cells[" + std::to_string(i) + "]";
+      ExpectMap(entry, prefix);
+      CheckKeys(entry, prefix + ".", {"cell", "translation", "rotation"});
+      const YAML::Node cell_node = Require(entry, "cell", prefix + ".");
+      const int64_t cell = Int(cell_node, prefix + ".cell");
+      if (cell < 0 || cell >= cell_count) {
+        Fail(cell_node, prefix + ".cell",
+             "is " + std::to_string(cell) + ", outside 0.." + std::to_string(cell_count - 1));
+      }
+      if (cell <= previous) {
+        Fail(cell_node, prefix + ".cell",
+             "is " + std::to_string(cell) + ", cells must be listed in ascending order (after " +
+                 std::to_string(previous) + ")");
+      }
+      previous = cell;
+      ReadCellStats(entry, prefix, &table.Mutable(static_cast<int>(cell)));
+    }
+    return table;
+  }
+
+  void ReadCellStats(const YAML::Node& entry, const std::string& prefix, CellStats* stats) const {
+    stats->translation_mm_s = ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
+    stats->rotation_deg_s = ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation");
+    if (stats->translation_mm_s.n() != stats->rotation_deg_s.n()) {
+      Fail(entry, prefix, "translation n and rotation n differ (every sample has both)");
+    }
+  }
+
   CellTable ReadCells(const YAML::Node& node, int cell_count) const {
     if (!node.IsSequence()) Fail(node, "cells", "expected a list");
     if (node.size() != static_cast<size_t>(cell_count)) {
@@ -474,14 +515,7 @@ class ModelReader {
              "is " + std::to_string(cell) + ", cells must be listed in order 0.." +
                  std::to_string(cell_count - 1));
       }
-      CellStats& stats = table.Mutable(c);
-      stats.translation_mm_s =
-          ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
-      stats.rotation_deg_s =
-          ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation");
-      if (stats.translation_mm_s.n() != stats.rotation_deg_s.n()) {
-        Fail(entry, prefix, "translation n and rotation n differ (every sample has both)");
-      }
+      ReadCellStats(entry, prefix, &table.Mutable(c));
     }
     return table;
   }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bayes_imitation/core/config_feature_model.h"
 #include "bayes_imitation/core/learn_from_source.h"
 #include "bayes_imitation/core/provenance.h"
 #include "core_test_util.h"
@@ -115,6 +116,65 @@ TEST_F(ModelFileTest, FileIsHumanReadable) {
   }
 }
 
+// Models of more than 1024 cells (config: 23040) are written as version 3,
+// with the seen cells only; loading gives the same table back.
+TEST_F(ModelFileTest, LargeModelsListOnlyTheirSeenCells) {
+  Model model;
+  model.feature_model = "config";
+  model.table = CellTable(ConfigFeatureModel::kCells);
+  model.table.Add(7, 100.0, 1.0);
+  model.table.Add(7, 300.0, -1.0);
+  model.table.Add(19216, 0.1, 0.2);
+  model.table.Add(23039, -50.0, 30.0);
+  const std::string path = dir_.File("config.yaml");
+  SaveModel(path, model);
+  const std::string text = ReadText(path);
+  EXPECT_NE(text.find("format_version: 3"), std::string::npos);
+  size_t entries = 0;
+  for (size_t at = text.find("- {cell: "); at != std::string::npos; at = text.find("- {cell: ", at + 1)) ++entries;
+  EXPECT_EQ(entries, 3u);
+  EXPECT_LT(text.size(), 2000u) << "a dense file would list 23040 cells";
+  const Model loaded = LoadModel(path);
+  ASSERT_EQ(loaded.table.CellCount(), ConfigFeatureModel::kCells);
+  EXPECT_EQ(loaded.table.SeenCells(), 3);
+  EXPECT_EQ(loaded.table.At(7).translation_mm_s.n(), 2);
+  EXPECT_EQ(loaded.table.At(7).translation_mm_s.mean(), 200.0);
+  EXPECT_EQ(loaded.table.At(7).translation_mm_s.m2(), 20000.0);
+  EXPECT_EQ(loaded.table.At(19216).rotation_deg_s.mean(), 0.2);
+  EXPECT_EQ(loaded.table.At(23039).translation_mm_s.mean(), -50.0);
+  EXPECT_EQ(loaded.table.At(8).translation_mm_s.n(), 0);
+  // Saving the loaded model gives the same text.
+  const std::string again = dir_.File("again.yaml");
+  SaveModel(again, loaded);
+  EXPECT_EQ(ReadText(again), text);
+  // A paper model (180 cells) stays version 2, every cell listed.
+  SaveModel(path, SampleModel());
+  EXPECT_NE(ReadText(path).find("format_version: 2"), std::string::npos);
+}
+
+TEST_F(ModelFileTest, Version3CellsMustAscendWithinTheModel) {
+  Model model;
+  model.feature_model = "config";
+  model.table = CellTable(ConfigFeatureModel::kCells);
+  model.table.Add(7, 100.0, 1.0);
+  model.table.Add(9, 100.0, 1.0);
+  const std::string path = dir_.File("config.yaml");
+  SaveModel(path, model);
+  const std::string text = ReadText(path);
+  std::string swapped = text;
+  swapped.replace(swapped.find("- {cell: 9,"), 11, "- {cell: 5,");
+  WriteText(path, swapped);
+  std::string error = LoadError(path);
+  EXPECT_NE(error.find("cells[1].cell: is 5, cells must be listed in ascending order (after 7)"),
+            std::string::npos)
+      << error;
+  std::string outside = text;
+  outside.replace(outside.find("- {cell: 9,"), 11, "- {cell: 23040,");
+  WriteText(path, outside);
+  error = LoadError(path);
+  EXPECT_NE(error.find("cells[1].cell: is 23040, outside 0..23039"), std::string::npos) << error;
+}
+
 TEST_F(ModelFileTest, WriteIsAtomic) {
   const std::string path = dir_.File("model.yaml");
   WriteText(path, "old content");
@@ -141,8 +201,8 @@ TEST_F(ModelFileTest, ValidationNamesLineAndField) {
   struct Case {
     std::string prefix, replacement, field, message;
   } cases[] = {
-      {"format_version:", "format_version: 3", "format_version", "unsupported version 3"},
-      {"format_version:", "format_version: 0", "format_version", "this build reads 1..2"},
+      {"format_version:", "format_version: 4", "format_version", "unsupported version 4"},
+      {"format_version:", "format_version: 0", "format_version", "this build reads 1..3"},
       {"format_version:", "format_version: x", "format_version", "not an integer"},
       {"  name: paper", "  name: fancy", "feature_model.name", "unknown feature model 'fancy'"},
       {"  cell_count:", "  cell_count: 179", "feature_model.cell_count", "179 cells"},

@@ -12,10 +12,16 @@
 
 namespace bayes_imitation {
 
-// Version written in model files. Version 2 added the optional provenance
-// (sessions, segments, contributions); version 1 files still load, without it.
-constexpr int kModelFormatVersion = 2;
+// Versions of model files. Version 2 added the optional provenance (sessions,
+// segments, contributions); version 1 files still load, without it. Version 3
+// is version 2 with the empty cells left out of `cells` (seen cells only, in
+// ascending order): written for models of more than kDenseCellLimit cells
+// (config's 23040), so their files hold what was taught, not every cell. A
+// paper model is still written as version 2, cell by cell.
+constexpr int kModelFormatVersion = 3;
+constexpr int kDenseModelFormatVersion = 2;
 constexpr int kOldestModelFormatVersion = 1;
+constexpr int kDenseCellLimit = 1024;
 
 // A run of consecutive records of one teaching session (see
 // learn_from_source.h for where a segment starts): one operator takeover in
@@ -104,8 +110,9 @@ class ModelFileError : public std::runtime_error {
 // unknown, its cell count differs from the table's, or on any I/O error.
 void SaveModel(const std::string& path, const Model& model);
 
-// Reads and validates a model file: format version (1 or 2), known feature
-// model name, cell count, units, every cell present once in order, finite
+// Reads and validates a model file: format version (1 to 3), known feature
+// model name, cell count, units, every cell present once in order (version 3:
+// the listed cells strictly ascending, the others empty), finite
 // numbers, n >= 0, M2 >= 0, n == 0 cells all zero, input counts >= 0; with
 // provenance also unique sessions and segments, contributions in order that
 // name them and add up to each cell's count (CheckProvenance). Throws
