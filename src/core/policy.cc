@@ -189,8 +189,9 @@ PolicyDecision Policy::Draw(PolicyDecision decision, const CellGaussians& g) {
   return decision;
 }
 
-PolicyDecision Policy::Decide(const Scan& scan) {
+PolicyDecision Policy::Decide(const Scan& scan, const std::optional<Pose2D>& odometry) {
   StepContext context;
+  context.odometry = odometry;
   context.previous = previous_;
   if (!first_scan_s_) first_scan_s_ = scan.time_s;
   context.run_time_s = scan.time_s - *first_scan_s_;

@@ -8,15 +8,12 @@ PolicyLoop::PolicyLoop(Policy* policy, const RangeDeviceInterface* laser, RobotB
 std::optional<PolicyDecision> PolicyLoop::Step() {
   std::optional<Scan> scan = laser_->LatestScan();
   if (!scan || (last_scan_ && scan->time_s <= last_scan_->time_s)) return std::nullopt;
-  if (!last_scan_) first_scan_s_ = scan->time_s;
-  StepContext context;
-  if (policy_->model().NeedsOdometry()) context.odometry = base_->GetPose();
-  context.previous = last_command_;
-  context.run_time_s = scan->time_s - first_scan_s_;
-  const PolicyDecision decision = policy_->Decide(*scan, context);
+  // The policy keeps the previous command and the run clock itself.
+  std::optional<Pose2D> odometry;
+  if (policy_->model().NeedsOdometry()) odometry = base_->GetPose();
+  const PolicyDecision decision = policy_->Decide(*scan, odometry);
   base_->SetVel(decision.trans_mm_s);
   base_->SetRotVel(decision.rot_deg_s);
-  last_command_ = Velocities{decision.trans_mm_s, decision.rot_deg_s};
   last_scan_ = std::move(scan);
   return decision;
 }

@@ -10,6 +10,7 @@
 
 #include "bayes_imitation/core/cell_table.h"
 #include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/pose.h"
 #include "bayes_imitation/core/scan.h"
 
 namespace bayes_imitation {
@@ -73,9 +74,10 @@ class Policy {
 
   // One step with the caller's context (odometry, previous action, run time).
   PolicyDecision Decide(const Scan& scan, const StepContext& context);
-  // One step without odometry: the previous action is this policy's last
-  // decision and the run time counts from its first scan.
-  PolicyDecision Decide(const Scan& scan);
+  // One step of a run this policy drives alone: the previous action is its
+  // own last decision and the run time counts from its first scan; odometry
+  // as given (only models with NeedsOdometry() read it).
+  PolicyDecision Decide(const Scan& scan, const std::optional<Pose2D>& odometry = std::nullopt);
   // The tracker's state, e.g. "phase 7 (p 0.62)"; "" for stateless models.
   std::string TrackerState() const { return tracker_->Describe(); }
 

@@ -13,9 +13,9 @@ namespace bayes_imitation {
 // The paper's control loop against the HAL only, so the simulator and the
 // real P3DX + URG are interchangeable: each new scan from the range device
 // goes through Policy::Decide and the result is sent to the robot base with
-// SetVel / SetRotVel. The step's context: the loop's previous command, the
-// time since its first scan, and the base's odometry only for a model that
-// needs it (config); the paper's model never reads odometry.
+// SetVel / SetRotVel. The step's context: the policy's own previous command
+// and run clock, and the base's odometry only for a model that needs it
+// (config); the paper's model never reads odometry.
 class PolicyLoop {
  public:
   // The pointers must outlive the loop.
@@ -34,8 +34,6 @@ class PolicyLoop {
   const RangeDeviceInterface* laser_;
   RobotBaseInterface* base_;
   std::optional<Scan> last_scan_;
-  std::optional<Velocities> last_command_;
-  double first_scan_s_ = 0.0;
 };
 
 }  // namespace bayes_imitation
