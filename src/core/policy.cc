@@ -39,6 +39,13 @@ std::tuple<int, int, int, int, int> PaperKey(int cell, int other) {
   return {std::abs(a2 - a), std::abs(b2 - b), std::abs(d2 - d), d2, other};
 }
 
+// Whether candidate x comes before candidate y in NearestCellOrder(model, cell).
+// Both keys end with the candidate itself, so this is a strict total order.
+bool NearerCandidate(bool paper, int cell, int x, int y) {
+  if (paper) return PaperKey(cell, x) < PaperKey(cell, y);
+  return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
+}
+
 }  // namespace
 
 std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) {
@@ -52,14 +59,8 @@ std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) 
   for (int c = 0; c < count; ++c) {
     if (c != cell) order.push_back(c);
   }
-  if (IsPaperModel(model)) {
-    std::sort(order.begin(), order.end(),
-              [cell](int x, int y) { return PaperKey(cell, x) < PaperKey(cell, y); });
-  } else {
-    std::sort(order.begin(), order.end(), [cell](int x, int y) {
-      return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
-    });
-  }
+  const bool paper = IsPaperModel(model);
+  std::sort(order.begin(), order.end(), [cell, paper](int x, int y) { return NearerCandidate(paper, cell, x, y); });
   return order;
 }
 
@@ -67,20 +68,29 @@ namespace {
 
 // For each cell of `table`: itself when seen, else the first seen cell of
 // NearestCellOrder (fallback nearest), else -1 (stop).
+// NearestCellOrder is a strict total order, so its first seen cell is the
+// seen cell that comes first: a minimum over the seen cells instead of a sort
+// of all cells per unseen cell (those sorts were half the CPU time of an
+// evaluation, whose every trial builds a Policy; same result by construction).
 std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellTable& table,
                                  FallbackMode fallback) {
   std::vector<int> used(static_cast<size_t>(table.CellCount()), -1);
+  std::vector<int> seen;
   for (int c = 0; c < table.CellCount(); ++c) {
     if (table.At(c).translation_mm_s.n() > 0) {
       used[c] = c;
-    } else if (fallback == FallbackMode::kNearest) {
-      for (int candidate : NearestCellOrder(model, c)) {
-        if (table.At(candidate).translation_mm_s.n() > 0) {
-          used[c] = candidate;
-          break;
-        }
-      }
+      seen.push_back(c);
     }
+  }
+  if (fallback != FallbackMode::kNearest || seen.empty()) return used;
+  const bool paper = IsPaperModel(model);
+  for (int c = 0; c < table.CellCount(); ++c) {
+    if (used[c] >= 0) continue;
+    int best = seen.front();
+    for (int candidate : seen) {
+      if (NearerCandidate(paper, c, candidate, best)) best = candidate;
+    }
+    used[c] = best;
   }
   return used;
 }

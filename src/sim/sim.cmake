@@ -1,6 +1,7 @@
 # bayes_imitation_sim: the Box2D simulator of the P3DX + URG and its worlds.
 # core + Box2D + urdfdom + yaml-cpp; no catkin headers or libraries.
 add_library(bayes_imitation_sim
+  ${PROJECT_SOURCE_DIR}/src/sim/box2d_profile_timer.cc
   ${PROJECT_SOURCE_DIR}/src/sim/diff_drive.cc
   ${PROJECT_SOURCE_DIR}/src/sim/laser.cc
   ${PROJECT_SOURCE_DIR}/src/sim/pacer.cc

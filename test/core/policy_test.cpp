@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -217,6 +219,39 @@ TEST(PolicyTest, AnotherFeatureModelUsesCellIndexDistance) {
   EXPECT_EQ(d.scan_cell, 3);
   EXPECT_EQ(d.used_cell, 5);
   EXPECT_EQ(d.trans_mm_s, 42.0);
+}
+
+// The fallback is the first seen cell of NearestCellOrder (its definition),
+// for random tables of the paper model and of a model ordered by index (cones:
+// 729 cells, no coarse model), thin and dense.
+TEST(PolicyTest, FallbackIsFirstSeenCellOfNearestCellOrder) {
+  std::mt19937 rng(7);
+  for (const char* name : {"paper", "cones"}) {
+    const std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel(name);
+    ASSERT_TRUE(model) << name;
+    for (double share : {0.02, 0.3, 0.9}) {
+      CellTable table(model->CellCount());
+      std::bernoulli_distribution seen(share);
+      for (int c = 0; c < model->CellCount(); ++c) {
+        if (seen(rng)) table.Add(c, 100.0, 10.0);
+      }
+      const Policy policy(model, table, PolicyOptions{});
+      for (int c = 0; c < model->CellCount(); c += (name[0] == 'p' ? 1 : 7)) {
+        std::optional<int> expected;
+        if (table.At(c).translation_mm_s.n() > 0) {
+          expected = c;
+        } else {
+          for (int candidate : NearestCellOrder(*model, c)) {
+            if (table.At(candidate).translation_mm_s.n() > 0) {
+              expected = candidate;
+              break;
+            }
+          }
+        }
+        ASSERT_EQ(policy.CellUsedFor(c), expected) << name << " share " << share << " cell " << c;
+      }
+    }
+  }
 }
 
 TEST(PolicyTest, RejectsBadArguments) {

@@ -1,5 +1,6 @@
 # gtests of the experiments module (scripted operator, teaching, evaluation).
 set(_experiments_tests
+  clearance_test
   evaluation_test
   route_test
   scripted_operator_test

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,40 @@ TEST(SimLaserTest, IgnoresTheRobotsOwnBody) {
   Simulator sim(world, SimOptions());
   SimLaser behind(world.robot.laser, Pose2D{-200, 0, 0}, 1);
   EXPECT_EQ(behind.Sense(sim.world(), sim.robot_body(), 0).ranges_mm[80], 2200);
+}
+
+// The culled casts of SenseRaw (b2Fixture::RayCast on the fixtures in each
+// beam's sector) read exactly what one b2World::RayCast per beam reads, on
+// random free poses of every world, with the laser's own mount and with
+// mounts that look sideways and backwards (beams wrapping past +-180 deg),
+// and with noise and dropouts drawn in the same order.
+TEST(SimLaserTest, CulledCastsEqualBroadPhaseCastsBitForBit) {
+  std::mt19937_64 rng(11);
+  int poses = 0, hits = 0;
+  for (const char* name : {"scenario1", "scenario2", "scenario3", "box"}) {
+    const WorldSpec world = LoadWorld(kSource + "/worlds/" + name + ".yaml");
+    Simulator sim(world, SimOptions());
+    std::uniform_real_distribution<double> x(0, world.width_mm), y(0, world.height_mm), theta(-180, 180);
+    for (const Pose2D& mount : {sim.laser().mount(), Pose2D{-200, 50, 90}, Pose2D{0, 0, 175}}) {
+      LaserParams params = world.robot.laser;
+      SimLaser fast(params, mount, 5), reference(params, mount, 5);
+      params.noise_stddev_mm = 8.0;
+      params.dropout_probability = 0.05;
+      SimLaser fast_noisy(params, mount, 6), reference_noisy(params, mount, 6);
+      for (int i = 0; i < 300; ++i) {
+        if (!sim.PlaceRobot(Pose2D{x(rng), y(rng), theta(rng)})) continue;
+        ++poses;
+        const std::vector<double> a = fast.SenseRaw(sim.world(), sim.robot_body());
+        const std::vector<double> b = reference.SenseRawBroadPhase(sim.world(), sim.robot_body());
+        ASSERT_EQ(a, b) << name << " pose " << i;
+        for (double r : a) hits += r < params.max_range_mm;
+        const std::vector<double> c = fast_noisy.SenseRaw(sim.world(), sim.robot_body());
+        ASSERT_EQ(c, reference_noisy.SenseRawBroadPhase(sim.world(), sim.robot_body())) << name << " pose " << i;
+      }
+    }
+  }
+  EXPECT_GT(poses, 1000);
+  EXPECT_GT(hits, 100000);  // most beams hit something: the comparison is not all max range
 }
 
 TEST(SimLaserTest, NoiseAndDropoutsHaveTheRequestedStatistics) {

@@ -26,6 +26,22 @@ TEST(SimulatorTest, StartsAtTheStartPoseWithAScan) {
   EXPECT_FALSE(sim.IsBumped());
 }
 
+// Box2D's profile timer is off (src/sim/box2d_profile_timer.cc): steps that
+// take CPU time leave b2World::GetProfile() at zero. With Box2D's own timer
+// the step time of 2000 steps of a turning robot is well above zero.
+TEST(SimulatorTest, Box2dProfileTimerIsOff) {
+  Simulator sim(BoxWorld(), SimOptions());
+  sim.SetRotVel(60);
+  float total_ms = 0.0f;
+  for (int i = 0; i < 2000; ++i) {
+    sim.Step();
+    total_ms += sim.world().GetProfile().step;
+  }
+  EXPECT_EQ(total_ms, 0.0f);
+  b2Timer timer;
+  EXPECT_EQ(timer.GetMilliseconds(), 0.0f);
+}
+
 TEST(SimulatorTest, LaserRunsAtTenHertz) {
   Simulator sim(BoxWorld(), SimOptions());
   sim.StepFor(1.0);

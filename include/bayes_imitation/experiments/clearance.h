@@ -22,8 +22,14 @@ class ClearanceMap {
   // Distance from a point to the nearest arena wall (inner boundary), mm.
   double DistanceToArenaWallMm(const sim::PointMm& p) const;
 
+  // A polygon's bounding box, mm.
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+
  private:
   std::vector<std::vector<sim::PointMm>> polygons_;
+  std::vector<Box> bounds_;  // of each polygon
   double width_mm_, height_mm_, length_mm_, robot_width_mm_;
 };
 

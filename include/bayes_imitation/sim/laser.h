@@ -28,6 +28,10 @@ class SimLaser {
   // Raw readings in the laser's geometry, beam j at first_beam_deg + j * step.
   const std::vector<double>& SenseRaw(const b2World& world, const b2Body* robot);
 
+  // The same readings by one b2World::RayCast per beam (the broad phase),
+  // the reference the culled casts of SenseRaw are tested against.
+  const std::vector<double>& SenseRawBroadPhase(const b2World& world, const b2Body* robot);
+
   // The same, in the paper's 161-beam geometry (resampled by nearest angle
   // when the laser's geometry differs), stamped `time_s`.
   Scan Sense(const b2World& world, const b2Body* robot, double time_s);
@@ -37,11 +41,25 @@ class SimLaser {
   void Reseed(uint64_t seed) { rng_.seed(seed); }
 
  private:
+  // Hit fraction of every beam (> 1: no hit), by b2World::RayCast per beam.
+  void CastAll(const b2World& world, const b2Body* robot, const b2Vec2& origin, const b2Rot& rotation,
+               float range_m, std::vector<float>* fractions) const;
+  // The same fractions by b2Fixture::RayCast on the fixtures in each beam's
+  // sector; false (nothing written) when the world has too many fixtures.
+  bool CastCulled(const b2World& world, const b2Body* robot, const b2Vec2& origin, const b2Rot& rotation,
+                  float range_m, std::vector<float>* fractions);
+  // Fractions to readings: mm, noise and dropouts in beam order (the seeded stream).
+  void ToRanges(const std::vector<float>& fractions);
+
   const LaserParams params_;
   const Pose2D mount_;
   b2Vec2 mount_m_;
   std::vector<b2Vec2> directions_;  // unit vectors in the robot frame
+  double first_beam_rad_ = 0.0;  // beam 0 from the body's x axis
+  double beam_step_rad_ = 0.0;
   std::vector<double> ranges_mm_;
+  std::vector<float> fractions_;
+  std::vector<uint64_t> masks_;  // per beam: candidate fixtures (scratch of CastCulled)
   bool paper_geometry_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_;
