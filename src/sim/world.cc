@@ -1,6 +1,9 @@
 #include "bayes_imitation/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace bayes_imitation {
@@ -8,6 +11,8 @@ namespace sim {
 namespace {
 
 constexpr int kMaxPolygonVertices = 8;  // Box2D's b2_maxPolygonVertices
+// A rotated 10 mm box has sides of 9.999999999999998 mm: not below the bound.
+constexpr double kRoundingSlack = 1e-9;
 
 std::string FolderOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -43,15 +48,20 @@ double SignedArea2(const std::vector<PointMm>& v) {
   return sum;
 }
 
-bool IsConvexCcw(const std::vector<PointMm>& v) {
-  for (size_t i = 0; i < v.size(); ++i) {
-    const PointMm& a = v[i];
-    const PointMm& b = v[(i + 1) % v.size()];
-    const PointMm& c = v[(i + 2) % v.size()];
-    const double cross = (b.x_mm - a.x_mm) * (c.y_mm - b.y_mm) - (b.y_mm - a.y_mm) * (c.x_mm - b.x_mm);
-    if (cross <= 0.0) return false;
-  }
-  return true;
+double Distance(const PointMm& a, const PointMm& b) { return std::hypot(a.x_mm - b.x_mm, a.y_mm - b.y_mm); }
+
+// Signed distance of p from the line a->b (positive on the left).
+double OffsetFromLine(const PointMm& a, const PointMm& b, const PointMm& p) {
+  const double cross = (b.x_mm - a.x_mm) * (p.y_mm - a.y_mm) - (b.y_mm - a.y_mm) * (p.x_mm - a.x_mm);
+  return cross / Distance(a, b);
+}
+
+std::string FormatMm(double value) {
+  std::ostringstream out;
+  // Three significant digits, but whole millimetres of large values.
+  const int digits = std::abs(value) >= 1.0 ? static_cast<int>(std::floor(std::log10(std::abs(value)))) + 1 : 1;
+  out << std::setprecision(std::max(3, digits)) << value;
+  return out.str();
 }
 
 Obstacle ReadObstacle(const YamlBlock& block) {
@@ -71,6 +81,11 @@ Obstacle ReadObstacle(const YamlBlock& block) {
     const auto size = ReadPoint(box, box.FieldName("size_mm"), size_node);
     if (size.x_mm <= 0 || size.y_mm <= 0) {
       box.Fail(size_node, box.FieldName("size_mm"), "sizes must be positive");
+    }
+    if (std::min(size.x_mm, size.y_mm) < kMinObstacleWidthMm) {
+      box.Fail(size_node, box.FieldName("size_mm"),
+               "obstacle '" + obstacle.name + "' is " + FormatMm(size.x_mm) + " x " + FormatMm(size.y_mm) +
+                   " mm, Box2D needs sides of at least " + FormatMm(kMinObstacleWidthMm) + " mm");
     }
     const double theta = box.DoubleOr("theta_deg", 0.0, -360.0, 360.0) * M_PI / 180.0;
     box.Finish();
@@ -93,15 +108,73 @@ Obstacle ReadObstacle(const YamlBlock& block) {
     if (SignedArea2(obstacle.vertices) < 0) {
       obstacle.vertices.assign(obstacle.vertices.rbegin(), obstacle.vertices.rend());
     }
-    if (!IsConvexCcw(obstacle.vertices)) {
-      block.Fail(block.node()["polygon_mm"], field, "polygon must be convex (split it)");
-    }
+  }
+  const std::string problem = ObstacleShapeProblem(obstacle.vertices);
+  if (!problem.empty()) {
+    const std::string key = has_box ? "box" : "polygon_mm";
+    block.Fail(block.node()[key], block.FieldName(key), "obstacle '" + obstacle.name + "': " + problem);
   }
   block.Finish();
   return obstacle;
 }
 
+// Whether p lies inside or on the convex counter-clockwise polygon v.
+bool InsideConvex(const std::vector<PointMm>& v, const PointMm& p) {
+  for (size_t i = 0; i < v.size(); ++i) {
+    const PointMm& a = v[i];
+    const PointMm& b = v[(i + 1) % v.size()];
+    if ((b.x_mm - a.x_mm) * (p.y_mm - a.y_mm) - (b.y_mm - a.y_mm) * (p.x_mm - a.x_mm) < 0.0) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string ObstacleShapeProblem(const std::vector<PointMm>& v) {
+  const size_t n = v.size();
+  if (n < 3 || n > static_cast<size_t>(kMaxPolygonVertices)) {
+    return "needs 3 to " + std::to_string(kMaxPolygonVertices) + " vertices, has " + std::to_string(n);
+  }
+  for (const PointMm& p : v) {
+    if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm)) return "a vertex is not finite";
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      const double d = Distance(v[i], v[j]);
+      if (d < kMinObstacleVertexSpacingMm * (1.0 - kRoundingSlack)) {
+        return "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are " + FormatMm(d) +
+               " mm apart, Box2D needs at least " + FormatMm(kMinObstacleVertexSpacingMm) +
+               " mm (it welds closer vertices)";
+      }
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const double offset = OffsetFromLine(v[(i + n - 1) % n], v[(i + 1) % n], v[i]);
+    // v is counter-clockwise: a convex vertex lies right of prev -> next.
+    if (offset > 0.0) return "polygon must be convex (split it): vertex " + std::to_string(i) + " turns inward";
+    if (-offset < kMinObstacleVertexOffsetMm) {
+      return "polygon must be convex with no near-collinear vertex: vertex " + std::to_string(i) + " is " +
+             FormatMm(-offset) + " mm off the line of its neighbours, Box2D needs at least " +
+             FormatMm(kMinObstacleVertexOffsetMm) + " mm (drop the vertex)";
+    }
+  }
+  double width = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    double farthest = 0.0;
+    for (size_t j = 0; j < n; ++j) farthest = std::max(farthest, OffsetFromLine(v[i], v[(i + 1) % n], v[j]));
+    width = std::min(width, farthest);
+  }
+  if (width < kMinObstacleWidthMm * (1.0 - kRoundingSlack)) {
+    return "is " + FormatMm(width) + " mm thin at its narrowest, Box2D needs at least " +
+           FormatMm(kMinObstacleWidthMm) + " mm";
+  }
+  const double area = SignedArea2(v) / 2.0;
+  if (area < kMinObstacleAreaMm2 * (1.0 - kRoundingSlack)) {
+    return "has an area of " + FormatMm(area) + " mm^2, Box2D needs at least " + FormatMm(kMinObstacleAreaMm2) +
+           " mm^2";
+  }
+  return "";
+}
 
 double AngleDiffDeg(double a_deg, double b_deg) {
   double d = std::fmod(a_deg - b_deg, 360.0);
@@ -151,7 +224,8 @@ WorldSpec LoadWorld(const std::string& path) {
   const YamlBlock arena = top.Child("arena");
   world.width_mm = arena.Double("width_mm", 500.0, 1e6);
   world.height_mm = arena.Double("height_mm", 500.0, 1e6);
-  world.wall_thickness_mm = arena.DoubleOr("wall_thickness_mm", 100.0, 1.0, 10000.0);
+  // Walls are Box2D boxes too: no thinner than an obstacle may be.
+  world.wall_thickness_mm = arena.DoubleOr("wall_thickness_mm", 100.0, kMinObstacleWidthMm, 10000.0);
   arena.Finish();
 
   const auto inside = [&](double x, double y) {
@@ -202,6 +276,21 @@ WorldSpec LoadWorld(const std::string& path) {
   world.goal.position_tolerance_mm = goal.Double("position_tolerance_mm", 1.0, 1e5);
   world.goal.heading_tolerance_deg = goal.Double("heading_tolerance_deg", 0.0, 180.0);
   world.goal.min_travel_mm = goal.DoubleOr("min_travel_mm", 0.0, 0.0, 1e7);
+  {
+    const YamlBlock pose_block = goal.Child("pose");
+    const PointMm at{world.goal.pose.x_mm, world.goal.pose.y_mm};
+    if (!inside(at.x_mm, at.y_mm)) {
+      pose_block.Fail(pose_block.node(), pose_block.FieldName("x_mm"),
+                      "goal (" + FormatMm(at.x_mm) + ", " + FormatMm(at.y_mm) + ") mm is outside the arena");
+    }
+    for (const Obstacle& obstacle : world.obstacles) {
+      if (InsideConvex(obstacle.vertices, at)) {
+        pose_block.Fail(pose_block.node(), pose_block.FieldName("x_mm"),
+                        "goal (" + FormatMm(at.x_mm) + ", " + FormatMm(at.y_mm) + ") mm is inside obstacle '" +
+                            obstacle.name + "'");
+      }
+    }
+  }
   goal.Finish();
 
   if (top.Has("physics")) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -162,6 +163,25 @@ TEST(SimulateToolTest, BadInputExitsNonZeroWithAClearMessage) {
   r = Simulate("--world scenario1 --script x --seconds soon");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--seconds: expected a number"), std::string::npos) << r.output;
+}
+
+// Box2D aborted (exit 134) on these worlds (issue 15); the loader names the
+// obstacle and the rule instead. (1 or 2: the exit code of a bad input file
+// is being unified elsewhere.)
+TEST(SimulateToolTest, ShapesBox2DCannotHoldAreAClearErrorNotAnAbort) {
+  const std::string script = kSource + "/worlds/scripts/scenario1_demo.txt";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"thin_box", ":7: obstacles[0].box.size_mm: obstacle 'sliver' is 1 x 400 mm, Box2D needs sides of at least 10 mm"},
+      {"tiny_triangle", ":7: obstacles[0].polygon_mm: obstacle 'crumb': vertices 0 and 1 are 2 mm apart"},
+      {"collinear_sliver", ":7: obstacles[0].polygon_mm: obstacle 'needle': polygon must be convex with no "
+                           "near-collinear vertex"},
+      {"thin_wall", ":4: arena.wall_thickness_mm: must be in [10, 10000], got 1"}};
+  for (const auto& [world, expected] : cases) {
+    const Result r =
+        Simulate("--world " + kSource + "/test/sim/invalid_worlds/" + world + ".yaml --script " + script);
+    EXPECT_TRUE(r.status == 1 || r.status == 2) << world << ": exit " << r.status << "\n" << r.output;
+    EXPECT_NE(r.output.find(world + ".yaml" + expected), std::string::npos) << r.output;
+  }
 }
 
 }  // namespace

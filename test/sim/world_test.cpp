@@ -1,6 +1,9 @@
 #include "bayes_imitation/sim/world.h"
 
 #include <string>
+#include <vector>
+
+#include <box2d/box2d.h>
 
 #include <gtest/gtest.h>
 
@@ -126,14 +129,63 @@ INSTANTIATE_TEST_SUITE_P(
         InvalidCase{"missing_tolerance.yaml", ":7: goal.heading_tolerance_deg: missing"},
         InvalidCase{"bad_number.yaml", ":4: arena.width_mm: expected a number, got 'wide'"},
         InvalidCase{"obstacle_outside.yaml", ":6: obstacles[0].box: obstacle 'too_far' leaves the arena"},
-        InvalidCase{"concave_polygon.yaml", ":6: obstacles[0].polygon_mm: polygon must be convex"},
+        InvalidCase{"concave_polygon.yaml", ":6: obstacles[0].polygon_mm: obstacle 'arrow': polygon must be convex"},
         InvalidCase{"box_and_polygon.yaml", ":5: obstacles[0].box: give exactly one of box or polygon_mm"},
         InvalidCase{"missing_robot_file.yaml", ":2: robot: robot file: "},
         InvalidCase{"syntax_error.yaml", ": (syntax): "},
         InvalidCase{"reversed_range.yaml", ":9: start_regions[0].y_mm: min must not exceed max"},
         InvalidCase{"bad_time_step.yaml", ":11: physics.time_step_s: laser period 1/10 s is not a multiple"},
         InvalidCase{"inline_robot_unknown_key.yaml", ":5: robot.footprint.height_mm: unknown key"},
-        InvalidCase{"tolerance_out_of_range.yaml", ":9: goal.heading_tolerance_deg: must be in [0, 180], got 270"}));
+        InvalidCase{"tolerance_out_of_range.yaml", ":9: goal.heading_tolerance_deg: must be in [0, 180], got 270"},
+        // Shapes Box2D aborts on (issue 15): each names the obstacle and the rule.
+        InvalidCase{"thin_box.yaml", ":7: obstacles[0].box.size_mm: obstacle 'sliver' is 1 x 400 mm, "
+                                     "Box2D needs sides of at least 10 mm"},
+        InvalidCase{"tiny_triangle.yaml", ":7: obstacles[0].polygon_mm: obstacle 'crumb': vertices 0 and 1 are 2 mm "
+                                          "apart, Box2D needs at least 10 mm"},
+        InvalidCase{"collinear_sliver.yaml", ":7: obstacles[0].polygon_mm: obstacle 'needle': polygon must be convex "
+                                             "with no near-collinear vertex: vertex 0 is 2e-05 mm off"},
+        InvalidCase{"close_vertices.yaml", ":7: obstacles[0].polygon_mm: obstacle 'notch': vertices 1 and 2 are 1.12 mm "
+                                           "apart"},
+        InvalidCase{"collinear_vertex.yaml", ":7: obstacles[0].polygon_mm: obstacle 'flat': polygon must be convex "
+                                             "with no near-collinear vertex: vertex 1 is 0.0001 mm off"},
+        InvalidCase{"thin_wall.yaml", ":4: arena.wall_thickness_mm: must be in [10, 10000], got 1"},
+        InvalidCase{"goal_in_obstacle.yaml", ":11: goal.pose.x_mm: goal (4700, 450) mm is inside obstacle 'block'"},
+        InvalidCase{"goal_outside.yaml", ":11: goal.pose.x_mm: goal (6000, 450) mm is outside the arena"}));
+
+// Every obstacle the loader accepts must be one Box2D holds as it is: its
+// hull keeps every vertex (b2PolygonShape::Set aborts the process otherwise).
+TEST(WorldTest, ShapesNearTheLimitsBuildAndStepInBox2D) {
+  const WorldSpec world = LoadWorld(kSource + "/test/sim/worlds/near_limit_shapes.yaml");
+  ASSERT_EQ(world.obstacles.size(), 3u);
+  for (const Obstacle& obstacle : world.obstacles) {
+    std::vector<b2Vec2> points;
+    for (const PointMm& p : obstacle.vertices) {
+      points.emplace_back(static_cast<float>(p.x_mm / 1000), static_cast<float>(p.y_mm / 1000));
+    }
+    b2PolygonShape shape;
+    shape.Set(points.data(), static_cast<int32>(points.size()));
+    EXPECT_EQ(shape.m_count, static_cast<int32>(points.size())) << obstacle.name;
+  }
+  Simulator sim(world, SimOptions());
+  sim.StepFor(1.0);
+  SUCCEED();
+}
+
+// The rules themselves, on shapes worked out by hand (counter-clockwise).
+TEST(WorldTest, ObstacleShapeRules) {
+  EXPECT_EQ(ObstacleShapeProblem({{0, 0}, {10, 0}, {10, 10}, {0, 10}}), "");
+  // Vertices far apart, but 9.9 mm from the long edge to the apex.
+  EXPECT_NE(ObstacleShapeProblem({{0, 0}, {400, 0}, {200, 9.9}}).find("is 9.9 mm thin at its narrowest"),
+            std::string::npos);
+  // Equilateral, side 12 mm: heights 10.39 mm, so only the area (62.35 mm^2) fails.
+  EXPECT_NE(ObstacleShapeProblem({{0, 0}, {12, 0}, {6, 10.392}}).find("area of 62.4 mm^2"), std::string::npos);
+  EXPECT_NE(ObstacleShapeProblem({{0, 0}, {1, 0}}).find("needs 3 to 8 vertices, has 2"), std::string::npos);
+  // A 1 m triangle 0.5 mm high: far apart vertices, but a sliver.
+  EXPECT_NE(ObstacleShapeProblem({{0, 0}, {1000, 0}, {500, 0.5}}).find("near-collinear vertex"), std::string::npos);
+  // Clockwise input is the caller's to reverse; a reflex vertex is concave.
+  EXPECT_NE(ObstacleShapeProblem({{0, 0}, {100, 0}, {50, 20}, {100, 100}, {0, 100}}).find("vertex 2 turns inward"),
+            std::string::npos);
+}
 
 TEST(InvalidWorldTest, MissingFileIsAnError) {
   EXPECT_THROW(LoadWorld(kSource + "/test/sim/invalid_worlds/does_not_exist.yaml"), WorldError);

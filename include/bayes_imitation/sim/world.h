@@ -78,6 +78,19 @@ std::string ResolveWorldPath(const std::string& name_or_path, const std::string&
 // The four arena walls as obstacles (outside the inner rectangle).
 std::vector<Obstacle> ArenaWalls(const WorldSpec& world);
 
+// What Box2D (2.4, in metres, single precision) can hold as a polygon fixture
+// without aborting in b2PolygonShape::Set: it welds vertices closer than
+// 2.5 mm, drops collinear ones from its hull and asserts a positive area.
+// The bounds below keep well clear of those limits.
+constexpr double kMinObstacleVertexSpacingMm = 10.0;  // between any two vertices
+constexpr double kMinObstacleVertexOffsetMm = 1.0;    // of a vertex from its neighbours' line
+constexpr double kMinObstacleWidthMm = 10.0;          // narrowest width (walls too)
+constexpr double kMinObstacleAreaMm2 = 100.0;
+
+// Why Box2D cannot hold the counter-clockwise polygon `vertices` (3 to 8 of
+// them, convex, sizes and spacing above), or "" when it can.
+std::string ObstacleShapeProblem(const std::vector<PointMm>& vertices);
+
 // A named start pose; throws WorldError listing the names if unknown.
 Pose2D StartPose(const WorldSpec& world, const std::string& name);
 

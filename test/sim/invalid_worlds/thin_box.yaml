@@ -1,0 +1,13 @@
+# Box2D aborts on a box 1 mm wide (issue 15): the loader refuses it.
+name: thin_box
+robot: ../../../robots/p3dx.yaml
+arena: {width_mm: 5100, height_mm: 2100}
+obstacles:
+  - name: sliver
+    box: {center_mm: [2500, 1000], size_mm: [1, 400]}  # line 7
+start_poses:
+  q0: {x_mm: 400, y_mm: 1700, theta_deg: -90}
+goal:
+  pose: {x_mm: 4700, y_mm: 450, theta_deg: -90}
+  position_tolerance_mm: 250
+  heading_tolerance_deg: 30
