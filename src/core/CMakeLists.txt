@@ -24,6 +24,7 @@ add_library(bayes_imitation_core
   side_weighted_feature_model.cc
   velocity_limiter.cc
   welford.cc
+  yaml_guard.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -10,8 +10,14 @@
 namespace bayes_imitation {
 
 std::string FormatClock(double seconds) {
-  const long long total = seconds > 0.0 ? static_cast<long long>(std::floor(seconds)) : 0;
   char buffer[32];
+  // A model file may hold any finite time; beyond 1e15 s (30 million years)
+  // h:mm:ss means nothing and the cast to an integer would overflow.
+  if (seconds >= 1e15) {
+    std::snprintf(buffer, sizeof(buffer), "%.3g s", seconds);
+    return buffer;
+  }
+  const long long total = seconds > 0.0 ? static_cast<long long>(std::floor(seconds)) : 0;
   if (total >= 3600) {
     std::snprintf(buffer, sizeof(buffer), "%lld:%02lld:%02lld", total / 3600, total / 60 % 60,
                   total % 60);

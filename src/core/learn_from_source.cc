@@ -35,6 +35,11 @@ ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
   int64_t count = 0;
   LogContext context;
   while (source->Next(&record)) {
+    const std::string problem = VelocityProblem(record.trans_mm_s, record.rot_deg_s);
+    if (!problem.empty()) {
+      throw std::invalid_argument(source->Description() + ": scan " + std::to_string(record.scan_id) +
+                                  ": velocities: " + problem);
+    }
     learner->Add(record.scan, context.Next(record), record.trans_mm_s, record.rot_deg_s);
     if (progress && ++count % kLearnProgressEvery == 0) progress(*source);
   }
@@ -61,6 +66,10 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
   EnsureProvenance(&updated);
   ModelInput input;
   input.session = NextSessionId(updated);
+  if (input.session >= kMaxSessionId) {  // the file's next_session would be too large
+    throw std::invalid_argument("the model already has session " + std::to_string(input.session - 1) +
+                                ": session ids end at " + std::to_string(kMaxSessionId - 1));
+  }
 
   // The current segment's samples per cell, flushed into contributions when
   // the next segment starts.
@@ -92,9 +101,11 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
   int64_t records = 0;
   LogContext context(options.gap_s);
   while (source->Next(&record)) {
-    if (!std::isfinite(record.trans_mm_s) || !std::isfinite(record.rot_deg_s)) {
-      throw std::invalid_argument(source->Description() + ": scan " +
-                                  std::to_string(record.scan_id) + ": non-finite velocity");
+    // Sources other than the log reader (a rosbag, a node) may pass anything.
+    const std::string problem = VelocityProblem(record.trans_mm_s, record.rot_deg_s);
+    if (!problem.empty()) {
+      throw std::invalid_argument(source->Description() + ": scan " + std::to_string(record.scan_id) +
+                                  ": velocities: " + problem);
     }
     const bool new_segment = segment.id == 0 || record.time_s < segment.end_s ||
                              record.time_s - segment.end_s > options.gap_s;

@@ -1,10 +1,15 @@
 #include "bayes_imitation/core/model_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -20,6 +25,8 @@
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/provenance.h"
 #include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/yaml_guard.h"
 
 namespace bayes_imitation {
 namespace {
@@ -163,6 +170,80 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw ModelFileError(path, 0, "file", std::string("write: ") + std::strerror(errno));
     done += static_cast<size_t>(n);
+  }
+}
+
+constexpr const char* kTemporaryInfix = ".tmp.";
+
+// Blocks the signals that end a tool (Ctrl-C, kill) in this thread for its
+// lifetime; pending ones are delivered when it ends.
+class SignalBlock {
+ public:
+  SignalBlock() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, signal);
+    pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalBlock() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalBlock(const SignalBlock&) = delete;
+  SignalBlock& operator=(const SignalBlock&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+// rename() would replace a device node, and fail on a directory with a
+// puzzling message: refuse anything but a regular file (or nothing).
+void RefuseNonRegularFile(const std::string& path) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0) return;  // absent: created
+  if (S_ISREG(info.st_mode)) return;
+  const char* kind = S_ISDIR(info.st_mode)                                  ? "a directory"
+                     : S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)      ? "a device"
+                     : S_ISFIFO(info.st_mode)                               ? "a fifo"
+                                                                            : "not a regular file";
+  throw ModelFileError(path, 0, "file", std::string("is ") + kind + ", not a model file: refusing to replace it");
+}
+
+// Removes PATH.tmp.PID.XXXXXX left by a process that no longer runs (killed
+// with SIGKILL, or a power cut, between mkstemp and rename).
+void RemoveStaleTemporaries(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
+  const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + kTemporaryInfix;
+  DIR* listing = ::opendir(dir.c_str());
+  if (listing == nullptr) return;  // mkstemp will report the directory
+  while (const dirent* entry = ::readdir(listing)) {
+    const std::string name = entry->d_name;
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = name.substr(prefix.size());  // "PID.XXXXXX"
+    const size_t dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0 || rest.size() != dot + 7) continue;
+    long long pid = 0;
+    const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + dot, pid);
+    if (ec != std::errc() || ptr != rest.data() + dot || pid <= 0 || pid > INT32_MAX) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    ::unlink((dir + "/" + name).c_str());
+  }
+  ::closedir(listing);
+}
+
+// The YAML document of a model file's text: no alias, no duplicate key, at
+// most kMaxModelNodes nodes (what yaml-cpp holds of a model is ~10 times its
+// text: the bound keeps a hostile file from taking gigabytes).
+YAML::Node ParseModelText(const std::string& path, const std::string& text) {
+  if (text.size() > kMaxModelFileBytes) {
+    throw ModelFileError(path, 0, "file", std::to_string(text.size()) + " bytes, more than the " +
+                                              std::to_string(kMaxModelFileBytes) + " a model file may have");
+  }
+  try {
+    CheckYamlText(text, kMaxModelNodes);
+    return YAML::Load(text);
+  } catch (const YamlGuardError& e) {
+    throw ModelFileError(path, e.line(), "yaml", e.what());
+  } catch (const YAML::Exception& e) {
+    throw ModelFileError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "yaml", e.msg);
   }
 }
 
@@ -365,7 +446,7 @@ class ModelReader {
   // A non-negative id that fits an int.
   int64_t BoundedInt(const YAML::Node& node, const std::string& field) const {
     const int64_t value = NonNegativeInt(node, field);
-    if (value > 1000000000) Fail(node, field, "too large: " + std::to_string(value));
+    if (value > kMaxSessionId) Fail(node, field, "too large: " + std::to_string(value));
     return value;
   }
 
@@ -434,9 +515,10 @@ class ModelReader {
         c.range = range;
       }
       c.stats.translation_mm_s =
-          ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
+          ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation",
+                      kMaxRecordTranslationMmS);
       c.stats.rotation_deg_s =
-          ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation");
+          ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation", kMaxRecordRotationDegS);
       if (c.stats.translation_mm_s.n() == 0) Fail(entry, prefix, "a contribution has n > 0");
       if (c.stats.translation_mm_s.n() != c.stats.rotation_deg_s.n()) {
         Fail(entry, prefix, "translation n and rotation n differ (every sample has both)");
@@ -446,20 +528,37 @@ class ModelReader {
     return contributions;
   }
 
-  Welford ReadWelford(const YAML::Node& node, const std::string& field) const {
+  // Moments of samples within [-bound, bound] (what the log reader lets
+  // through): any merge of them stays finite.
+  Welford ReadWelford(const YAML::Node& node, const std::string& field, double bound) const {
     ExpectMap(node, field);
     CheckKeys(node, field + ".", {"n", "mean", "m2"});
     const YAML::Node n_node = Require(node, "n", field + ".");
     const int64_t n = NonNegativeInt(n_node, field + ".n");
-    const double mean = Double(Require(node, "mean", field + "."), field + ".mean");
+    if (n > kMaxModelSamples) {
+      Fail(n_node, field + ".n",
+           std::to_string(n) + " samples, more than " + std::to_string(kMaxModelSamples) + " (the most one cell holds)");
+    }
+    const YAML::Node mean_node = Require(node, "mean", field + ".");
+    const double mean = Double(mean_node, field + ".mean");
+    if (std::abs(mean) > bound) {
+      Fail(mean_node, field + ".mean", mean_node.Scalar() + " is beyond any robot (|mean| <= " + FormatBound(bound) + ")");
+    }
     const YAML::Node m2_node = Require(node, "m2", field + ".");
     const double m2 = Double(m2_node, field + ".m2");
     if (m2 < 0.0) Fail(m2_node, field + ".m2", "must be >= 0, got " + m2_node.Scalar());
+    // Samples in [-bound, bound] have a variance of at most bound^2.
+    if (m2 > static_cast<double>(n) * bound * bound * (1.0 + 1e-9)) {
+      Fail(m2_node, field + ".m2", m2_node.Scalar() + " is more than n * " + FormatBound(bound) +
+                                       "^2 (samples beyond any robot)");
+    }
     if (n == 0 && (mean != 0.0 || m2 != 0.0)) {
       Fail(n_node, field, "n is 0 but mean or m2 is not 0");
     }
     return Welford::FromMoments(n, mean, m2);
   }
+
+  static std::string FormatBound(double bound) { return std::to_string(static_cast<long long>(bound)); }
 
   // Version 3: only the seen cells, strictly ascending; the others are empty.
   CellTable ReadSeenCells(const YAML::Node& node, int cell_count) const {
@@ -489,8 +588,9 @@ class ModelReader {
   }
 
   void ReadCellStats(const YAML::Node& entry, const std::string& prefix, CellStats* stats) const {
-    stats->translation_mm_s = ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation");
-    stats->rotation_deg_s = ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation");
+    stats->translation_mm_s = ReadWelford(Require(entry, "translation", prefix + "."), prefix + ".translation",
+                      kMaxRecordTranslationMmS);
+    stats->rotation_deg_s = ReadWelford(Require(entry, "rotation", prefix + "."), prefix + ".rotation", kMaxRecordRotationDegS);
     if (stats->translation_mm_s.n() != stats->rotation_deg_s.n()) {
       Fail(entry, prefix, "translation n and rotation n differ (every sample has both)");
     }
@@ -554,8 +654,22 @@ void SaveModel(const std::string& path, const Model& model) {
     throw ModelFileError(path, 0, "yaml", e.what());
   }
 
-  // Temporary file in the same directory so rename() is atomic.
-  std::string temp = path + ".tmp.XXXXXX";
+  // Never write what LoadModel would refuse (a non-finite moment, a count or
+  // session id beyond the loader's bounds): read the text back first.
+  try {
+    ModelReader(path).Read(ParseModelText(path, text));
+  } catch (const std::exception& e) {
+    throw ModelFileError(path, 0, "file", std::string("not written: the model would not load: ") + e.what());
+  }
+  RefuseNonRegularFile(path);
+  RemoveStaleTemporaries(path);
+
+  // SIGINT/SIGTERM while the temporary exists would leave it behind: hold
+  // them until it is renamed or removed (they are delivered right after).
+  const SignalBlock block;
+  // Temporary file in the same directory so rename() is atomic; the pid in
+  // its name lets a later save remove it if this process is killed.
+  std::string temp = path + kTemporaryInfix + std::to_string(::getpid()) + ".XXXXXX";
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) {
     throw ModelFileError(path, 0, "file",
@@ -574,25 +688,25 @@ void SaveModel(const std::string& path, const Model& model) {
     throw;
   }
   if (::close(fd) != 0) {
+    const std::string error = std::strerror(errno);
     ::unlink(temp.c_str());
-    throw ModelFileError(path, 0, "file", std::string("close: ") + std::strerror(errno));
+    throw ModelFileError(path, 0, "file", "close: " + error);
   }
   if (::rename(temp.c_str(), path.c_str()) != 0) {
     const std::string error = std::strerror(errno);
     ::unlink(temp.c_str());
-    throw ModelFileError(path, 0, "file", "rename: " + error);
+    throw ModelFileError(path, 0, "file", "rename " + temp + ": " + error);
   }
 }
 
 Model LoadModel(const std::string& path) {
-  YAML::Node root;
+  std::string text;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ModelFileError(path, 0, "file", "cannot open for reading");
-  } catch (const YAML::Exception& e) {
-    throw ModelFileError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "yaml", e.msg);
+    text = ReadBoundedFile(path, kMaxModelFileBytes);
+  } catch (const YamlGuardError& e) {
+    throw ModelFileError(path, 0, "file", e.what());
   }
+  const YAML::Node root = ParseModelText(path, text);
   if (!root || root.IsNull()) throw ModelFileError(path, 1, "document", "empty model file");
   try {
     return ModelReader(path).Read(root);

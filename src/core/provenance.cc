@@ -214,7 +214,11 @@ int MergeModelInto(Model* model, const Model& other) {
     return 0;
   }
   const int offset = NextSessionId(*model) - 1;
-  const int next = offset + NextSessionId(other);
+  const int next = offset + NextSessionId(other);  // both <= kMaxSessionId: no int overflow
+  if (next > kMaxSessionId) {
+    throw std::invalid_argument("the merged model would need session ids up to " + std::to_string(next - 1) +
+                                ": they end at " + std::to_string(kMaxSessionId - 1));
+  }
   // Session 0 of both: one contribution per cell, merged.
   std::map<int, CellStats> legacy;
   std::vector<CellContribution> merged;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -158,6 +159,22 @@ std::string FormatError(const std::string& file, int64_t line, const std::string
 
 }  // namespace
 
+std::string VelocityProblem(double trans_mm_s, double rot_deg_s) {
+  const auto describe = [](const char* name, double value, const char* unit, double bound) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof(buffer), "%s %.6g %s is beyond any robot (|%s| <= %.0f %s)", name, value, unit,
+                  name, bound, unit);
+    return std::string(buffer);
+  };
+  if (!(std::abs(trans_mm_s) <= kMaxRecordTranslationMmS)) {
+    return describe("translation", trans_mm_s, "mm/s", kMaxRecordTranslationMmS);
+  }
+  if (!(std::abs(rot_deg_s) <= kMaxRecordRotationDegS)) {
+    return describe("rotation", rot_deg_s, "deg/s", kMaxRecordRotationDegS);
+  }
+  return "";
+}
+
 ScanLogError::ScanLogError(const std::string& file, int64_t line, const std::string& field,
                            const std::string& message)
     : std::runtime_error(FormatError(file, line, field, message)),
@@ -223,6 +240,13 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
           throw ScanLogError(path_, line_number_ == 0 ? 1 : line_number_, kScanId,
                              line_number_ == 0 ? "empty file, no record"
                                                : "no record in the file (no scanIId: line)");
+        }
+        // Skipping bad records is for a few broken ones in a log, not for a
+        // file that is no log at all.
+        if (records_read_ == 0) {
+          throw ScanLogError(path_, line_number_, kScanId,
+                             "no good record in the file (" + std::to_string(bad_records_skipped_) +
+                                 " bad records skipped, the first: " + bad_record_messages_.front() + ")");
         }
         return false;
       }
@@ -317,6 +341,8 @@ bool ScanLogReader::ParseRecord(ScanLogRecord* record) {
       static const char* names[] = {"translation", "rotation", "vertical"};
       double v[3];
       ParseNumbers(value, 3, v, line_number_, kVelocities, names);
+      const std::string problem = VelocityProblem(v[0], v[1]);
+      if (!problem.empty()) throw FieldError{line_number_, kVelocities, problem};
       parsed.trans_mm_s = v[0];
       parsed.rot_deg_s = v[1];
       parsed.vertical = v[2];

@@ -20,6 +20,11 @@ void Welford::Merge(const Welford& other) {
     *this = other;
     return;
   }
+  int64_t total = 0;
+  if (__builtin_add_overflow(n_, other.n_, &total)) {
+    throw std::overflow_error("cannot merge " + std::to_string(other.n_) + " samples into " +
+                              std::to_string(n_) + ": the count overflows");
+  }
   const double na = static_cast<double>(n_);
   const double nb = static_cast<double>(other.n_);
   const double n = na + nb;
@@ -28,7 +33,7 @@ void Welford::Merge(const Welford& other) {
   const double delta = other_offset - offset_;
   offset_ += delta * (nb / n);
   m2_ += other.m2_ + delta * delta * (na * nb / n);
-  n_ += other.n_;
+  n_ = total;
 }
 
 void Welford::Unmerge(const Welford& part) {

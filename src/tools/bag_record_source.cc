@@ -12,6 +12,8 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 
+#include "bayes_imitation/core/scan_log.h"
+
 #include "bayes_imitation/ros/msg_conversion.h"
 
 namespace bayes_imitation {
@@ -109,11 +111,24 @@ bool BagRecordSource::Next(ScanLogRecord* record) {
       ++bad_records_skipped_;
       continue;
     }
+    double trans_mm_s = 0.0, rot_deg_s = 0.0;
+    TwistToMmDeg(*velocity_, &trans_mm_s, &rot_deg_s);
+    const std::string problem = VelocityProblem(trans_mm_s, rot_deg_s);
+    if (!problem.empty()) {  // a bad record, as in a scan log
+      std::ostringstream text;
+      text.precision(17);
+      text << options_.path << ": scan at " << message.getTime().toSec() << " s: "
+           << options_.velocity_topic << ": " << problem;
+      bad_record_messages_.push_back(text.str());
+      ++bad_records_skipped_;
+      continue;
+    }
     if (!first_scan_time_s_) first_scan_time_s_ = stamp_s;
     *record = ScanLogRecord();
     record->scan_id = records_read_ + 1;
     record->time_s = stamp_s - *first_scan_time_s_;
-    TwistToMmDeg(*velocity_, &record->trans_mm_s, &record->rot_deg_s);
+    record->trans_mm_s = trans_mm_s;
+    record->rot_deg_s = rot_deg_s;
     record->robot_global = pose_;
     record->scan = ScanFromLaserScan(*scan);
     record->scan.time_s = record->time_s;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -92,23 +93,38 @@ bool HasInputs(const ParsedArgs& args) {
   return !args.positional.empty() || args.Value("--bag").has_value();
 }
 
-// Every input of the command line as a record source. A rosbag source is
-// added here beside the log source.
-std::vector<std::unique_ptr<RecordSourceInterface>> OpenSources(const ParsedArgs& args) {
+// Every input of the command line as a record source, opened only when it
+// is learned: a thousand logs must not hold a thousand files (and buffers)
+// open at once. A rosbag source comes after the logs.
+using SourceOpener = std::function<std::unique_ptr<RecordSourceInterface>()>;
+std::vector<SourceOpener> SourceOpeners(const ParsedArgs& args) {
   ScanLogReaderOptions options;
   options.skip_bad_records = args.Has("--skip-bad-records");
-  std::vector<std::unique_ptr<RecordSourceInterface>> sources;
+  std::vector<SourceOpener> openers;
   for (const std::string& path : args.positional) {
-    sources.push_back(std::make_unique<ScanLogReader>(path, options));
+    openers.push_back([path, options]() { return std::make_unique<ScanLogReader>(path, options); });
   }
   if (const std::optional<std::string> bag = args.Value("--bag")) {
     BagRecordSourceOptions bag_options;
     bag_options.path = *bag;
     bag_options.scan_topic = args.ValueOr("--scan-topic", bag_options.scan_topic);
     bag_options.velocity_topic = args.ValueOr("--vel-topic", bag_options.velocity_topic);
-    sources.push_back(std::make_unique<BagRecordSource>(bag_options));
+    openers.push_back([bag_options]() { return std::make_unique<BagRecordSource>(bag_options); });
   }
-  return sources;
+  return openers;
+}
+
+// The model must never replace a teaching log or bag (`learn in.log -o
+// in.log`, or another name of the same file): refused before reading.
+void RefuseOutputThatIsAnInput(const ParsedArgs& args, const std::string& output) {
+  std::vector<std::string> inputs = args.positional;
+  if (const std::optional<std::string> bag = args.Value("--bag")) inputs.push_back(*bag);
+  for (const std::string& input : inputs) {
+    if (SameFile(input, output)) {
+      throw std::runtime_error(output + ": the output -o is the input " + input +
+                               ": refusing to replace a log with the model");
+    }
+  }
 }
 
 double SegmentGap(const ParsedArgs& args) {
@@ -125,6 +141,7 @@ int Learn(const ParsedArgs& args) {
   const std::optional<std::string> output = args.Value("-o");
   if (!HasInputs(args)) throw UsageError("missing LOG");
   if (!output) throw UsageError("missing -o MODEL");
+  RefuseOutputThatIsAnInput(args, *output);
   SegmentOptions segment_options;
   segment_options.gap_s = SegmentGap(args);
   Model model;
@@ -144,12 +161,13 @@ int Learn(const ParsedArgs& args) {
   const std::shared_ptr<const FeatureModelInterface> feature_model =
       FeatureModelByName(model.feature_model);
   const bool had_legacy_samples = !model.has_provenance && model.table.SeenCells() > 0;
-  const std::vector<std::unique_ptr<RecordSourceInterface>> sources = OpenSources(args);
+  const std::vector<SourceOpener> openers = SourceOpeners(args);
 
   ProgressPrinter progress;
   int64_t records = 0, no_cell = 0, bad = 0;
   std::vector<std::string> session_lines;
-  for (const auto& source : sources) {
+  for (const SourceOpener& open : openers) {
+    const std::unique_ptr<RecordSourceInterface> source = open();
     // Teaching the same file twice counts its samples twice: say so.
     for (const ModelInput& earlier : model.inputs) {
       if (earlier.path == source->Description() && earlier.bytes == source->Bytes()) {
@@ -182,7 +200,7 @@ int Learn(const ParsedArgs& args) {
     std::cout << "  note:    " << *output
               << " had no provenance: its earlier samples are now session 0\n";
   }
-  std::cout << "  inputs:  " << sources.size() << " file(s)\n";
+  std::cout << "  inputs:  " << openers.size() << " file(s)\n";
   for (const std::string& line : session_lines) std::cout << line << "\n";
   std::cout << "  records: " << records << " read, " << records - no_cell << " learned\n"
             << "  skipped: " << no_cell

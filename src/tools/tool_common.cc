@@ -1,5 +1,7 @@
 #include "tool_common.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -120,6 +122,12 @@ std::string FormatNumber(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof(buffer), "%.12g", value);
   return buffer;
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa, sb;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
 }
 
 }  // namespace tools

@@ -72,6 +72,10 @@ LoadedModel LoadModelFile(const std::string& path);
 int PaperDistanceOf(const FeatureModelInterface& model, std::optional<int> cell);
 int PaperAngleOf(const FeatureModelInterface& model, std::optional<int> cell);
 
+// Whether both paths name one existing file (same device and inode: also
+// through a link or another spelling of the path).
+bool SameFile(const std::string& a, const std::string& b);
+
 // "%.12g": at least the 9 significant digits the CSV outputs promise.
 std::string FormatNumber(double value);
 

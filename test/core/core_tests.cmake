@@ -36,3 +36,13 @@ target_compile_definitions(core_tools_test PRIVATE
   MERGE_EXE="$<TARGET_FILE:merge>"
   UNLEARN_EXE="$<TARGET_FILE:unlearn>"
   EXPLAIN_EXE="$<TARGET_FILE:explain>")
+
+# Issue 15: outputs, signals, bounds; the tools as a hostile user runs them.
+catkin_add_gtest(tool_safety_test ${CMAKE_CURRENT_LIST_DIR}/tool_safety_test.cpp)
+target_link_libraries(tool_safety_test bayes_imitation_core gtest_main)
+add_dependencies(tool_safety_test learn inspect merge explain)
+target_compile_definitions(tool_safety_test PRIVATE
+  LEARN_EXE="$<TARGET_FILE:learn>"
+  INSPECT_EXE="$<TARGET_FILE:inspect>"
+  MERGE_EXE="$<TARGET_FILE:merge>"
+  EXPLAIN_EXE="$<TARGET_FILE:explain>")

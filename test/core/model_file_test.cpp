@@ -32,9 +32,10 @@ Model SampleModel() {
     const int cell = static_cast<int>(rng() % 120);  // cells 120..179 stay unseen
     model.table.Add(cell, v(rng), w(rng));
   }
-  // Awkward doubles: tiny, huge, subnormal, negative zero.
+  // Awkward doubles: tiny, the largest M2 samples within the loader's
+  // bounds can have (3 x 3600^2), subnormal, negative zero.
   model.table.Mutable(170).translation_mm_s = Welford::FromMoments(3, 0.1, 1.0 / 3.0);
-  model.table.Mutable(170).rotation_deg_s = Welford::FromMoments(3, -1e-300, 1e300);
+  model.table.Mutable(170).rotation_deg_s = Welford::FromMoments(3, -1e-300, 3.0 * kMaxRecordRotationDegS * kMaxRecordRotationDegS);
   model.table.Mutable(171).translation_mm_s = Welford::FromMoments(1, -0.0, 0.0);
   model.table.Mutable(171).rotation_deg_s =
       Welford::FromMoments(1, std::numeric_limits<double>::denorm_min(), 0.0);
@@ -253,7 +254,9 @@ TEST_F(ModelFileTest, MissingTopLevelKeyAndBadFiles) {
   std::string path = Edited("units:", "unitz:");
   EXPECT_NE(LoadError(path).find(": unitz: unknown key"), std::string::npos) << LoadError(path);
   path = dir_.File("nothing.yaml");
-  EXPECT_EQ(LoadError(path), path + ":0: file: cannot open for reading");
+  EXPECT_EQ(LoadError(path), path + ":0: file: cannot open for reading: No such file or directory");
+  // A directory named the file (yaml-cpp read it as nothing and leaked its buffer).
+  EXPECT_EQ(LoadError(dir_.path()), dir_.path() + ":0: file: is a directory, not a file");
   WriteText(path, "");
   EXPECT_EQ(LoadError(path), path + ":1: document: empty model file");
   WriteText(path, "format_version: 1\nfeature_model: {name: paper\n");

@@ -23,6 +23,17 @@ constexpr int kDenseModelFormatVersion = 2;
 constexpr int kOldestModelFormatVersion = 1;
 constexpr int kDenseCellLimit = 1024;
 
+// Bounds the loader checks (and so the writer, which never writes what the
+// loader refuses). A cell holds at most 1e12 samples (3000 years at 10 Hz),
+// so sums over a table's cells cannot overflow; ids (sessions, segments,
+// cells) are at most 1e9.
+constexpr int64_t kMaxModelSamples = 1000000000000;
+constexpr int kMaxSessionId = 1000000000;
+// A model file is at most 64 MiB of at most 2 million YAML nodes (a 40-minute
+// config model: 40 KB; a dense 23040-cell one: 2 MB, 0.4 million nodes).
+constexpr uint64_t kMaxModelFileBytes = 64ull << 20;
+constexpr size_t kMaxModelNodes = 2000000;
+
 // A run of consecutive records of one teaching session (see
 // learn_from_source.h for where a segment starts): one operator takeover in
 // run mode, or the stretch between two pauses of a teaching drive.

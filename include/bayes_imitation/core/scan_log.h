@@ -26,6 +26,17 @@ struct ScanLogRecord {
   Scan scan;                // scanI: ranges_mm[i] = hypot(x_i, y_i); scan.time_s = time_s
 };
 
+// Physical bounds of a record's velocities: no robot this software drives
+// comes near them (a P3-DX: 2.2 m/s, 500 deg/s), so a record beyond them is
+// a bad record, not a sample. They also keep every sum of squares in a model
+// finite (model files are checked against them on load).
+constexpr double kMaxRecordTranslationMmS = 10000.0;  // 10 m/s
+constexpr double kMaxRecordRotationDegS = 3600.0;     // 10 turns/s
+
+// Why a record's velocities are no sample ("" when they are): not finite, or
+// beyond the bounds above. Names the velocity and its value.
+std::string VelocityProblem(double trans_mm_s, double rot_deg_s);
+
 // A malformed log. what() is "FILE:LINE: FIELD: message" (LINE is 1-based).
 class ScanLogError : public std::runtime_error {
  public:
@@ -44,7 +55,7 @@ class ScanLogError : public std::runtime_error {
 struct ScanLogReaderOptions {
   // When true a bad record is dropped, counted and its message kept (see
   // bad_record_messages()) instead of throwing; the reader resumes at the next
-  // scanIId: line. A file that cannot be opened or has no record still throws.
+  // scanIId: line. A file that cannot be opened or has no good record still throws.
   bool skip_bad_records = false;
 };
 

@@ -21,6 +21,8 @@ class Welford {
   // poison mean and M2); they are added as they are.
   void Add(double x);
   // Adds all samples of `other` as if they had been Add()ed here (Chan et al.).
+  // Throws std::overflow_error (and changes nothing) when the count would
+  // overflow.
   void Merge(const Welford& other);
   // Removes the samples of `part`, which were merged into (or added to) this
   // accumulator: the inverse of Merge (Chan's formula solved for one side).
