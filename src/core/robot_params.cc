@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bayes_imitation/core/yaml_guard.h"
+
 namespace bayes_imitation {
 namespace {
 
@@ -90,9 +92,13 @@ std::string FolderOf(const std::string& path) {
 RobotParams LoadRobotParams(const std::string& yaml_path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw RobotParamsError(yaml_path + ":0: (file): cannot open");
+    // No duplicate key (yaml-cpp keeps one silently), no alias, no directory.
+    const std::string text = ReadBoundedFile(yaml_path, kMaxConfigFileBytes);
+    CheckYamlText(text, kMaxConfigNodes);
+    root = YAML::Load(text);
+  } catch (const YamlGuardError& e) {
+    throw RobotParamsError(yaml_path + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") +
+                           "): " + e.what());
   } catch (const YAML::ParserException& e) {
     throw RobotParamsError(yaml_path + ":" + std::to_string(e.mark.line + 1) +
                            ": (syntax): " + e.msg);

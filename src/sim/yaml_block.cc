@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "bayes_imitation/core/yaml_guard.h"
+
 namespace bayes_imitation {
 namespace sim {
 
@@ -139,9 +141,12 @@ YamlBlock ElementBlock(const YamlBlock& parent, const std::string& key, int inde
 
 YAML::Node LoadYamlFile(const std::string& file) {
   try {
-    return YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw WorldError(file + ":0: (file): cannot open");
+    // No duplicate key (yaml-cpp keeps one silently), no alias, no directory.
+    const std::string text = ReadBoundedFile(file, kMaxConfigFileBytes);
+    CheckYamlText(text, kMaxConfigNodes);
+    return YAML::Load(text);
+  } catch (const YamlGuardError& e) {
+    throw WorldError(file + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") + "): " + e.what());
   } catch (const YAML::ParserException& e) {
     throw WorldError(file + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
   }

@@ -87,12 +87,12 @@ int Main(const ParsedArgs& args) {
   if (model_path.empty()) throw UsageError("--model is required");
   experiments::EvaluationOptions options;
   options.threads = std::max(1u, std::thread::hardware_concurrency());
-  if (auto v = args.Value("--trials")) options.trials = static_cast<int>(ParseCountOption("--trials", *v));
+  if (auto v = args.Value("--trials")) options.trials = ParseIntOption("--trials", *v, 1000000);
   const std::string starts = args.ValueOr("--starts", "q0");
   if (starts != "q0" && starts != "varied") throw UsageError("--starts: expected q0 or varied, got '" + starts + "'");
   options.varied_starts = starts == "varied";
   if (auto v = args.Value("--seed")) options.seed = ParseCountOption("--seed", *v);
-  if (auto v = args.Value("--threads")) options.threads = static_cast<int>(ParseCountOption("--threads", *v));
+  if (auto v = args.Value("--threads")) options.threads = ParseIntOption("--threads", *v, 1024);
   if (options.threads < 1) throw UsageError("--threads must be at least 1");
   if (auto v = args.Value("--time-limit")) options.classifier.time_limit_s = ParseDoubleOption("--time-limit", *v);
   if (!(options.classifier.time_limit_s > 0)) throw UsageError("--time-limit must be positive");
@@ -111,11 +111,11 @@ int Main(const ParsedArgs& args) {
     }
   }
   if (auto v = args.Value("--backoff")) {
-    options.backoff_min_samples = static_cast<int>(ParseCountOption("--backoff", *v));
+    options.backoff_min_samples = ParseIntOption("--backoff", *v, 1000000000);
     if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
   options.operator_drives = args.Has("--operator");
-  if (auto v = args.Value("--trajectories")) options.keep_trajectories = static_cast<int>(ParseCountOption("--trajectories", *v));
+  if (auto v = args.Value("--trajectories")) options.keep_trajectories = ParseIntOption("--trajectories", *v, 1000000);
 
   const sim::WorldSpec world = sim::LoadWorld(FindWorldFile(world_arg));
   const Model model = LoadModel(model_path);

@@ -48,6 +48,14 @@ long long ParseCountOption(const std::string& option, const std::string& text) {
   return static_cast<long long>(value);
 }
 
+int ParseIntOption(const std::string& option, const std::string& text, int max) {
+  const long long value = ParseCountOption(option, text);
+  if (value > max) {
+    throw UsageError(option + ": " + text + " is more than " + std::to_string(max));
+  }
+  return static_cast<int>(value);
+}
+
 std::vector<double> ParseNumberList(const std::string& option, const std::string& text) {
   std::vector<double> values;
   std::stringstream in(text);

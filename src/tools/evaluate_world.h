@@ -13,6 +13,9 @@ std::string FindWorldFile(const std::string& name_or_path);
 double ParseDoubleOption(const std::string& option, const std::string& text);
 // A non-negative integer option.
 long long ParseCountOption(const std::string& option, const std::string& text);
+// A count that must also fit `max` (an int member: 1e12 trials must not wrap
+// into a negative int); UsageError names the option and the range.
+int ParseIntOption(const std::string& option, const std::string& text, int max);
 // "5,20,40": ascending positive numbers.
 std::vector<double> ParseNumberList(const std::string& option, const std::string& text);
 

@@ -77,7 +77,7 @@ int Main(const ParsedArgs& args) {
   if (auto v = args.Value("--lost-touch")) options.lost.about_to_touch_mm = ParseDoubleOption("--lost-touch", *v);
   if (auto v = args.Value("--feature-model")) options.feature_model = FeatureModelByName(*v)->Name();
   if (auto v = args.Value("--backoff")) {
-    options.backoff_min_samples = static_cast<int>(ParseCountOption("--backoff", *v));
+    options.backoff_min_samples = ParseIntOption("--backoff", *v, 1000000000);
     if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
   options.takeover = !args.Has("--no-takeover");

@@ -189,6 +189,21 @@ TEST_F(ToolSafetyTest, StaleTemporaryOfADeadProcessIsRemoved) {
   EXPECT_TRUE(std::filesystem::exists(unrelated));
 }
 
+// --- item 5: resources do not grow with the inputs -------------------------
+
+// learn held every log open at once (with a 1 MiB buffer each) and failed
+// near the 1020th: 1000 logs under a limit of 200 open files must work.
+TEST_F(ToolSafetyTest, LearnStreamsAThousandLogsOneAtATime) {
+  std::string args;
+  for (int i = 0; i < 1000; ++i) args += " " + MakeLog("l" + std::to_string(i) + ".log", 2);
+  const ToolRun run = Shell("ulimit -n 200; exec " + std::string(LEARN_EXE) + args + " -o " + dir_.File("m.model") +
+                            " --feature-model paper");
+  ASSERT_EQ(run.status, 0) << run.err.substr(0, 2000);
+  EXPECT_NE(run.out.find("inputs:  1000 file(s)"), std::string::npos) << run.out.substr(0, 500);
+  EXPECT_NE(run.out.find("records: 2000 read"), std::string::npos);
+  EXPECT_EQ(LoadModel(dir_.File("m.model")).inputs.size(), 1000u);
+}
+
 // --- item 3: no tool writes a model it refuses to load ---------------------
 
 TEST_F(ToolSafetyTest, HugeVelocityIsABadRecordNamedByLineAndField) {

@@ -56,6 +56,9 @@ TEST(RobotParamsTest, ErrorsNameFileLineAndKey) {
   ExpectError("missing_rate.yaml", ":14: laser.rate_hz: missing");
   ExpectError("too_fast.yaml", ":5: limits.max_trans_mm_s: must be in [1, 2200], got 3000");
   ExpectError("no_such_file.yaml", ":0: (file): cannot open");
+  // yaml-cpp would keep one of the two silently (issue 15).
+  ExpectError("duplicate_key.yaml", ":7: (yaml): duplicate key 'max_rot_deg_s'");
+  ExpectError("", ":0: (file): is a directory, not a file");
 }
 
 }  // namespace

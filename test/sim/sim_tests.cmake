@@ -21,6 +21,7 @@ catkin_add_gtest(sim_simulate_tool_test ${PROJECT_SOURCE_DIR}/test/sim/simulate_
 if(TARGET sim_simulate_tool_test)
   target_link_libraries(sim_simulate_tool_test bayes_imitation_core GTest::gtest_main)
   target_compile_definitions(sim_simulate_tool_test PRIVATE
-    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIMULATE_BIN="$<TARGET_FILE:simulate>")
-  add_dependencies(sim_simulate_tool_test simulate)
+    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIMULATE_BIN="$<TARGET_FILE:simulate>"
+    EVALUATE_BIN="$<TARGET_FILE:evaluate>")
+  add_dependencies(sim_simulate_tool_test simulate evaluate)
 endif()

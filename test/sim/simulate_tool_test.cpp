@@ -184,5 +184,18 @@ TEST(SimulateToolTest, ShapesBox2DCannotHoldAreAClearErrorNotAnAbort) {
   }
 }
 
+// 1e12 trials wrapped into a negative int ("must not be negative").
+TEST(EvaluateToolTest, TrialCountBeyondAnIntIsAClearError) {
+  FILE* pipe = popen((std::string(EVALUATE_BIN) + " --world scenario1 --model x --trials 1e12 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(output.find("--trials: 1e12 is more than 1000000"), std::string::npos) << output;
+}
+
 }  // namespace
 }  // namespace bayes_imitation

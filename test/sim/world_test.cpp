@@ -150,6 +150,9 @@ INSTANTIATE_TEST_SUITE_P(
                                              "with no near-collinear vertex: vertex 1 is 0.0001 mm off"},
         InvalidCase{"thin_wall.yaml", ":4: arena.wall_thickness_mm: must be in [10, 10000], got 1"},
         InvalidCase{"goal_in_obstacle.yaml", ":11: goal.pose.x_mm: goal (4700, 450) mm is inside obstacle 'block'"},
+        InvalidCase{"duplicate_key.yaml", ":10: (yaml): duplicate key 'position_tolerance_mm'"},
+        InvalidCase{"alias.yaml", ":6: (yaml): an anchor"},
+        InvalidCase{"", ":0: (file): is a directory, not a file"},
         InvalidCase{"goal_outside.yaml", ":11: goal.pose.x_mm: goal (6000, 450) mm is outside the arena"}));
 
 // Every obstacle the loader accepts must be one Box2D holds as it is: its
