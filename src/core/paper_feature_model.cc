@@ -3,7 +3,12 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace bayes_imitation {
 
@@ -33,8 +38,28 @@ inline double ConeValue(double r) {
 typedef double Double2 __attribute__((vector_size(16)));
 typedef long long Mask2 __attribute__((vector_size(16)));
 
+// +inf in the lanes that are not valid (x + 0 = x exactly; NaN stays NaN),
+// two operations instead of a three-operation select.
+inline Double2 Ignore(Double2 x, Mask2 valid) {
+  const Mask2 inf = {0x7ff0000000000000LL, 0x7ff0000000000000LL};
+  return x + reinterpret_cast<Double2>(~valid & inf);
+}
+
+// Lane-wise a < b ? a : b; b where a is NaN (minpd's rule; the minima never are).
+inline Double2 Min(Double2 a, Double2 b) {
+#if defined(__SSE2__)
+  return reinterpret_cast<Double2>(_mm_min_pd(reinterpret_cast<__m128d>(a), reinterpret_cast<__m128d>(b)));
+#else
+  return a < b ? a : b;
+#endif
+}
+
 // Smallest valid reading of beams [begin, end) (3995 when none is valid),
 // adding the number of valid readings to *valid. Same rule as ConeValue.
+// The last 1-3 readings of a cone are one more block of four that ends at
+// `end` and overlaps readings already seen: a minimum does not mind seeing a
+// reading twice, the count takes only the new lanes. Without the scalar tail
+// the features cost 80 instead of 110 ns (>= 12 M scans/s, issue 16).
 inline double ConeMin(const double* r, int begin, int end, int* valid) {
   const Double2 lo = {kMinValidRangeMm, kMinValidRangeMm};
   const Double2 hi = {kMaxRangeMm, kMaxRangeMm};
@@ -48,24 +73,39 @@ inline double ConeMin(const double* r, int begin, int end, int* valid) {
     const Mask2 ok_x = x >= lo;  // all ones where valid; false for NaN
     const Mask2 ok_y = y >= lo;
     // The minima start at 3995, so readings above it (and +inf) need no clip.
-    const Double2 vx = ok_x ? x : hi;
-    const Double2 vy = ok_y ? y : hi;
-    m = vx < m ? vx : m;
-    n = vy < n ? vy : n;
+    m = Min(Ignore(x, ok_x), m);
+    n = Min(Ignore(y, ok_y), n);
     count2 -= ok_x;
     count2 -= ok_y;
   }
-  m = n < m ? n : m;
-  double best = m[0] < m[1] ? m[0] : m[1];
-  int count = static_cast<int>(count2[0] + count2[1]);
-  for (; i < end; ++i) {
-    const double v = ConeValue(r[i]);
-    best = v < best ? v : best;
-    count += r[i] >= kMinValidRangeMm;
+  if (i < end) {
+    const int from = end - 4;  // >= begin: every cone has at least 4 beams
+    Double2 x, y;
+    std::memcpy(&x, r + from, sizeof(x));
+    std::memcpy(&y, r + from + 2, sizeof(y));
+    const Mask2 ok_x = x >= lo;
+    const Mask2 ok_y = y >= lo;
+    m = Min(Ignore(x, ok_x), m);
+    n = Min(Ignore(y, ok_y), n);
+    // Lane k holds beam from + k; beams below i were counted by the loop.
+    const Mask2 lane_x = {from, from + 1};
+    const Mask2 lane_y = {from + 2, from + 3};
+    const Mask2 first_new = {i, i};
+    count2 -= ok_x & (lane_x >= first_new);
+    count2 -= ok_y & (lane_y >= first_new);
   }
-  *valid += count;
-  return best;
+  m = n < m ? n : m;
+  *valid += static_cast<int>(count2[0] + count2[1]);
+  return m[0] < m[1] ? m[0] : m[1];
 }
+
+constexpr bool EveryConeHasFourBeams() {
+  for (int k = 0; k < PaperFeatureModel::kCones; ++k) {
+    if (kConeBegin[k + 1] - kConeBegin[k] < 4) return false;
+  }
+  return true;
+}
+static_assert(EveryConeHasFourBeams(), "ConeMin reads blocks of four beams inside a cone");
 
 }  // namespace
 
@@ -80,14 +120,28 @@ std::optional<PaperFeatureModel::Features> PaperFeatureModel::Compute(const Scan
   // "Fewer than half of its readings valid": 2 * valid < 161.
   if (2 * valid < kScanBeams) return std::nullopt;
 
-  // Order cones by (m[k], k): strict < keeps the lower index on ties.
-  int a = 0;
-  for (int k = 1; k < kCones; ++k) {
-    if (f.cone_min_mm[k] < f.cone_min_mm[a]) a = k;
+  // Order cones by (m[k], k): strict < keeps the lower index on ties. One
+  // pass keeps the two smallest (a cone's index is larger than all before it,
+  // so "<" on the values alone is the order on (m[k], k)).
+  const std::array<double, kCones>& c = f.cone_min_mm;
+  int a = 0, b = 1;
+  double best = c[0], second = c[1];
+  if (c[1] < c[0]) {
+    a = 1;
+    b = 0;
+    best = c[1];
+    second = c[0];
   }
-  int b = (a == 0) ? 1 : 0;
-  for (int k = 0; k < kCones; ++k) {
-    if (k != a && f.cone_min_mm[k] < f.cone_min_mm[b]) b = k;
+  for (int k = 2; k < kCones; ++k) {
+    if (c[k] < best) {
+      second = best;
+      b = a;
+      best = c[k];
+      a = k;
+    } else if (c[k] < second) {
+      second = c[k];
+      b = k;
+    }
   }
   f.first_cone = a;
   f.second_cone = b;
@@ -106,7 +160,15 @@ std::optional<int> PaperFeatureModel::Cell(const Scan& scan) const {
 int PaperFeatureModel::DistanceOf(double nearest_mm) {
   const double clipped = nearest_mm < kDistanceClipMm ? nearest_mm : kDistanceClipMm;
   // std::lround rounds halves away from zero, i.e. up for our positive values.
-  const long d = std::lround(clipped / 100.0);
+  // For 0 <= x (x - floor(x) is exact) the same without the libm call.
+  const double x = clipped / 100.0;
+  long d;
+  if (x >= 0.0) {
+    d = static_cast<long>(x);
+    if (x - static_cast<double>(d) >= 0.5) ++d;
+  } else {
+    d = std::lround(x);
+  }
   return d < 1 ? 1 : static_cast<int>(d);
 }
 
