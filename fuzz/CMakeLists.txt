@@ -1,7 +1,10 @@
-# libFuzzer targets (clang 14: -fsanitize=fuzzer,address,undefined), built
-# apart from the catkin package by scripts/fuzz:
+# The product's sources compiled again with clang 14, AddressSanitizer and
+# UndefinedBehaviorSanitizer, apart from the catkin package:
 #   cmake -S fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14
-# The sources are the product's own, compiled again with the sanitizers.
+# - libFuzzer targets (-fsanitize=fuzzer): scripts/fuzz;
+# - the unit tests that need no ROS and no tool executable, on the same
+#   sanitized libraries (target sanitized_tests, run by ctest): scripts/test
+#   --sanitize. Every sanitizer report aborts, so a report fails the test.
 cmake_minimum_required(VERSION 3.16)
 project(bayes_imitation_fuzz CXX)
 
@@ -28,6 +31,11 @@ add_link_options(${SANITIZE})
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${REPO}/src/core/*.cc)
 file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS ${REPO}/src/sim/*.cc)
 file(GLOB_RECURSE SCIP_SOURCES CONFIGURE_DEPENDS ${REPO}/src/urg/scip_codec.cc)
+file(GLOB_RECURSE HAL_SOURCES CONFIGURE_DEPENDS ${REPO}/src/hal/*.cc)
+file(GLOB_RECURSE EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${REPO}/src/experiments/*.cc)
+file(GLOB_RECURSE URG_SOURCES CONFIGURE_DEPENDS ${REPO}/src/urg/*.cc)
+list(FILTER URG_SOURCES EXCLUDE REGEX "(urg_emulator_main|world_scene)\\.cc$")
+file(GLOB_RECURSE WORLD_SCENE_SOURCES CONFIGURE_DEPENDS ${REPO}/src/urg/world_scene.cc)
 
 add_library(fuzz_core STATIC ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${REPO}/include)
@@ -48,3 +56,45 @@ target_link_libraries(scan_log_fuzzer fuzz_core)
 target_link_libraries(model_fuzzer fuzz_core)
 target_link_libraries(world_fuzzer fuzz_sim)
 target_link_libraries(scip_fuzzer fuzz_scip)
+
+# --- sanitized unit tests --------------------------------------------------
+option(SANITIZED_TESTS "build the unit tests against the sanitized libraries" ON)
+if(SANITIZED_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_library(fuzz_hal STATIC ${HAL_SOURCES})
+  target_link_libraries(fuzz_hal PUBLIC fuzz_core)
+  add_library(fuzz_experiments STATIC ${EXPERIMENTS_SOURCES})
+  target_link_libraries(fuzz_experiments PUBLIC fuzz_sim fuzz_hal Threads::Threads)
+  add_library(fuzz_urg STATIC ${URG_SOURCES})
+  target_link_libraries(fuzz_urg PUBLIC fuzz_core Threads::Threads)
+  add_library(fuzz_world_scene STATIC ${WORLD_SCENE_SOURCES})
+  target_link_libraries(fuzz_world_scene PUBLIC fuzz_urg fuzz_sim)
+
+  add_custom_target(sanitized_tests)
+  # sanitized_test(NAME SOURCE LIBRARY...): one gtest, run from the source tree.
+  function(sanitized_test name source)
+    add_executable(${name} ${REPO}/test/${source})
+    target_include_directories(${name} PRIVATE ${REPO}/test/core ${REPO}/test/urg)
+    target_link_libraries(${name} ${ARGN} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE BAYES_IMITATION_SOURCE_DIR="${REPO}"
+                               TEST_MODELS_DIR="${REPO}/test/core/models")
+    add_test(NAME ${name} COMMAND ${name})
+    add_dependencies(sanitized_tests ${name})
+  endfunction()
+  foreach(unit cell_table conflict explain learn_from_source learner model_file paper_feature_model policy
+          provenance scan_log scan_resampling welford extended_models phase_feature_model policy_extensions
+          side_weighted_feature_model drive_arbiter velocity_limiter)
+    sanitized_test(core_${unit}_test core/${unit}_test.cpp fuzz_core)
+  endforeach()
+  foreach(unit diff_drive laser policy_loop robot_params simulator velocity_script world)
+    sanitized_test(sim_${unit}_test sim/${unit}_test.cpp fuzz_sim fuzz_hal)
+  endforeach()
+  foreach(unit evaluation route scripted_operator trial_monitor)
+    sanitized_test(experiments_${unit}_test experiments/${unit}_test.cpp fuzz_experiments)
+  endforeach()
+  foreach(unit scip_codec clock_sync serial_port urg_emulator urg_session urg_driver)
+    sanitized_test(urg_${unit}_test urg/${unit}_test.cpp fuzz_urg)
+  endforeach()
+  sanitized_test(urg_world_scene_test urg/world_scene_test.cpp fuzz_world_scene)
+endif()
