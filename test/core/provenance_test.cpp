@@ -61,7 +61,7 @@ class ProvenanceTest : public ::testing::Test {
     model.has_provenance = true;
     return model;
   }
-  const PaperFeatureModel paper_;
+  const PaperFeatureModel paper_{};  // {}: clang refuses a const member without an initializer
 };
 
 TEST_F(ProvenanceTest, SegmentsStartAtTimeGapsAndBackwardTime) {

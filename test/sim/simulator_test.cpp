@@ -217,7 +217,12 @@ std::vector<double> Trajectory(uint64_t seed) {
     sim.Step();
     const Pose2D p = sim.TruePose();
     out.insert(out.end(), {p.x_mm, p.y_mm, p.theta_deg, sim.GetVel()});
-    if (i % 10 == 9) out.insert(out.end(), sim.LatestScan()->ranges_mm.begin(), sim.LatestScan()->ranges_mm.end());
+    if (i % 10 == 9) {
+      // One copy: LatestScan() returns by value, so begin() and end() of two
+      // calls point into two temporaries (ASan: stack-buffer-overflow).
+      const Scan scan = *sim.LatestScan();
+      out.insert(out.end(), scan.ranges_mm.begin(), scan.ranges_mm.end());
+    }
   }
   out.push_back(static_cast<double>(sim.bumps().size()));
   return out;
