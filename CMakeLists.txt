@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   diagnostic_msgs
   geometry_msgs
+  message_generation
   nav_msgs
   rosbag
   roscpp
@@ -28,10 +29,15 @@ find_package(box2d REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(benchmark QUIET)
 
+# p3dx_base_node's bumper_state, shaped as RosAria's rosaria/BumperState.
+add_message_files(FILES BumperState.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES bayes_imitation_core bayes_imitation_hal bayes_imitation_sim bayes_imitation_urg
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs rosbag roscpp sensor_msgs std_msgs
+  LIBRARIES bayes_imitation_core bayes_imitation_hal bayes_imitation_sim bayes_imitation_serial
+            bayes_imitation_urg bayes_imitation_arcos
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_runtime nav_msgs rosbag roscpp sensor_msgs std_msgs
                  std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
@@ -44,7 +50,9 @@ catkin_package(
 add_subdirectory(src/core)
 add_subdirectory(src/hal)
 add_subdirectory(src/sim)
+add_subdirectory(src/serial)
 add_subdirectory(src/urg)
+add_subdirectory(src/arcos)
 add_subdirectory(src/experiments)
 add_subdirectory(src/ros)
 add_subdirectory(src/tools)

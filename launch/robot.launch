@@ -1,11 +1,15 @@
 <?xml version="1.0"?>
-<!-- The real robot: URG laser (urg_driver_node), a base driver that takes
-     cmd_vel and publishes odom (RosAria for a Pioneer), robot_state_publisher
+<!-- The real robot: URG laser (urg_driver_node), the P3-DX base
+     (p3dx_base_node over ARCOS: cmd_vel in, odom out), robot_state_publisher
      for base_link -> laser, and imitation_node in run mode (or learn mode).
-       roslaunch bayes_imitation robot.launch serial_port:=/dev/ttyACM0 model:=$HOME/s1.model base_driver:=true
-     The base driver is yours to choose: base_driver:=true starts RosAria
-     (not packaged in Debian: build it from source with ARIA); otherwise start
-     any driver subscribing cmd_vel and publishing nav_msgs/Odometry on odom. -->
+       roslaunch bayes_imitation robot.launch serial_port:=/dev/ttyACM0 base_port:=/dev/ttyUSB0 model:=$HOME/s1.model
+     base_driver:=arcos (default) is this package's driver; rosaria starts
+     RosAria instead (not in Debian: build it with ARIA); none starts no base
+     driver (bring your own: cmd_vel in, nav_msgs/Odometry on odom).
+     Without hardware, against arcos_emulator (both devices, one world):
+       rosrun bayes_imitation arcos_emulator -world ... -link /tmp/p3dx -urg-link /tmp/urg
+       roslaunch bayes_imitation robot.launch serial_port:=/tmp/urg base_port:=/tmp/p3dx ...
+     (see README, "Real robot"). -->
 <launch>
   <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
   <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
@@ -14,8 +18,12 @@
   <arg name="log" default="" doc="learn: the log; run: corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="robot" default="p3dx_aria" doc="robots/NAME.yaml and urdf/NAME.urdf of the real P3DX"/>
-  <arg name="base_driver" default="false" doc="start RosAria (must be installed)"/>
-  <arg name="base_port" default="/dev/ttyUSB0" doc="RosAria's serial port of the P3DX"/>
+  <arg name="base_driver" default="arcos" doc="arcos (p3dx_base_node), rosaria (RosAria, must be installed) or none"/>
+  <arg name="base_port" default="/dev/ttyUSB0" doc="serial port of the P3DX's ARCOS"/>
+  <arg name="base_baud" default="9600" doc="ARCOS boots at 9600"/>
+  <!-- An unknown base_driver fails here, naming the value, instead of starting no base. -->
+  <arg name="base_driver_is_known" value="$(eval ['arcos', 'rosaria', 'none'].index(arg('base_driver')) >= 0)"/>
+  <arg name="cmd_vel_timeout" default="0.6" doc="base: zero velocity after this long without cmd_vel"/>
   <arg name="seed" default="0"/>
   <arg name="rviz" default="false"/>
 
@@ -27,8 +35,15 @@
     <arg name="serial_port" value="$(arg serial_port)"/>
   </include>
 
+  <include if="$(eval arg('base_driver') == 'arcos')" file="$(find bayes_imitation)/launch/base.launch">
+    <arg name="port" value="$(arg base_port)"/>
+    <arg name="baud" value="$(arg base_baud)"/>
+    <arg name="cmd_vel_timeout" value="$(arg cmd_vel_timeout)"/>
+    <arg name="robot" value="$(arg robot)"/>
+  </include>
+
   <!-- RosAria: cmd_vel in (m/s, rad/s), odometry on pose; remapped to our names. -->
-  <node if="$(arg base_driver)" pkg="rosaria" type="RosAria" name="RosAria" output="screen">
+  <node if="$(eval arg('base_driver') == 'rosaria')" pkg="rosaria" type="RosAria" name="RosAria" output="screen">
     <param name="port" value="$(arg base_port)"/>
     <remap from="RosAria/cmd_vel" to="cmd_vel"/>
     <remap from="RosAria/pose" to="odom"/>

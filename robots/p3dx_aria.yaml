@@ -29,3 +29,33 @@ laser:
   rate_hz: 10
   noise_stddev_mm: 0        # Gaussian range noise (seeded); 0 = off
   dropout_probability: 0    # chance a beam reads 0 (URG error code); 0 = off
+# The base driver's ARCOS client protocol (docs/arcos_protocol.md): ARIA's
+# params/p3dx-sh.p, the P3-DX with the ARCOS firmware on its H8S controller
+# (ARIA's older params/p3dx.p, DistConvFactor 0.485, is for the P2OS controller).
+arcos:
+  angle_conv_factor: 0.001534   # rad per angular unit (2 pi / 4096)
+  dist_conv_factor: 1.0         # mm per position counter unit
+  vel_conv_factor: 1.0          # mm/s per wheel velocity unit
+  range_conv_factor: 1.0        # mm per sonar range unit
+  diff_conv_factor: 0.0056      # rad/s per mm/s of (right - left) / 2, older firmware only
+  vel2_divisor: 20              # mm/s per VEL2 unit
+  class: Pioneer                # SYNC2 reply's class and subclass
+  subclass: p3dx-sh
+  # SonarUnit lines of p3dx-sh.p: [x_mm, y_mm, heading_deg] of transducers 0..15
+  sonars:
+    - [69, 136, 90]
+    - [114, 119, 50]
+    - [148, 78, 30]
+    - [166, 27, 10]
+    - [166, -27, -10]
+    - [148, -78, -30]
+    - [114, -119, -50]
+    - [69, -136, -90]
+    - [-157, -136, -90]
+    - [-203, -119, -130]
+    - [-237, -78, -150]
+    - [-255, -27, -170]
+    - [-255, 27, 170]
+    - [-237, 78, 150]
+    - [-203, 119, 130]
+    - [-157, 136, 90]

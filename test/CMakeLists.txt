@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(urg)
+add_subdirectory(arcos)
 add_subdirectory(ros)
 
 # The community's checkers as tests: catkin_lint -W1 (no errors) and

@@ -147,6 +147,9 @@ RobotParams ParseRobotParams(const YAML::Node& node, const std::string& yaml_pat
   params.laser.dropout_probability = laser.Number("dropout_probability", 0.0, 1.0);
   laser.Finish();
 
+  // The base driver's conversion factors, read by bayes_imitation_arcos
+  // (arcos/arcos_params.h) with the same strictness.
+  if (top.node()["arcos"]) top.Get("arcos");
   top.Finish();
   return params;
 }

@@ -44,4 +44,31 @@ geometry_msgs::Twist TwistFromMmDeg(double trans_mm_s, double rot_deg_s) {
   return twist;
 }
 
+nav_msgs::Odometry OdometryFromPose(const Pose2D& pose, double trans_mm_s, double rot_deg_s,
+                                    const ros::Time& stamp, const std::string& odom_frame,
+                                    const std::string& base_frame) {
+  nav_msgs::Odometry msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = odom_frame;
+  msg.child_frame_id = base_frame;
+  msg.pose.pose.position.x = pose.x_mm / kMmPerM;
+  msg.pose.pose.position.y = pose.y_mm / kMmPerM;
+  const double yaw = pose.theta_deg / kDegPerRad;
+  msg.pose.pose.orientation.z = std::sin(yaw / 2);
+  msg.pose.pose.orientation.w = std::cos(yaw / 2);
+  msg.twist.twist = TwistFromMmDeg(trans_mm_s, rot_deg_s);
+  return msg;
+}
+
+geometry_msgs::TransformStamped TransformFromOdometry(const nav_msgs::Odometry& odom) {
+  geometry_msgs::TransformStamped t;
+  t.header = odom.header;
+  t.child_frame_id = odom.child_frame_id;
+  t.transform.translation.x = odom.pose.pose.position.x;
+  t.transform.translation.y = odom.pose.pose.position.y;
+  t.transform.translation.z = odom.pose.pose.position.z;
+  t.transform.rotation = odom.pose.pose.orientation;
+  return t;
+}
+
 }  // namespace bayes_imitation

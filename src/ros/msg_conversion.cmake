@@ -1,4 +1,5 @@
-# Message conversions shared by every node: LaserScan <-> Scan, Twist <-> mm/s, deg/s.
+# Message conversions shared by every node: LaserScan <-> Scan, Twist <-> mm/s, deg/s,
+# odometry pose -> Odometry + tf.
 add_library(bayes_imitation_ros_conversion ${CMAKE_CURRENT_LIST_DIR}/msg_conversion.cc)
 target_include_directories(bayes_imitation_ros_conversion PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})

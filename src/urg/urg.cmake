@@ -1,15 +1,15 @@
 # bayes_imitation_urg: Hokuyo URG driver (SCIP 2.0 codec, termios serial port,
-# session, reconnecting driver). Core + POSIX only: no catkin include or library.
+# session, reconnecting driver) over bayes_imitation_serial. Core + POSIX only: no catkin include or library.
 find_package(Threads REQUIRED)
 add_library(bayes_imitation_urg
   ${PROJECT_SOURCE_DIR}/src/urg/clock_sync.cc
   ${PROJECT_SOURCE_DIR}/src/urg/scip_codec.cc
-  ${PROJECT_SOURCE_DIR}/src/urg/serial_port.cc
   ${PROJECT_SOURCE_DIR}/src/urg/urg_driver.cc
   ${PROJECT_SOURCE_DIR}/src/urg/urg_session.cc
 )
 target_include_directories(bayes_imitation_urg PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(bayes_imitation_urg PUBLIC bayes_imitation_core Threads::Threads)
+target_link_libraries(bayes_imitation_urg PUBLIC bayes_imitation_core bayes_imitation_serial
+  Threads::Threads)
 
 # The emulated URG-04LX on a pseudo-terminal, for tests and for trying the
 # driver without hardware.

@@ -256,14 +256,18 @@ void UrgEmulator::Reply(const std::string& echo, const std::string& status,
 std::vector<uint32_t> UrgEmulator::ScanValues(const ScanRequest& request) const {
   std::vector<uint32_t> values;
   const int cluster = std::max(request.cluster, 1);
+  std::vector<uint32_t> live;
+  if (options_.scene_source) live = options_.scene_source();
+  const std::vector<uint32_t>& scene = options_.scene_source ? live : options_.scene_mm;
   for (int first = request.start_step; first <= request.end_step; first += cluster) {
     // A cluster reports its smallest non-error value, else its first error code.
     uint32_t best = 0;
     bool have_valid = false;
     for (int step = first; step < first + cluster && step <= request.end_step; ++step) {
-      const uint32_t v = options_.scene_mm.empty()
-                             ? SceneRangeMm(step)
-                             : options_.scene_mm.at(static_cast<size_t>(std::min(step, kMaxStep)));
+      const uint32_t v =
+          scene.size() != kMaxStep + 1
+              ? SceneRangeMm(step)
+              : scene[static_cast<size_t>(std::min(step, kMaxStep))];
       if (step == first) best = v;
       if (v >= 20 && (!have_valid || v < best)) {
         best = v;

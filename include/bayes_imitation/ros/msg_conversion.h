@@ -1,9 +1,14 @@
 #ifndef BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 #define BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include <string>
+
+#include "bayes_imitation/core/pose.h"
 #include "bayes_imitation/core/scan.h"
 
 namespace bayes_imitation {
@@ -18,6 +23,15 @@ void TwistToMmDeg(const geometry_msgs::Twist& twist, double* trans_mm_s, double*
 
 // The core's translation mm/s and rotation deg/s -> Twist (m/s, rad/s).
 geometry_msgs::Twist TwistFromMmDeg(double trans_mm_s, double rot_deg_s);
+
+// An odometry pose (mm, deg) and the measured velocities (mm/s, deg/s) ->
+// Odometry in `odom_frame` with child `base_frame` (REP-103 units).
+nav_msgs::Odometry OdometryFromPose(const Pose2D& pose, double trans_mm_s, double rot_deg_s,
+                                    const ros::Time& stamp, const std::string& odom_frame,
+                                    const std::string& base_frame);
+
+// The tf transform odom -> base_link an Odometry message describes.
+geometry_msgs::TransformStamped TransformFromOdometry(const nav_msgs::Odometry& odom);
 
 }  // namespace bayes_imitation
 

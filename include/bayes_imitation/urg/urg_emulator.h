@@ -28,6 +28,9 @@ struct UrgEmulatorOptions {
   std::function<void(const std::string& slave_path)> on_device;
   // Range in mm at each step 0..kMaxStep; empty: the fixed room (SceneRangeMm).
   std::vector<uint32_t> scene_mm;
+  // If set, called for every scan instead (kMaxStep + 1 ranges): a moving
+  // robot's view, e.g. the world arcos_emulator shares with its base.
+  std::function<std::vector<uint32_t>()> scene_source;
 };
 
 // Faults the emulator injects on command.

@@ -1,4 +1,4 @@
-#include "bayes_imitation/urg/serial_port.h"
+#include "bayes_imitation/serial/serial_port.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -10,7 +10,7 @@
 #include <cstring>
 
 namespace bayes_imitation {
-namespace urg {
+namespace serial {
 namespace {
 
 bool BaudToSpeed(int baud, speed_t* speed) {
@@ -163,11 +163,53 @@ ReadStatus SerialPort::ReadLine(std::chrono::steady_clock::time_point deadline,
   }
 }
 
+ReadStatus SerialPort::ReadBytes(std::chrono::steady_clock::time_point deadline,
+                                 std::string* out, std::string* error, int wake_fd) {
+  if (!buffer_.empty()) {
+    out->append(buffer_);
+    buffer_.clear();
+    return ReadStatus::kLine;
+  }
+  for (;;) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return ReadStatus::kTimeout;
+    const auto wait_ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count() + 1;
+    pollfd pfds[2] = {{fd_, POLLIN, 0}, {wake_fd, POLLIN, 0}};
+    const int ready =
+        ::poll(pfds, wake_fd >= 0 ? 2 : 1, static_cast<int>(std::min<long long>(wait_ms, 1000)));
+    if (ready < 0) {
+      if (errno == EINTR) continue;
+      *error = path_ + ": poll failed: " + ErrnoText();
+      return ReadStatus::kError;
+    }
+    if (ready == 0) continue;
+    if (wake_fd >= 0 && (pfds[1].revents & POLLIN) && !(pfds[0].revents & POLLIN)) {
+      return ReadStatus::kTimeout;
+    }
+    char chunk[1024];
+    const ssize_t n = ::read(fd_, chunk, sizeof(chunk));
+    if (n > 0) {
+      out->append(chunk, static_cast<size_t>(n));
+      return ReadStatus::kLine;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
+      if (pfds[0].revents & (POLLERR | POLLHUP | POLLNVAL)) {
+        *error = path_ + ": device gone";
+        return ReadStatus::kError;
+      }
+      continue;
+    }
+    *error = path_ + (n == 0 ? ": device hung up" : ": read failed: " + ErrnoText());
+    return ReadStatus::kError;
+  }
+}
+
 void SerialPort::DiscardInput() {
   ::tcflush(fd_, TCIFLUSH);
   buffer_.clear();
   last_was_cr_ = false;
 }
 
-}  // namespace urg
+}  // namespace serial
 }  // namespace bayes_imitation

@@ -1,0 +1,235 @@
+#include "p3dx_base_node.h"
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <diagnostic_msgs/KeyValue.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/ros/msg_conversion.h"
+
+namespace bayes_imitation {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+diagnostic_msgs::KeyValue Entry(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  kv.value = value;
+  return kv;
+}
+
+template <typename T>
+diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
+  std::ostringstream text;
+  text << value;
+  return Entry(key, text.str());
+}
+
+// Reads ~name into `value` if set; false with a message if it has the wrong
+// type (as urg_driver_node reads its parameters).
+template <typename T>
+bool ReadParam(const ros::NodeHandle& pnh, const std::string& name, const char* type, T* value,
+               std::string* error) {
+  if (!pnh.hasParam(name)) return true;
+  if (pnh.getParam(name, *value)) return true;
+  *error = "parameter " + pnh.resolveName(name) + " must be " + type;
+  return false;
+}
+
+}  // namespace
+
+std::string ReadP3dxNodeOptions(const ros::NodeHandle& pnh, const std::string& default_robot_file,
+                                P3dxNodeOptions* options, arcos::ArcosParams* params) {
+  P3dxNodeOptions o;
+  o.robot_file = default_robot_file;
+  arcos::ArcosDriverOptions& d = o.driver;
+  std::string error;
+  const bool read =
+      ReadParam(pnh, "port", "a string", &d.port, &error) &&
+      ReadParam(pnh, "baud", "an integer", &d.baud, &error) &&
+      ReadParam(pnh, "cmd_vel_timeout", "a number (s)", &d.command_timeout_s, &error) &&
+      ReadParam(pnh, "robot_file", "a string", &o.robot_file, &error) &&
+      ReadParam(pnh, "odom_frame", "a string", &o.odom_frame, &error) &&
+      ReadParam(pnh, "base_frame", "a string", &o.base_frame, &error) &&
+      ReadParam(pnh, "publish_tf", "a boolean", &o.publish_tf, &error) &&
+      ReadParam(pnh, "sip_timeout", "a number (s)", &d.sip_timeout_s, &error) &&
+      ReadParam(pnh, "reconnect_max", "a number (s)", &d.reconnect_max_s, &error) &&
+      ReadParam(pnh, "diagnostics_period", "a number (s)", &o.diagnostics_period_s, &error);
+  if (!read) return error;
+  if (o.robot_file.empty()) return "parameter " + pnh.resolveName("robot_file") + " is empty";
+  try {
+    d = arcos::WithRobotLimits(d, LoadRobotParams(o.robot_file));
+    *params = arcos::LoadArcosParams(o.robot_file);
+  } catch (const std::exception& e) {
+    return "parameter " + pnh.resolveName("robot_file") + ": " + e.what();
+  }
+  d.reconnect_max_s = std::max(d.reconnect_max_s, d.reconnect_initial_s);
+  error = arcos::ValidateOptions(d);
+  if (error.empty() && (o.odom_frame.empty() || o.base_frame.empty())) error = "frames must not be empty";
+  if (error.empty() && !(o.diagnostics_period_s > 0)) error = "diagnostics_period must be positive";
+  if (!error.empty()) return pnh.getNamespace() + ": " + error;
+  *options = o;
+  return "";
+}
+
+sensor_msgs::PointCloud ToSonarCloud(const arcos::ArcosStatus& status,
+                                     const arcos::ArcosParams& params, const std::string& frame,
+                                     const ros::Time& stamp) {
+  sensor_msgs::PointCloud cloud;
+  cloud.header.stamp = stamp;
+  cloud.header.frame_id = frame;
+  for (const auto& [number, range_mm] : status.sonar_mm) {
+    if (number < 0 || number >= static_cast<int>(params.sonars.size())) continue;  // unknown transducer
+    const arcos::SonarPose& s = params.sonars[static_cast<size_t>(number)];
+    const double a = s.heading_deg * kPi / 180.0;
+    geometry_msgs::Point32 p;
+    p.x = static_cast<float>((s.x_mm + range_mm * std::cos(a)) / 1000.0);
+    p.y = static_cast<float>((s.y_mm + range_mm * std::sin(a)) / 1000.0);
+    cloud.points.push_back(p);
+  }
+  return cloud;
+}
+
+BumperState ToBumperState(const arcos::ArcosStatus& status, int front, int rear,
+                          const ros::Time& stamp) {
+  BumperState msg;
+  msg.header.stamp = stamp;
+  for (int i = 0; i < front; ++i) msg.front_bumpers.push_back((status.front_bumpers >> i) & 1);
+  for (int i = 0; i < rear; ++i) msg.rear_bumpers.push_back((status.rear_bumpers >> i) & 1);
+  return msg;
+}
+
+diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const arcos::ArcosStatus& now,
+                                                     const arcos::ArcosStatus& previous) {
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "p3dx_base_node: Pioneer base (ARCOS)";
+  status.hardware_id = now.identity.name.empty() ? now.port : now.identity.name;
+  const int64_t dropped = (now.bad_checksum + now.truncated + now.malformed) -
+                          (previous.bad_checksum + previous.truncated + previous.malformed);
+  if (now.state != arcos::ArcosDriverState::kConnected) {
+    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    status.message = std::string("Not connected: ") + arcos::ToString(now.state) +
+                     (now.last_error.empty() ? "" : " (" + now.last_error + ")");
+  } else if (dropped > 0) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "Connected, " + std::to_string(dropped) + " packet(s) dropped";
+  } else if (now.left_stalled || now.right_stalled) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "Connected, wheels stalled";
+  } else if (!now.motors_enabled) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "Connected, motors disabled";
+  } else {
+    status.level = diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = "Connected";
+  }
+  status.values = {
+      Entry("Port", now.port),
+      Entry("State", arcos::ToString(now.state)),
+      Entry("Robot Name", now.identity.name),
+      Entry("Robot Class", now.identity.robot_class),
+      Entry("Robot Subclass", now.identity.subclass),
+      Entry("Battery (V)", now.battery_v),
+      Entry("Motors Enabled", now.motors_enabled ? "true" : "false"),
+      Entry("Left Stalled", now.left_stalled ? "true" : "false"),
+      Entry("Right Stalled", now.right_stalled ? "true" : "false"),
+      Entry("SIPs", now.sips),
+      Entry("Dropped (checksum)", now.bad_checksum),
+      Entry("Dropped (truncated)", now.truncated),
+      Entry("Dropped (malformed)", now.malformed),
+      Entry("Garbage Bytes", now.skipped_bytes),
+      Entry("Timeouts", now.timeouts),
+      Entry("I/O Errors", now.io_errors),
+      Entry("Connects", now.connects),
+      Entry("Connect Failures", now.connect_failures),
+      Entry("Found Open", now.already_open),
+      Entry("Watchdog Stops", now.watchdog_stops),
+      Entry("Last Reconnect (s)", now.last_reconnect_s),
+      Entry("Seconds Since Last SIP", now.seconds_since_last_sip),
+      Entry("Last Error", now.last_error),
+  };
+  return status;
+}
+
+P3dxBaseNode::P3dxBaseNode(ros::NodeHandle nh, P3dxNodeOptions options, arcos::ArcosParams params)
+    : options_(std::move(options)), params_(std::move(params)), nh_(nh) {
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+  battery_pub_ = nh_.advertise<std_msgs::Float64>("battery_voltage", 10);
+  motors_pub_ = nh_.advertise<std_msgs::Bool>("motors_state", 5, /*latch=*/true);
+  bumper_pub_ = nh_.advertise<BumperState>("bumper_state", 10);
+  sonar_pub_ = nh_.advertise<sensor_msgs::PointCloud>("sonar", 10);
+  diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  driver_ = std::make_unique<arcos::ArcosDriver>(
+      options_.driver, params_, [this](const arcos::ArcosStatus& s) { PublishSip(s); });
+  // Commands go straight to the driver thread (no queue behind a spinner).
+  cmd_vel_sub_ = nh_.subscribe("cmd_vel", 1, &P3dxBaseNode::HandleCmdVel, this,
+                               ros::TransportHints().tcpNoDelay());
+  ros::NodeHandle pnh("~");
+  enable_srv_ = pnh.advertiseService("enable_motors", &P3dxBaseNode::EnableMotors, this);
+  disable_srv_ = pnh.advertiseService("disable_motors", &P3dxBaseNode::DisableMotors, this);
+  driver_->Start();
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(options_.diagnostics_period_s),
+                                           &P3dxBaseNode::PublishDiagnostics, this);
+}
+
+P3dxBaseNode::~P3dxBaseNode() {
+  diagnostics_timer_.stop();
+  driver_->Stop();  // zero, CLOSE
+}
+
+void P3dxBaseNode::HandleCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  double trans_mm_s = 0.0, rot_deg_s = 0.0;
+  TwistToMmDeg(*msg, &trans_mm_s, &rot_deg_s);
+  driver_->SetVelocities(trans_mm_s, rot_deg_s);
+}
+
+void P3dxBaseNode::PublishSip(const arcos::ArcosStatus& s) {
+  // Runs in the driver thread; Publisher::publish and sendTransform are thread-safe.
+  const ros::Time stamp = ros::Time::now();
+  const nav_msgs::Odometry odom = OdometryFromPose(s.pose, s.vel_mm_s, s.rot_vel_deg_s, stamp,
+                                                   options_.odom_frame, options_.base_frame);
+  odom_pub_.publish(odom);
+  if (options_.publish_tf) tf_.sendTransform(TransformFromOdometry(odom));
+  std_msgs::Float64 battery;
+  battery.data = s.battery_v;
+  battery_pub_.publish(battery);
+  std_msgs::Bool motors;
+  motors.data = s.motors_enabled;
+  motors_pub_.publish(motors);
+  bumper_pub_.publish(ToBumperState(s, options_.front_bumpers, options_.rear_bumpers, stamp));
+  sonar_pub_.publish(ToSonarCloud(s, params_, options_.base_frame, stamp));
+}
+
+void P3dxBaseNode::PublishDiagnostics(const ros::WallTimerEvent&) {
+  const arcos::ArcosStatus now = driver_->Status();
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(ToDiagnosticStatus(now, previous_));
+  diagnostics_pub_.publish(array);
+  if (now.connects != previous_.connects) {
+    ROS_INFO("p3dx_base_node: connected to %s %s '%s' on %s (connection %ld)",
+             now.identity.robot_class.c_str(), now.identity.subclass.c_str(),
+             now.identity.name.c_str(), now.port.c_str(), static_cast<long>(now.connects));
+  }
+  if (now.last_error != previous_.last_error && !now.last_error.empty()) {
+    ROS_WARN("p3dx_base_node: %s", now.last_error.c_str());
+  }
+  previous_ = now;
+}
+
+bool P3dxBaseNode::EnableMotors(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  driver_->EnableMotors(true);
+  return true;
+}
+
+bool P3dxBaseNode::DisableMotors(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  driver_->EnableMotors(false);
+  return true;
+}
+
+}  // namespace bayes_imitation
