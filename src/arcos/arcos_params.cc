@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bayes_imitation/core/yaml_guard.h"
+
 namespace bayes_imitation {
 namespace arcos {
 namespace {
@@ -40,9 +42,14 @@ double Number(const std::string& file, const YAML::Node& node, const std::string
 ArcosParams LoadArcosParams(const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ArcosParamsError(file + ":0: (file): cannot open");
+    // The robot file, read as robot_params reads it: no duplicate key, no
+    // alias, no directory (core/yaml_guard.h).
+    const std::string text = ReadBoundedFile(file, kMaxConfigFileBytes);
+    CheckYamlText(text, kMaxConfigNodes);
+    root = YAML::Load(text);
+  } catch (const YamlGuardError& e) {
+    throw ArcosParamsError(file + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") + "): " +
+                           e.what());
   } catch (const YAML::ParserException& e) {
     throw ArcosParamsError(file + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
   }

@@ -1,6 +1,6 @@
 # ARCOS base tests: codec and odometry (pure, hand-computed packets), and the
 # driver against the emulator over real pseudo-terminals.
-foreach(arcos_test arcos_codec odometry)
+foreach(arcos_test arcos_codec arcos_params odometry)
   catkin_add_gtest(${arcos_test}_test ${PROJECT_SOURCE_DIR}/test/arcos/${arcos_test}_test.cpp)
   if(TARGET ${arcos_test}_test)
     target_link_libraries(${arcos_test}_test bayes_imitation_arcos GTest::gtest_main)
