@@ -14,7 +14,7 @@
   <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
   <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
   <arg name="mode" default="run" doc="run or learn"/>
-  <arg name="feature_model" default="paper" doc="learn mode: the feature model (docs/models.md); paper here, because config needs odometry whose origin is the arena's lower-left corner, not where RosAria starts"/>
+  <arg name="feature_model" default="paper" doc="learn mode: the feature model (docs/models.md); paper here, because config needs odometry whose origin is the arena's lower-left corner, not where the base driver first connects"/>
   <arg name="log" default="" doc="learn: the log; run: corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="robot" default="p3dx_aria" doc="robots/NAME.yaml and urdf/NAME.urdf of the real P3DX"/>

@@ -231,7 +231,20 @@ void ArcosDriver::Run() {
     // A connection that got SIPs was healthy: start the backoff over.
     if (served) backoff = options_.reconnect_initial_s;
     SetState(ArcosDriverState::kWaitingToReconnect);
-    if (!Wait(backoff)) break;
+    // An unplugged device is watched for instead of waited for: when its
+    // path (re)appears the next attempt starts at once.
+    const bool device_missing = ::access(options_.port.c_str(), F_OK) != 0;
+    const auto until = Clock::now() + Seconds(backoff);
+    bool stopped = false;
+    while (Clock::now() < until) {
+      if (!Wait(device_missing ? 0.02 : backoff)) {
+        stopped = true;
+        break;
+      }
+      if (device_missing && ::access(options_.port.c_str(), F_OK) == 0) break;
+      if (!device_missing) break;
+    }
+    if (stopped) break;
     backoff = std::min(backoff * 2.0, options_.reconnect_max_s);
   }
   SetState(ArcosDriverState::kStopped);
@@ -284,7 +297,7 @@ std::string ArcosDriver::Sync(serial::SerialPort* port) {
             const auto quiet_until = Clock::now() + std::chrono::milliseconds(1000);
             auto last_sip = Clock::now();
             while (Clock::now() < quiet_until &&
-                   Clock::now() - last_sip < std::chrono::milliseconds(300)) {
+                   Clock::now() - last_sip < std::chrono::milliseconds(250)) {
               bytes.clear();
               if (port->ReadBytes(Clock::now() + std::chrono::milliseconds(50), &bytes, &error) ==
                   serial::ReadStatus::kError) {

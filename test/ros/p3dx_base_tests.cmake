@@ -12,3 +12,7 @@ target_include_directories(p3dx_base_rostest PRIVATE ${catkin_INCLUDE_DIRS}
 target_link_libraries(p3dx_base_rostest bayes_imitation_arcos_emulator ${catkin_LIBRARIES}
   ${GTEST_LIBRARIES})
 add_dependencies(p3dx_base_rostest p3dx_base_node ${${PROJECT_NAME}_EXPORTED_TARGETS})
+
+# robot.launch's whole stack against arcos_emulator's two devices in one world.
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/robot_emulated.test DEPENDENCIES arcos_emulator
+  p3dx_base_node urg_driver_node imitation_node)
