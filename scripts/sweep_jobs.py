@@ -216,7 +216,11 @@ class RayBackend:
         ready, _ = self.ray.wait(list(handles), num_returns=1)
         results = []
         for ref in ready:
-            code, output, files, missing = self.ray.get(ref)
+            try:
+                code, output, files, missing = self.ray.get(ref)
+            except Exception as error:  # the task's worker or node died: a failure like any other
+                results.append((ref, (None, "Ray: %s\n" % error, [])))
+                continue
             for rel, data in files.items():
                 path = os.path.join(self.work, rel)
                 os.makedirs(os.path.dirname(path), exist_ok=True)
