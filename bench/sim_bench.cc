@@ -8,6 +8,7 @@
 #include "bayes_imitation/core/cell_table.h"
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/hal/policy_loop.h"
 #include "bayes_imitation/sim/simulator.h"
 
@@ -54,11 +55,11 @@ void BM_HeadlessScenario1(benchmark::State& state) {
     table.Add(cell, 200, 30);
     table.Add(cell, 300, -30);
   }
-  Policy policy(model, table, PolicyOptions());
   const double sim_seconds = 60.0;
   for (auto _ : state) {
     Simulator sim(Scenario1(), SimOptions());
-    PolicyLoop loop(&policy, &sim, &sim);
+    Session session(std::make_unique<Policy>(model, table, PolicyOptions()), SessionOptions());
+    PolicyLoop loop(&session, &sim, &sim);
     const int64_t steps = static_cast<int64_t>(sim_seconds / sim.time_step_s());
     for (int64_t i = 0; i < steps; ++i) {
       if (with_policy) {

@@ -19,6 +19,9 @@ add_library(bayes_imitation_core
   policy.cc
   provenance.cc
   robot_params.cc
+  runtime/log_recorder.cc
+  runtime/run_clock.cc
+  runtime/session.cc
   scan_log.cc
   scan_resampling.cc
   side_weighted_feature_model.cc

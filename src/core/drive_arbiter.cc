@@ -19,7 +19,10 @@ DriveArbiter::DriveArbiter(const DriveArbiterOptions& options)
 
 void DriveArbiter::OnOperatorCommand(double now_s) { last_operator_command_s_ = now_s; }
 
-void DriveArbiter::OnValidScan(double now_s) { last_valid_scan_s_ = now_s; }
+void DriveArbiter::OnValidScan(double now_s, std::optional<double> steady_s) {
+  last_valid_scan_s_ = now_s;
+  if (steady_s) last_valid_scan_steady_s_ = steady_s;
+}
 
 void DriveArbiter::SetAutonomyEnabled(bool enabled) {
   autonomy_enabled_ = enabled;
@@ -39,8 +42,10 @@ Driver DriveArbiter::CurrentDriver(double now_s) const {
   return autonomy_enabled_ ? Driver::kRobot : Driver::kPaused;
 }
 
-bool DriveArbiter::ScanWatchdogExpired(double now_s) const {
-  return !last_valid_scan_s_ || now_s - *last_valid_scan_s_ > options_.scan_timeout_s;
+bool DriveArbiter::ScanWatchdogExpired(double now_s, std::optional<double> steady_s) const {
+  if (!last_valid_scan_s_ || now_s - *last_valid_scan_s_ > options_.scan_timeout_s) return true;
+  return steady_s && last_valid_scan_steady_s_ &&
+         *steady_s - *last_valid_scan_steady_s_ > options_.scan_timeout_s;
 }
 
 }  // namespace bayes_imitation

@@ -13,18 +13,8 @@
 namespace bayes_imitation {
 
 StepContext LogContext::Next(const ScanLogRecord& record) {
-  StepContext context;
-  context.odometry = record.robot_global;
-  const bool new_run = !started_ || record.time_s < last_s_ || record.time_s - last_s_ > gap_s_;
-  if (new_run) {
-    run_start_s_ = record.time_s;
-  } else {
-    context.previous = last_;
-  }
-  context.run_time_s = record.time_s - run_start_s_;
-  started_ = true;
-  last_s_ = record.time_s;
-  last_ = Velocities{record.trans_mm_s, record.rot_deg_s};
+  const StepContext context = clock_.Next(record.time_s, record.robot_global);
+  clock_.Act(Velocities{record.trans_mm_s, record.rot_deg_s});
   return context;
 }
 
@@ -96,9 +86,8 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
       throw std::invalid_argument(source->Description() + ": scan " +
                                   std::to_string(record.scan_id) + ": non-finite velocity");
     }
-    const bool new_segment = segment.id == 0 || record.time_s < segment.end_s ||
-                             record.time_s - segment.end_s > options.gap_s;
-    if (new_segment) {
+    const StepContext step_context = context.Next(record);
+    if (context.new_run()) {  // a segment is a run
       const int next_id = segment.id + 1;
       flush();
       segment = ModelSegment();
@@ -109,8 +98,8 @@ const ModelInput& LearnSession(RecordSourceInterface* source,
     segment.last_scan_id = record.scan_id;
     segment.end_s = record.time_s;
     ++segment.records;
-    const std::optional<int> cell = LearningCell(feature_model, record.scan, context.Next(record),
-                                                 {record.trans_mm_s, record.rot_deg_s});
+    const std::optional<int> cell =
+        LearningCell(feature_model, record.scan, step_context, {record.trans_mm_s, record.rot_deg_s});
     if (cell) {
       CellStats& stats = segment_cells[static_cast<size_t>(*cell)];
       ContributionRange& range = segment_ranges[static_cast<size_t>(*cell)];

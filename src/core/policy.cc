@@ -189,22 +189,7 @@ PolicyDecision Policy::Draw(PolicyDecision decision, const CellGaussians& g) {
   return decision;
 }
 
-PolicyDecision Policy::Decide(const Scan& scan, const std::optional<Pose2D>& odometry) {
-  StepContext context;
-  context.odometry = odometry;
-  context.previous = previous_;
-  if (!first_scan_s_) first_scan_s_ = scan.time_s;
-  context.run_time_s = scan.time_s - *first_scan_s_;
-  return Decide(scan, context);
-}
-
 PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
-  PolicyDecision decision = DecideUnrecorded(scan, context);
-  previous_ = Velocities{decision.trans_mm_s, decision.rot_deg_s};
-  return decision;
-}
-
-PolicyDecision Policy::DecideUnrecorded(const Scan& scan, const StepContext& context) {
   PolicyDecision decision;
   decision.scan_cell = tracker_->Update(scan, context);
   if (!decision.scan_cell) {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/welford.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/route.h"
@@ -82,8 +83,10 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   policy_options.fallback = options.fallback;
   policy_options.backoff_min_samples = options.backoff_min_samples;
   policy_options.seed = MixSeed(options.seed, 3 * k + 2);
-  Policy policy(features, model.table, policy_options);
-  PolicyLoop loop(&policy, &sim, &sim);
+  // The operator's baseline drives through the same session, without a policy.
+  Session session(options.operator_drives ? nullptr : std::make_unique<Policy>(features, model.table, policy_options),
+                  SessionOptions());
+  PolicyLoop loop(&session, &sim, &sim);
   OperatorOptions op_options = options.op;
   op_options.seed = MixSeed(options.seed, 3 * k + 2);
   ScriptedOperator op(route, world.goal, &clearance, op_options);
@@ -155,17 +158,14 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
       if (classifier.Update(sample) != TrialOutcome::kRunning) break;
       if (options.operator_drives) {
         const sim::Twist2D command = op.Command(t, pose);
-        sim.SetVel(command.trans_mm_s);
-        sim.SetRotVel(command.rot_deg_s);
+        loop.Step(Velocities{command.trans_mm_s, command.rot_deg_s});
         ++result.decisions;
         if (cell) ++result.cell_visits[*cell];
-      } else {
-        const std::optional<PolicyDecision> decision = loop.Step();
-        if (decision) {
-          ++result.decisions;
-          if (decision->scan_cell) ++result.cell_visits[*decision->scan_cell];
-          if (decision->source != PolicyDecision::Source::kCell) ++result.fallback_decisions;
-        }
+      } else if (const std::optional<StepResult> step = loop.Step()) {
+        const PolicyDecision& decision = *step->decision;
+        ++result.decisions;
+        if (decision.scan_cell) ++result.cell_visits[*decision.scan_cell];
+        if (decision.source != PolicyDecision::Source::kCell) ++result.fallback_decisions;
       }
     }
     sim.Step();

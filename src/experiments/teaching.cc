@@ -7,6 +7,7 @@
 
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/seeds.h"
@@ -20,9 +21,9 @@ namespace {
 enum class EpisodeKind { kDemonstration, kAutonomous };
 
 // Shared state of one teaching session.
-class Session {
+class TeachingSession {
  public:
-  Session(const sim::WorldSpec& world, const TeachingOptions& options)
+  TeachingSession(const sim::WorldSpec& world, const TeachingOptions& options)
       : world_(world),
         options_(options),
         route_(RouteForWorld(world)),
@@ -73,8 +74,7 @@ class Session {
     op_options.seed = MixSeed(options_.seed, 2 * episode + 1);
     ScriptedOperator op(route_, world_.goal, &clearance_, op_options);
 
-    std::unique_ptr<Policy> policy;
-    std::unique_ptr<PolicyLoop> loop;
+    std::unique_ptr<Policy> policy;  // demonstrations: the operator alone
     bool operator_driving = kind == EpisodeKind::kDemonstration;
     if (!operator_driving) {
       PolicyOptions policy_options;
@@ -84,7 +84,6 @@ class Session {
       policy_options.backoff_min_samples = options_.backoff_min_samples;
       policy_options.seed = MixSeed(options_.seed, 1000003 + episode);
       policy = std::make_unique<Policy>(features_, learner_->table(), policy_options);
-      loop = std::make_unique<PolicyLoop>(policy.get(), &sim, &sim);
       ++stats_.autonomous_runs;
     } else {
       ++stats_.demonstrations;
@@ -97,10 +96,12 @@ class Session {
     const double lap_end_s = start_s + options_.laps_per_demonstration * route_.Length();
     const double scan_period_s = 1.0 / world_.robot.laser.rate_hz;
 
+    // One run per episode: the session's clock starts at its first scan
+    // (t = 0) and its previous action is the one in force, whoever drove.
+    OperatorRecorder recorder(this, &op);
+    Session session(std::move(policy), SessionOptions(), &recorder);
+    PolicyLoop loop(&session, &sim, &sim);
     int64_t handled_scans = 0;
-    // The action in force when each scan arrives (the memory model's parent),
-    // whoever drove.
-    std::optional<Velocities> previous;
     // The evaluation's rule for "reached the goal and stopped"; its other
     // verdicts are the lost detector's business here.
     ClassifierOptions goal_rule;
@@ -143,16 +144,12 @@ class Session {
             op.TakeOver(t, pose, {sim.GetVel(), sim.GetRotVel()}, tracker.s_mm());
             result = "lost (" + ToString(reason) + ") at t=" + std::to_string(t);
           } else {
-            if (const std::optional<PolicyDecision> d = loop->Step()) previous = Velocities{d->trans_mm_s, d->rot_deg_s};
+            loop.Step();
           }
         }
         if (operator_driving) {
           const sim::Twist2D command = op.Command(t, pose);
-          sim.SetVel(command.trans_mm_s);
-          sim.SetRotVel(command.rot_deg_s);
-          const std::optional<Velocities> before = previous;
-          previous = Velocities{command.trans_mm_s, command.rot_deg_s};
-          if (op.InControl(t)) Record(sim, before, t);
+          loop.Step(Velocities{command.trans_mm_s, command.rot_deg_s});  // records via OperatorRecorder
           if (snapshots_.size() >= options_.budgets_min.size()) return result + ", budget reached";
           const bool finished = route_.loop() ? tracker.best_s_mm() >= lap_end_s : op.Done();
           if (finished) return kind == EpisodeKind::kDemonstration ? "demonstrated" : result + ", operator finished";
@@ -163,26 +160,37 @@ class Session {
     return result;
   }
 
-  // One operator-driven scan: what the log of a human session holds. Its
-  // context: the odometry, the action in force before it, and the time since
-  // the episode started (the run clock of the phase model).
-  void Record(const sim::Simulator& sim, const std::optional<Velocities>& previous, double run_time_s) {
+  // The operator's steps of an episode, once the operator has reacted
+  // (before that the robot still rolls on what it did).
+  class OperatorRecorder : public StepRecorderInterface {
+   public:
+    OperatorRecorder(TeachingSession* teaching, const ScriptedOperator* op) : teaching_(teaching), op_(op) {}
+    void Record(const RecordedStep& step) override {
+      if (op_->InControl(step.time_s)) teaching_->Record(step);
+    }
+
+   private:
+    TeachingSession* teaching_;
+    const ScriptedOperator* op_;
+  };
+
+  // One operator-driven scan: what the log of a human session holds (the
+  // measured velocities and the odometry), learned with the session's
+  // context: the odometry, the action in force before it, and the time
+  // since the episode started (the run clock of the phase model).
+  void Record(const RecordedStep& step) {
     ScanLogRecord record;
     record.scan_id = ++logged_;
-    record.time_s = session_time_s_ + sim.time_s();
-    record.trans_mm_s = sim.GetVel();
-    record.rot_deg_s = sim.GetRotVel();
-    record.robot_global = sim.GetPose();
-    record.scan = *sim.LatestScan();
+    record.time_s = session_time_s_ + step.time_s;
+    record.trans_mm_s = step.velocities.trans_mm_s;
+    record.rot_deg_s = step.velocities.rot_deg_s;
+    record.robot_global = *step.context.odometry;
+    record.scan = step.scan;
     if (log_) {
       record.scan.time_s = record.time_s;
       log_->Write(record);
     }
-    StepContext context;
-    context.odometry = record.robot_global;
-    context.previous = previous;
-    context.run_time_s = run_time_s;
-    if (!learner_->Add(record.scan, context, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
+    if (!learner_->Add(record.scan, step.context, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
     ++stats_.operator_samples;
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;
     const size_t next = snapshots_.size();
@@ -219,7 +227,7 @@ class Session {
 
 std::vector<TeachingSnapshot> RunTeaching(const sim::WorldSpec& world, const TeachingOptions& options,
                                           const std::function<void(const std::string&)>& progress) {
-  Session session(world, options);
+  TeachingSession session(world, options);
   return session.Run(progress);
 }
 

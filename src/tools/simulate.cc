@@ -1,12 +1,9 @@
 // simulate: runs the Box2D P3DX + URG headless (no ROS master), driven by a
-// learned model through the core policy or by a velocity script, and writes
-// the ARIA-style scan log and the ground-truth trajectory.
-#include <sys/stat.h>
-
+// learned model through the core's runtime session (the HAL loop) or by a
+// velocity script, and writes the ARIA-style scan log and the ground-truth
+// trajectory. Command line and exit codes: the tools' common runner.
 #include <chrono>
 #include <ctime>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -17,17 +14,22 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/scan_log.h"
 #include "bayes_imitation/hal/policy_loop.h"
 #include "bayes_imitation/sim/pacer.h"
 #include "bayes_imitation/sim/simulator.h"
 #include "bayes_imitation/sim/velocity_script.h"
+#include "evaluate_world.h"
+#include "tool_common.h"
 
 namespace bayes_imitation {
 namespace {
+
+using tools::ParsedArgs;
+using tools::UsageError;
 
 constexpr char kUsage[] = R"(Usage: simulate --world W (--model M | --script S) [options]
 
@@ -37,7 +39,7 @@ outcome (goal_reached / bumped / timed_out) and the real-time factor.
   --world W           world name in worlds/ (scenario1, scenario2, scenario3, box) or a YAML path
   --model M           drive with a learned model (learn's output) through the core policy
   --script S          drive with a velocity script: lines "time_s trans_mm_s rot_deg_s"
-  --seconds T         simulated seconds before timing out (default 120)
+  --seconds T         simulated seconds before timing out (default 120; at most 604800, a week)
   --seed N            seed of laser noise, policy sampling and start sampling (default 0)
   --log FILE          write the ARIA-style scan log (one record per scan, 10 Hz)
   --trajectory FILE   write the ground-truth trajectory as CSV (one row per scan)
@@ -52,151 +54,119 @@ outcome (goal_reached / bumped / timed_out) and the real-time factor.
                       only if the final pose is within the goal
   --realtime [X]      run at X times real time (default 1) instead of as fast as possible
   --help              this text
-Exit status 0 when the run completed (whatever its outcome), 2 on bad input.
+Exit status 0 when the run completed (whatever its outcome), 1 for a bad input file
+(world, robot, model, script) or an unwritable output, 2 for a bad command line.
 )";
 
-struct Options {
-  std::string world;
-  std::string model;
-  std::string script;
-  double seconds = 120.0;
-  uint64_t seed = 0;
-  std::string log;
-  std::string trajectory;
-  std::string start;
-  std::string start_region;
-  std::optional<double> noise_mm;
-  std::optional<double> dropout;
-  std::string fallback = "nearest";
-  bool keep_going = false;
-  bool stop_at_goal = true;
-  std::optional<double> realtime;
-};
+// The longest run --seconds accepts: a week of simulated time (60 million
+// 10 ms steps) is far beyond any experiment and far below where the step
+// count would overflow.
+constexpr double kMaxSeconds = 7 * 24 * 3600.0;
 
-class UsageError : public std::runtime_error {
+// Every step of the session (policy or script), as the scan log of a run
+// keeps it: the simulator's scan count as id, simulated time, the measured
+// velocities and the odometry.
+class SimLogRecorder : public StepRecorderInterface {
  public:
-  using std::runtime_error::runtime_error;
+  SimLogRecorder(const std::string& path, const sim::Simulator& sim) : writer_(path), sim_(sim) {}
+  void Record(const RecordedStep& step) override {
+    ScanLogRecord record;
+    record.scan_id = sim_.scan_count();
+    record.time_s = step.scan.time_s;
+    record.trans_mm_s = step.velocities.trans_mm_s;
+    record.rot_deg_s = step.velocities.rot_deg_s;
+    record.robot_global = *step.context.odometry;
+    record.scan = step.scan;
+    writer_.Write(record);
+  }
+
+ private:
+  ScanLogWriter writer_;
+  const sim::Simulator& sim_;
 };
 
-double ParseNumber(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw UsageError(flag + ": expected a number, got '" + text + "'");
-  return value;
-}
-
-std::optional<Options> ParseOptions(int argc, char** argv) {
-  Options options;
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(flag + ": needs a value");
-      return args[++i];
-    };
-    if (flag == "--help" || flag == "-h") return std::nullopt;
-    if (flag == "--world") options.world = value();
-    else if (flag == "--model") options.model = value();
-    else if (flag == "--script") options.script = value();
-    else if (flag == "--seconds") options.seconds = ParseNumber(flag, value());
-    else if (flag == "--seed") {
-      const double seed = ParseNumber(flag, value());
-      if (seed < 0 || seed != static_cast<double>(static_cast<uint64_t>(seed))) {
-        throw UsageError("--seed: expected a non-negative integer");
-      }
-      options.seed = static_cast<uint64_t>(seed);
-    } else if (flag == "--log") options.log = value();
-    else if (flag == "--trajectory") options.trajectory = value();
-    else if (flag == "--start") options.start = value();
-    else if (flag == "--start-region") options.start_region = value();
-    else if (flag == "--noise") options.noise_mm = ParseNumber(flag, value());
-    else if (flag == "--dropout") options.dropout = ParseNumber(flag, value());
-    else if (flag == "--fallback") options.fallback = value();
-    else if (flag == "--keep-going") options.keep_going = true;
-    else if (flag == "--no-stop-at-goal") options.stop_at_goal = false;
-    else if (flag == "--realtime") {
-      options.realtime = 1.0;
-      if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) options.realtime = ParseNumber(flag, value());
-    } else {
-      throw UsageError("unknown argument '" + flag + "' (see --help)");
+int Run(const ParsedArgs& args) {
+  const std::optional<std::string> world_name = args.Value("--world");
+  if (!world_name) throw UsageError("--world is required (see --help)");
+  const std::string model_path = args.ValueOr("--model", ""), script_path = args.ValueOr("--script", "");
+  if (model_path.empty() == script_path.empty()) throw UsageError("give exactly one of --model or --script");
+  double seconds = 120.0;
+  if (auto v = args.Value("--seconds")) seconds = tools::ParseDoubleOption("--seconds", *v);
+  if (!(seconds > 0) || seconds > kMaxSeconds) {
+    std::ostringstream message;
+    message << "--seconds must be in (0, " << kMaxSeconds << "] (a week), got " << args.ValueOr("--seconds", "");
+    throw UsageError(message.str());
+  }
+  uint64_t seed = 0;
+  if (auto v = args.Value("--seed")) seed = static_cast<uint64_t>(tools::ParseCountOption("--seed", *v));
+  const std::string start_name = args.ValueOr("--start", ""), start_region = args.ValueOr("--start-region", "");
+  if (!start_name.empty() && !start_region.empty()) throw UsageError("give at most one of --start and --start-region");
+  sim::SimOptions sim_options;
+  sim_options.seed = seed;
+  if (auto v = args.Value("--noise")) {
+    sim_options.noise_stddev_mm = tools::ParseDoubleOption("--noise", *v);
+    if (*sim_options.noise_stddev_mm < 0) throw UsageError("--noise must not be negative");
+  }
+  if (auto v = args.Value("--dropout")) {
+    sim_options.dropout_probability = tools::ParseDoubleOption("--dropout", *v);
+    if (*sim_options.dropout_probability < 0 || *sim_options.dropout_probability > 1) {
+      throw UsageError("--dropout must be in [0, 1]");
     }
   }
-  if (options.world.empty()) throw UsageError("--world is required (see --help)");
-  if (options.model.empty() == options.script.empty()) throw UsageError("give exactly one of --model or --script");
-  if (!(options.seconds > 0)) throw UsageError("--seconds must be positive");
-  if (!options.start.empty() && !options.start_region.empty()) {
-    throw UsageError("give at most one of --start and --start-region");
+  std::optional<double> realtime;
+  if (auto v = args.Value("--realtime")) {
+    realtime = tools::ParseDoubleOption("--realtime", *v);
+    if (!(*realtime > 0)) throw UsageError("--realtime factor must be positive");
   }
-  if (options.noise_mm && *options.noise_mm < 0) throw UsageError("--noise must not be negative");
-  if (options.dropout && (*options.dropout < 0 || *options.dropout > 1)) throw UsageError("--dropout must be in [0, 1]");
-  if (options.realtime && !(*options.realtime > 0)) throw UsageError("--realtime factor must be positive");
-  return options;
-}
-
-bool IsFile(const std::string& path) {
-  struct stat info;
-  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-}
-
-// worlds/ of the installed package first, then of the source tree.
-std::string FindWorld(const std::string& name_or_path) {
-  const std::string direct = sim::ResolveWorldPath(name_or_path, ".");
-  if (direct != "./" + name_or_path + ".yaml") return direct;  // a path
-  for (const std::string& dir : {std::string(BAYES_IMITATION_SHARE_DIR), std::string(BAYES_IMITATION_SOURCE_DIR)}) {
-    const std::string path = sim::ResolveWorldPath(name_or_path, dir + "/worlds");
-    if (IsFile(path)) return path;
+  FallbackMode fallback = FallbackMode::kNearest;
+  try {
+    fallback = ParseFallbackMode(args.ValueOr("--fallback", "nearest"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--fallback: ") + e.what());
   }
-  throw UsageError("--world: no world '" + name_or_path + "' in " + BAYES_IMITATION_SHARE_DIR +
-                   "/worlds or " + BAYES_IMITATION_SOURCE_DIR + "/worlds");
-}
+  const bool keep_going = args.Has("--keep-going"), stop_at_goal = !args.Has("--no-stop-at-goal");
 
-int Run(const Options& options) {
-  const sim::WorldSpec world = sim::LoadWorld(FindWorld(options.world));
-  sim::SimOptions sim_options;
-  sim_options.seed = options.seed;
-  sim_options.noise_stddev_mm = options.noise_mm;
-  sim_options.dropout_probability = options.dropout;
-  if (!options.start.empty()) sim_options.start_pose = options.start;
+  const sim::WorldSpec world = sim::LoadWorld(tools::FindWorldFile(*world_name));
+  if (!start_name.empty()) sim_options.start_pose = start_name;
   sim::Simulator sim(world, sim_options);
-
-  if (!options.start_region.empty()) {
+  if (!start_region.empty()) {
     const sim::StartRegion* region = nullptr;
     for (const auto& r : world.start_regions) {
-      if (r.name == options.start_region) region = &r;
+      if (r.name == start_region) region = &r;
     }
-    if (region == nullptr) throw UsageError("--start-region: world has no region '" + options.start_region + "'");
-    std::mt19937_64 rng(options.seed);
+    if (region == nullptr) throw UsageError("--start-region: world has no region '" + start_region + "'");
+    std::mt19937_64 rng(seed);
     const auto pose = sim.SampleStartPose(*region, &rng);
-    if (!pose) throw UsageError("--start-region: no free start pose found in '" + options.start_region + "'");
+    if (!pose) throw std::runtime_error(world.file + ": no free start pose found in region '" + start_region + "'");
     sim.PlaceRobot(*pose);
     sim.MoveOdometryTo(*pose);
   }
 
   std::optional<sim::VelocityScript> script;
   std::unique_ptr<Policy> policy;
-  if (!options.script.empty()) {
-    script = sim::VelocityScript::Load(options.script);
+  if (!script_path.empty()) {
+    script = sim::VelocityScript::Load(script_path);
   } else {
-    Model model = LoadModel(options.model);
-    std::shared_ptr<const FeatureModelInterface> features = CreateFeatureModel(model.feature_model);
-    if (!features) throw UsageError(options.model + ": unknown feature model '" + model.feature_model + "'");
+    const tools::LoadedModel loaded = tools::LoadModelFile(model_path);
     PolicyOptions policy_options;
     // The robot file is the one source of the limits.
     policy_options.max_trans_mm_s = world.robot.max_trans_mm_s;
     policy_options.max_rot_deg_s = world.robot.max_rot_deg_s;
-    policy_options.fallback = ParseFallbackMode(options.fallback);
-    policy_options.seed = options.seed;
-    policy = std::make_unique<Policy>(features, std::move(model.table), policy_options);
+    policy_options.fallback = fallback;
+    policy_options.seed = seed;
+    policy = std::make_unique<Policy>(loaded.feature_model, loaded.model.table, policy_options);
   }
-  std::optional<PolicyLoop> loop;
-  if (policy) loop.emplace(policy.get(), &sim, &sim);
-
-  std::unique_ptr<ScanLogWriter> log;
-  if (!options.log.empty()) log = std::make_unique<ScanLogWriter>(options.log);
+  const bool driven_by_model = policy != nullptr;
+  std::unique_ptr<SimLogRecorder> log;
+  if (auto path = args.Value("--log")) log = std::make_unique<SimLogRecorder>(*path, sim);
+  SessionOptions session_options;
+  session_options.record = RecordSteps::kAll;
+  Session session(std::move(policy), session_options, log.get());
+  PolicyLoop loop(&session, &sim, &sim);
   std::ofstream trajectory;
-  if (!options.trajectory.empty()) {
-    trajectory.open(options.trajectory);
-    if (!trajectory) throw UsageError("--trajectory: cannot write '" + options.trajectory + "'");
+  if (auto path = args.Value("--trajectory")) {
+    trajectory.open(*path);
+    if (!trajectory) throw std::runtime_error(*path + ": cannot write the trajectory");
     trajectory << "time_s,x_mm,y_mm,theta_deg,trans_mm_s,rot_deg_s,odom_x_mm,odom_y_mm,odom_theta_deg,bumped\n";
     trajectory << std::fixed;
   }
@@ -204,31 +174,22 @@ int Run(const Options& options) {
   const Pose2D start = sim.TruePose();
   std::cout << "world " << world.name << " (" << world.file << "), start (" << start.x_mm << ", "
             << start.y_mm << ", " << start.theta_deg << "), driven by "
-            << (script ? "script " + options.script : "model " + options.model) << "\n";
+            << (script ? "script " + script_path : "model " + model_path) << "\n";
 
   std::optional<sim::RealTimePacer> pacer;
-  if (options.realtime) pacer.emplace(*options.realtime);
+  if (realtime) pacer.emplace(*realtime);
   int64_t logged_scans = 0, decisions = 0;
   std::string outcome = "timed_out";
   std::ostringstream detail;
-  const int64_t total_steps = std::llround(options.seconds / sim.time_step_s());
+  const int64_t total_steps = std::llround(seconds / sim.time_step_s());
   const auto wall_start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   for (int64_t step = 0;; ++step) {
-    // A new scan: log it with what the robot was doing when it was taken.
+    // A new scan: one session step (the policy decides, the log records what
+    // the robot was doing when it was taken).
+    const bool decided = loop.Step().has_value() && driven_by_model;
     if (sim.scan_count() > logged_scans) {
       logged_scans = sim.scan_count();
-      const Scan scan = *sim.LatestScan();
-      if (log) {
-        ScanLogRecord record;
-        record.scan_id = logged_scans;
-        record.time_s = scan.time_s;
-        record.trans_mm_s = sim.GetVel();
-        record.rot_deg_s = sim.GetRotVel();
-        record.robot_global = sim.GetPose();
-        record.scan = scan;
-        log->Write(record);
-      }
       if (trajectory.is_open()) {
         const Pose2D p = sim.TruePose(), o = sim.GetPose();
         trajectory << std::setprecision(3) << sim.time_s() << "," << std::setprecision(1) << p.x_mm << ","
@@ -240,12 +201,12 @@ int Run(const Options& options) {
     }
     const bool at_goal =
         sim.travelled_mm() >= world.goal.min_travel_mm && sim::WithinGoal(world.goal, sim.TruePose());
-    if (at_goal && options.stop_at_goal) {
+    if (at_goal && stop_at_goal) {
       outcome = "goal_reached";
       detail << " at t=" << sim.time_s() << " s";
       break;
     }
-    if (!sim.bumps().empty() && !options.keep_going) {
+    if (!sim.bumps().empty() && !keep_going) {
       const sim::BumpEvent& bump = sim.bumps().front();
       outcome = "bumped";
       detail << " into " << bump.obstacle << " at t=" << bump.time_s << " s at (" << std::lround(bump.where.x_mm)
@@ -254,15 +215,15 @@ int Run(const Options& options) {
     }
     if (step >= total_steps) {
       if (at_goal) outcome = "goal_reached";
-      detail << (at_goal ? " and stayed until t=" : " after ") << options.seconds << " s";
+      detail << (at_goal ? " and stayed until t=" : " after ") << seconds << " s";
       break;
     }
+    if (decided) ++decisions;  // a decision on the last scan drives nothing: not counted
     if (script) {
-      const sim::Twist2D command = script->At(sim.time_s());
+      const sim::Twist2D target = script->At(sim.time_s());
+      const Velocities command = session.OnOperatorCommand({target.trans_mm_s, target.rot_deg_s}, sim.time_s());
       sim.SetVel(command.trans_mm_s);
       sim.SetRotVel(command.rot_deg_s);
-    } else if (loop->Step()) {
-      ++decisions;
     }
     sim.Step();
     if (pacer) pacer->WaitUntil(sim.time_s());
@@ -275,7 +236,7 @@ int Run(const Options& options) {
             << "final pose (" << std::lround(end.x_mm) << ", " << std::lround(end.y_mm) << ", "
             << std::setprecision(4) << end.theta_deg << "), travelled " << std::lround(sim.travelled_mm())
             << " mm, bumps " << sim.bumps().size() << ", scans " << logged_scans;
-  if (policy) std::cout << ", decisions " << decisions;
+  if (driven_by_model) std::cout << ", decisions " << decisions;
   std::cout << "\nsimulated " << sim.time_s() << " s in " << wall_s << " s: real-time factor "
             << std::setprecision(0) << std::fixed << (wall_s > 0 ? sim.time_s() / wall_s : 0.0) << "x ("
             << (cpu_s > 0 ? sim.time_s() / cpu_s : 0.0) << "x per CPU second)\n";
@@ -287,19 +248,22 @@ int Run(const Options& options) {
 
 int main(int argc, char** argv) {
   using namespace bayes_imitation;
-  try {
-    const std::optional<Options> options = ParseOptions(argc, argv);
-    if (!options) {
-      std::cout << kUsage;
-      return 0;
+  // --realtime takes an optional factor: a bare --realtime means 1.
+  std::vector<std::string> words(argv, argv + argc);
+  for (size_t i = 1; i < words.size(); ++i) {
+    if (words[i] == "--") break;
+    if (words[i] == "--realtime" && (i + 1 == words.size() || words[i + 1].rfind("--", 0) == 0)) {
+      words[i] = "--realtime=1";
     }
-    return Run(*options);
-  } catch (const UsageError& e) {
-    std::cerr << "simulate: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    // World, robot, script and model errors name the file, line and field.
-    std::cerr << "simulate: " << e.what() << "\n";
-    return 2;
   }
+  std::vector<char*> args;
+  for (std::string& w : words) args.push_back(w.data());
+  tools::ToolSpec spec;
+  spec.name = "simulate";
+  spec.usage = kUsage;
+  spec.value_options = {"--world", "--model", "--script", "--seconds", "--seed", "--log", "--trajectory",
+                        "--start", "--start-region", "--noise", "--dropout", "--fallback", "--realtime"};
+  spec.flag_options = {"--keep-going", "--no-stop-at-goal"};
+  spec.max_positional = 0;
+  return tools::RunTool(spec, static_cast<int>(args.size()), args.data(), Run);
 }

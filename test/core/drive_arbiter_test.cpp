@@ -82,6 +82,23 @@ TEST(DriveArbiterTest, WatchdogExpiresAfterTheScanTimeout) {
   EXPECT_FALSE(arbiter.ScanWatchdogExpired(1.7));
 }
 
+TEST(DriveArbiterTest, WatchdogAlsoExpiresOnTheSteadyClockWhenTheSessionClockFreezes) {
+  DriveArbiter arbiter(Options(0.5, 2.0));
+  arbiter.OnValidScan(10.0, 100.0);  // sim time 10 s, wall 100 s
+  EXPECT_FALSE(arbiter.ScanWatchdogExpired(10.0, 100.5));
+  // /clock frozen at 10 s: 0.51 s of wall time without a scan stops the robot.
+  EXPECT_TRUE(arbiter.ScanWatchdogExpired(10.0, 100.51));
+  // Either clock suffices: sim time running ahead of the wall (speed > 1).
+  EXPECT_TRUE(arbiter.ScanWatchdogExpired(10.51, 100.1));
+  // Without a steady time the session's clock alone decides, as before.
+  EXPECT_FALSE(arbiter.ScanWatchdogExpired(10.0));
+  arbiter.OnValidScan(10.1, 101.0);
+  EXPECT_FALSE(arbiter.ScanWatchdogExpired(10.1, 101.4));
+  // A scan fed without a steady time keeps the last steady stamp.
+  arbiter.OnValidScan(10.2);
+  EXPECT_TRUE(arbiter.ScanWatchdogExpired(10.2, 101.6));
+}
+
 TEST(DriveArbiterTest, DriverNames) {
   EXPECT_EQ(ToString(Driver::kRobot), "robot");
   EXPECT_EQ(ToString(Driver::kOperator), "operator");

@@ -14,6 +14,7 @@
 #include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {
@@ -263,21 +264,31 @@ TEST(MixtureTest, DropsComponentsBelowTheShareOrCount) {
   EXPECT_EQ(only[1], 500);
 }
 
-TEST(StepContextTest, DecideWithoutContextPassesThePreviousDecisionAndRunTime) {
+TEST(StepContextTest, TheSessionPassesThePreviousActionAndTheRunClock) {
   CellTable table(3);
   AddTimes(&table, 0, 1, 100.0, 0.0);
   AddTimes(&table, 1, 1, 200.0, 0.0);
   AddTimes(&table, 2, 1, 300.0, 0.0);
+  Session session(std::make_unique<Policy>(std::make_shared<ContextModel>(), table, PolicyOptions()),
+                  SessionOptions());
+  const Scan scan = KeyScan(0);
+  StepInput input;
+  input.scan = &scan;
+  const auto cell_at = [&](double time_s) {
+    input.time_s = time_s;
+    return session.Step(input).decision->scan_cell;
+  };
+  EXPECT_EQ(cell_at(5.0), 0);  // first step: no previous action
+  EXPECT_EQ(cell_at(5.1), 1);  // then the command in force (the last decision) is the previous one
+  for (double t = 5.5; t < 14.9; t += 0.5) EXPECT_EQ(cell_at(t), 1) << t;
+  EXPECT_EQ(cell_at(15.0), 2);  // 10 s after the run's first scan
+  EXPECT_EQ(cell_at(16.5), 0);  // 1.5 s after the last step: a new run, no previous action
+  EXPECT_EQ(cell_at(17.0), 1);
   Policy policy(std::make_shared<ContextModel>(), table, PolicyOptions());
-  Scan scan = KeyScan(0);
-  scan.time_s = 5.0;
-  EXPECT_EQ(policy.Decide(scan).scan_cell, 0);  // first step: no previous action
-  scan.time_s = 5.1;
-  EXPECT_EQ(policy.Decide(scan).scan_cell, 1);  // then the last decision is the previous one
-  scan.time_s = 15.0;
-  EXPECT_EQ(policy.Decide(scan).scan_cell, 2);  // 10 s after the first scan
-  StepContext explicit_context;                 // the caller's context wins
-  EXPECT_EQ(policy.Decide(scan, explicit_context).scan_cell, 0);
+  StepContext explicit_context;  // the caller's context is the one used
+  explicit_context.run_time_s = 12.0;
+  EXPECT_EQ(policy.Decide(scan, explicit_context).scan_cell, 2);
+  EXPECT_EQ(policy.Decide(scan, StepContext()).scan_cell, 0);
 }
 
 TEST(StepContextTest, EachPolicyHasItsOwnTracker) {

@@ -153,15 +153,36 @@ TEST(SimulateToolTest, BadInputExitsNonZeroWithAClearMessage) {
   EXPECT_NE(r.output.find("--world is required"), std::string::npos) << r.output;
   r = Simulate("--world scenario1 --script x --model y");
   EXPECT_EQ(r.status, 2);
+  // A bad input file is exit 1 (the tools' contract), a bad command line 2.
   r = Simulate("--world " + kSource + "/test/sim/invalid_worlds/bad_number.yaml --script x");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("bad_number.yaml:4: arena.width_mm"), std::string::npos) << r.output;
   r = Simulate("--world scenario1 --script /nonexistent/script.txt");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("/nonexistent/script.txt:0: (file): cannot open"), std::string::npos) << r.output;
   r = Simulate("--world scenario1 --script x --seconds soon");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--seconds: expected a number"), std::string::npos) << r.output;
+  r = Simulate("--world scenario1 --script x --frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown option --frobnicate"), std::string::npos) << r.output;
+}
+
+TEST(SimulateToolTest, SecondsOutOfRangeAreRejectedNotReportedAsTimedOut) {
+  // 1e300 s is 1e302 steps: the step count overflowed and the run "timed out" at t = 0.
+  for (const char* seconds : {"1e300", "inf", "-1", "0", "604801"}) {
+    const Result r = Simulate("--world scenario1 --script " + kSource + "/worlds/scripts/scenario1_demo.txt --seconds " +
+                              seconds);
+    EXPECT_EQ(r.status, 2) << seconds << ": " << r.output;
+    EXPECT_NE(r.output.find("--seconds"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("timed_out"), std::string::npos) << r.output;
+  }
+  // A short run still times out after simulating: 0.5 s is 5 scans after the first at t = 0.
+  const Result r = Simulate("--world scenario1 --script " + kSource + "/worlds/scripts/scenario1_demo.txt --seconds 0.5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("outcome: timed_out after 0.5 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("scans 6"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("simulated 0.5 s"), std::string::npos) << r.output;
 }
 
 }  // namespace

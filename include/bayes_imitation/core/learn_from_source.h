@@ -8,6 +8,7 @@
 #include "bayes_imitation/core/learner.h"
 #include "bayes_imitation/core/model_file.h"
 #include "bayes_imitation/core/record_source.h"
+#include "bayes_imitation/core/runtime/run_clock.h"
 
 namespace bayes_imitation {
 
@@ -24,29 +25,27 @@ ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
 // Where the segments of a session start (a segment is also a run for the
 // step context: see LogContext).
 struct SegmentOptions {
-  // A record more than gap_s after the one before it starts a new segment:
-  // in run mode the node records only while the operator drives, so each
-  // takeover is a segment; in learn mode a pause of the drive is one. A
-  // record whose time goes backwards (logs concatenated) starts one too.
-  double gap_s = 1.0;
+  // A segment is a run of RunClock: a record more than gap_s after the one
+  // before it, or whose time goes backwards (logs concatenated), starts one.
+  double gap_s = kRunGapS;
 };
 
 // Rebuilds the StepContext of each record of a log, in order
-// (docs/models.md, "Context from a log"): a record starts a new run when it
-// is the first, its time goes backwards or it comes more than gap_s after
-// the one before; run_time_s counts from the run's first record, previous
-// is the record before's velocities within the run, odometry is robotGlobal.
+// (docs/models.md, "Context from a log"), by the runtime's one rule
+// (RunClock): a record starts a new run when it is the first, its time goes
+// backwards or it comes more than gap_s after the one before; run_time_s
+// counts from the run's first record; the action in force is each record's
+// velocities, so previous is the record before's within the run; odometry
+// is robotGlobal.
 class LogContext {
  public:
-  explicit LogContext(double gap_s = 1.0) : gap_s_(gap_s) {}
+  explicit LogContext(double gap_s = kRunGapS) : clock_(gap_s) {}
   StepContext Next(const ScanLogRecord& record);
+  // Whether the last record started a run (a segment of learning).
+  bool new_run() const { return clock_.new_run(); }
 
  private:
-  double gap_s_;
-  bool started_ = false;
-  double run_start_s_ = 0.0;
-  double last_s_ = 0.0;
-  Velocities last_;
+  RunClock clock_;
 };
 
 // Learns every record of `source` as a new teaching session of `model`:

@@ -62,7 +62,8 @@ struct PolicyDecision {
 // tracker turns the step into a cell (it may keep a hidden state such as the
 // route phase), a mixture model's component is drawn by weight, and a thin
 // fine cell backs off to its coarse cell. One Policy is one run: it keeps the
-// tracker state and the previous action. Not thread-safe, not copyable.
+// tracker state; the step's context (run clock, previous action) comes from
+// the runtime Session. Not thread-safe, not copyable.
 class Policy {
  public:
   // Throws std::invalid_argument when model is null, the table's cell count
@@ -72,12 +73,10 @@ class Policy {
   Policy(const Policy&) = delete;
   Policy& operator=(const Policy&) = delete;
 
-  // One step with the caller's context (odometry, previous action, run time).
-  PolicyDecision Decide(const Scan& scan, const StepContext& context);
-  // One step of a run this policy drives alone: the previous action is its
-  // own last decision and the run time counts from its first scan; odometry
-  // as given (only models with NeedsOdometry() read it).
-  PolicyDecision Decide(const Scan& scan, const std::optional<Pose2D>& odometry = std::nullopt);
+  // One step with its context (odometry, previous action, run time): the
+  // Session's (runtime/session.h), which defines them; an empty context
+  // for the paper's model and tests of scan-only models.
+  PolicyDecision Decide(const Scan& scan, const StepContext& context = StepContext());
   // The tracker's state, e.g. "phase 7 (p 0.62)"; "" for stateless models.
   std::string TrackerState() const { return tracker_->Describe(); }
 
@@ -96,7 +95,6 @@ class Policy {
   // The fine cell of `group` after drawing a mixture component; the group
   // itself when the model has no components or none is kept.
   int DrawComponent(int group);
-  PolicyDecision DecideUnrecorded(const Scan& scan, const StepContext& context);
   PolicyDecision Draw(PolicyDecision decision, const CellGaussians& g);
 
   std::shared_ptr<const FeatureModelInterface> model_;
@@ -108,8 +106,6 @@ class Policy {
   std::vector<int> coarse_used_;  // per coarse cell: seen coarse cell used, -1 = stop
   std::vector<CellGaussians> coarse_gaussians_;
   std::unique_ptr<CellTrackerInterface> tracker_;
-  std::optional<Velocities> previous_;
-  std::optional<double> first_scan_s_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

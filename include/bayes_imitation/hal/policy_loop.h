@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/scan.h"
 #include "bayes_imitation/hal/range_device.h"
 #include "bayes_imitation/hal/robot_base.h"
@@ -12,25 +12,25 @@ namespace bayes_imitation {
 
 // The paper's control loop against the HAL only, so the simulator and the
 // real P3DX + URG are interchangeable: each new scan from the range device
-// goes through Policy::Decide and the result is sent to the robot base with
-// SetVel / SetRotVel. The step's context: the policy's own previous command
-// and run clock, and the base's odometry only for a model that needs it
-// (config); the paper's model never reads odometry.
+// is one step of the runtime Session (on the device's clock, with the base's
+// odometry and measured velocities), and the session's command is sent to
+// the robot base with SetVel / SetRotVel.
 class PolicyLoop {
  public:
   // The pointers must outlive the loop.
-  PolicyLoop(Policy* policy, const RangeDeviceInterface* laser, RobotBaseInterface* base);
+  PolicyLoop(Session* session, const RangeDeviceInterface* laser, RobotBaseInterface* base);
 
-  // If the range device has a scan newer than the last one handled, decides
-  // on it, commands the base and returns the decision; otherwise nullopt and
-  // the base keeps its command.
-  std::optional<PolicyDecision> Step();
+  // If the range device has a scan newer than the last one handled, steps
+  // the session on it (with the operator's command at this scan, if any),
+  // commands the base and returns the step; otherwise nullopt and the base
+  // keeps its command.
+  std::optional<StepResult> Step(const std::optional<Velocities>& operator_command = std::nullopt);
 
-  // The scan of the last decision.
+  // The scan of the last step.
   const std::optional<Scan>& last_scan() const { return last_scan_; }
 
  private:
-  Policy* policy_;
+  Session* session_;
   const RangeDeviceInterface* laser_;
   RobotBaseInterface* base_;
   std::optional<Scan> last_scan_;
