@@ -14,6 +14,7 @@
 
 #include "bayes_imitation/core/feature_model.h"
 #include "bayes_imitation/ros/msg_conversion.h"
+#include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
 
 namespace {
@@ -32,13 +33,19 @@ int main(int argc, char** argv) {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
 
-  const std::string model_name = private_node.param<std::string>("feature_model", "paper");
-  const std::unique_ptr<bayes_imitation::FeatureModelInterface> model =
-      bayes_imitation::CreateFeatureModel(model_name);
-  if (!model) {
-    ROS_FATAL("cell_node: unknown ~feature_model '%s' (known: %s)", model_name.c_str(),
-              bayes_imitation::KnownFeatureModelNames().c_str());
-    return 1;
+  std::string model_name;
+  std::unique_ptr<bayes_imitation::FeatureModelInterface> model;
+  try {
+    const bayes_imitation::ParamReader params(private_node);
+    model_name = params.String("feature_model", "paper");
+    model = bayes_imitation::CreateFeatureModel(model_name);
+    if (!model) {
+      params.Fail("feature_model", "unknown model '" + model_name + "' (known: " +
+                                       bayes_imitation::KnownFeatureModelNames() + ")");
+    }
+  } catch (const bayes_imitation::ParameterError& e) {
+    ROS_FATAL("cell_node: %s", e.what());
+    return bayes_imitation::kBadParameterExit;
   }
   ROS_INFO("cell_node: feature_model=%s (%d cells)", model_name.c_str(), model->CellCount());
 

@@ -92,6 +92,29 @@ std::string Stats(const char* name, const Welford& w, const char* unit) {
 
 }  // namespace
 
+ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view) {
+  ImitationMarkerInput input;
+  input.stamp = view.msg.header.stamp;
+  if (!view.msg.header.frame_id.empty()) input.laser_frame = view.msg.header.frame_id;
+  if (!view.text_frame.empty()) input.text_frame = view.text_frame;
+  input.text_x_m = view.text_x_m;
+  input.text_y_m = view.text_y_m;
+  input.text_z_m = view.text_z_m;
+  if (const auto* paper = dynamic_cast<const PaperFeatureModel*>(&view.model)) input.features = paper->Compute(view.scan);
+  const std::optional<PolicyDecision>& decision = view.step.decision;
+  input.cell = decision ? decision->scan_cell : view.model.Cell(view.scan, view.step.context);
+  if (input.cell) input.cell_description = view.model.DescribeCell(*input.cell);
+  if (view.policy && !view.policy->TrackerState().empty()) input.cell_description += " | " + view.policy->TrackerState();
+  const std::optional<int> shown = decision ? decision->used_cell : input.cell;  // unset on back-off
+  if (shown && view.table.At(*shown).translation_mm_s.n() > 0) input.stats = view.table.At(*shown);
+  if (view.explainer && shown) input.taught_by = view.explainer->TaughtBy(*shown);
+  input.decision = decision;
+  input.driver = view.step.driver;
+  input.command_trans_mm_s = view.command.trans_mm_s;
+  input.command_rot_deg_s = view.command.rot_deg_s;
+  return input;
+}
+
 std::string CellText(const ImitationMarkerInput& input) {
   std::ostringstream out;
   if (!input.cell) {

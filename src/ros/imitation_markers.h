@@ -5,12 +5,15 @@
 #include <string>
 
 #include <ros/time.h>
+#include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "bayes_imitation/core/cell_table.h"
 #include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/explain.h"
 #include "bayes_imitation/core/paper_feature_model.h"
 #include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/runtime/session.h"
 
 namespace bayes_imitation {
 
@@ -53,6 +56,24 @@ constexpr char kCommandNamespace[] = "command";
 // taught it (run mode), the fallback and who drives, and an arrow of the
 // command (the chord of the arc driven in one second). Starts with a DELETEALL so nothing stale remains.
 visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput& input);
+
+// What the node knows after one step, from which the view is built.
+struct ImitationMarkerView {
+  const sensor_msgs::LaserScan& msg;  // stamp and laser frame
+  const Scan& scan;
+  const FeatureModelInterface& model;
+  const CellTable& table;  // the model's (run) or the live one (learn)
+  const StepResult& step;
+  const Policy* policy;               // run mode, else null
+  const DecisionExplainer* explainer;  // run mode, else null
+  Velocities command;                  // in force
+  const std::string& text_frame;       // "" = base_link
+  double text_x_m, text_y_m, text_z_m;
+};
+ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view);
+inline visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerView& view) {
+  return BuildImitationMarkers(MarkerInputOf(view));
+}
 
 // The text of the cell marker (also logged by tools and tests).
 std::string CellText(const ImitationMarkerInput& input);

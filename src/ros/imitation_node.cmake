@@ -7,7 +7,7 @@ add_library(bayes_imitation_imitation_node
 target_include_directories(bayes_imitation_imitation_node PUBLIC
   ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
 target_link_libraries(bayes_imitation_imitation_node PUBLIC
-  bayes_imitation_ros_conversion bayes_imitation_core ${catkin_LIBRARIES})
+  bayes_imitation_ros_conversion bayes_imitation_ros_params bayes_imitation_core ${catkin_LIBRARIES})
 add_dependencies(bayes_imitation_imitation_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(imitation_node ${CMAKE_CURRENT_LIST_DIR}/imitation_node_main.cc)

@@ -7,9 +7,9 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
 #include "src/ros/imitation_node.h"
-#include "src/ros/imitation_options.h"
 
 namespace {
 
@@ -33,43 +33,37 @@ constexpr char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
+  using namespace bayes_imitation;
+  if (PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "imitation_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
-
   // Kept for the whole run: when the last NodeHandle dies roscpp shuts down,
   // and rosconsole with it (later errors would vanish).
   ros::NodeHandle private_node_handle("~");
-  bayes_imitation::ImitationOptions options;
+  ImitationOptions options;
+  std::unique_ptr<ImitationNode> node;
   try {
-    options = bayes_imitation::ReadImitationOptions(private_node_handle);
-  } catch (const std::exception& e) {
+    options = ReadImitationOptions(private_node_handle);
+    ROS_INFO_STREAM("imitation_node options:\n" << ToString(options));
+    node = std::make_unique<ImitationNode>(options, ros::NodeHandle());
+  } catch (const ParameterError& e) {
     ROS_FATAL("imitation_node: %s", e.what());
-    return 2;
-  }
-  ROS_INFO_STREAM("imitation_node options:\n" << bayes_imitation::ToString(options));
-
-  std::unique_ptr<bayes_imitation::ImitationNode> node;
-  try {
-    node = std::make_unique<bayes_imitation::ImitationNode>(options, ros::NodeHandle());
+    return kBadParameterExit;
   } catch (const std::exception& e) {
     ROS_FATAL("imitation_node: %s", e.what());
     return 1;
   }
-
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok() && !g_stop_requested) {
-    // Wakes at once when a message arrives; the timeout only bounds how long
-    // a stop request waits.
+    // Wakes at once when a message arrives; the timeout only bounds how long a stop request waits.
     queue->callAvailable(ros::WallDuration(0.05));
   }
   node->StopRobot();
   ros::WallDuration(0.1).sleep();  // let the zero command leave before the sockets close
   ROS_INFO("imitation_node: %lld records in %s", static_cast<long long>(node->records_written()),
            options.log_path.c_str());
-  // Before ros::shutdown(), which also ends rosconsole.
-  const bool learned = node->LearnOnExit();
+  const bool learned = node->LearnOnExit();  // before ros::shutdown(), which also ends rosconsole
   ros::shutdown();
   return learned ? 0 : 1;
 }

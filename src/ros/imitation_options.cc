@@ -8,52 +8,14 @@
 #include <ros/package.h>
 
 #include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/ros/node_params.h"
 
 namespace bayes_imitation {
 namespace {
 
-constexpr double kMmPerM = 1000.0;
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kMmPerM = 1000.0, kDegPerRad = 180.0 / M_PI;
 
-// Reads ~name if it is set; throws when it is set with the wrong type.
-template <typename T>
-bool ReadIfSet(const ros::NodeHandle& nh, const std::string& name, const char* type, T* value) {
-  if (!nh.hasParam(name)) return false;
-  if (!nh.getParam(name, *value)) {
-    throw ImitationOptionsError("parameter " + nh.resolveName(name) + ": expected " + type);
-  }
-  return true;
-}
-
-std::string ReadString(const ros::NodeHandle& nh, const std::string& name,
-                       const std::string& fallback) {
-  std::string value = fallback;
-  ReadIfSet(nh, name, "a string", &value);
-  return value;
-}
-
-bool ReadBool(const ros::NodeHandle& nh, const std::string& name, bool fallback) {
-  bool value = fallback;
-  ReadIfSet(nh, name, "true or false", &value);
-  return value;
-}
-
-// A finite number; `positive`: > 0, otherwise >= 0.
-double ReadNumber(const ros::NodeHandle& nh, const std::string& name, double fallback,
-                  bool positive) {
-  double value = fallback;
-  if (!ReadIfSet(nh, name, "a number", &value)) return value;
-  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
-    std::ostringstream message;
-    message << "parameter " << nh.resolveName(name) << ": " << value << " must be "
-            << (positive ? "> 0" : ">= 0");
-    throw ImitationOptionsError(message.str());
-  }
-  return value;
-}
-
-// PREFIX_YYYYmmdd_HHMMSS.log (local time), relative to the working directory
-// (ROS_HOME for nodes started by roslaunch).
+// PREFIX_YYYYmmdd_HHMMSS.log in the working directory (ROS_HOME under roslaunch).
 std::string DefaultLogName(const std::string& prefix) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -63,134 +25,93 @@ std::string DefaultLogName(const std::string& prefix) {
   return prefix + "_" + stamp + ".log";
 }
 
-// The package's robots/p3dx.yaml, or "" (built-in P3DX defaults) when the
-// package cannot be found.
+// The package's robots/p3dx.yaml, or "" (built-in P3DX defaults) without the package.
 std::string DefaultRobotFile() {
   const std::string package = ros::package::getPath("bayes_imitation");
-  if (package.empty()) return "";
-  const std::string path = package + "/robots/p3dx.yaml";
   std::error_code error;
-  return std::filesystem::exists(path, error) ? path : "";
-}
-
-ImitationMode ParseMode(const ros::NodeHandle& nh, const std::string& name) {
-  if (name == "learn") return ImitationMode::kLearn;
-  if (name == "run") return ImitationMode::kRun;
-  throw ImitationOptionsError("parameter " + nh.resolveName("mode") + ": '" + name +
-                              "' is not learn or run");
-}
-
-VelocitySource ParseVelocitySource(const ros::NodeHandle& nh, const std::string& name) {
-  if (name == "odom") return VelocitySource::kOdometry;
-  if (name == "command") return VelocitySource::kCommand;
-  throw ImitationOptionsError("parameter " + nh.resolveName("velocity_source") + ": '" + name +
-                              "' is not odom or command");
+  const std::string path = package + "/robots/p3dx.yaml";
+  return !package.empty() && std::filesystem::exists(path, error) ? path : "";
 }
 
 }  // namespace
 
-std::string ToString(ImitationMode mode) { return mode == ImitationMode::kLearn ? "learn" : "run"; }
-
-std::string ToString(VelocitySource source) {
-  return source == VelocitySource::kOdometry ? "odom" : "command";
-}
-
 ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
-  ImitationOptions options;
-  options.mode = ParseMode(nh, ReadString(nh, "mode", "learn"));
-  const bool learn = options.mode == ImitationMode::kLearn;
-  // Unset or empty: a new file per session, so no session overwrites another.
-  options.log_path = ReadString(nh, "log", "");
-  if (options.log_path.empty()) {
-    options.log_path = DefaultLogName(learn ? "imitation_learn" : "imitation_corrections");
+  const ParamReader p(nh);
+  ImitationOptions o;
+  o.mode = p.Choice<ImitationMode>("mode", "learn", {{"learn", ImitationMode::kLearn}, {"run", ImitationMode::kRun}});
+  const bool learn = o.mode == ImitationMode::kLearn;
+  o.log_path = p.String("log", "");  // unset or empty: a new file per session
+  if (o.log_path.empty()) o.log_path = DefaultLogName(learn ? "imitation_learn" : "imitation_corrections");
+  o.overwrite_log = p.Bool("overwrite_log", false);
+  o.velocity_source = p.Choice<VelocitySource>(
+      "velocity_source", "odom", {{"odom", VelocitySource::kOdometry}, {"command", VelocitySource::kCommand}});
+  o.learn_on_exit = p.Bool("learn_on_exit", false);
+  o.model_path = p.String("model", "");
+  o.feature_model = p.String("feature_model", kDefaultFeatureModel);
+  if (!CreateFeatureModel(o.feature_model)) {
+    p.Fail("feature_model", "unknown model '" + o.feature_model + "' (known: " + KnownFeatureModelNames() + ")");
   }
-  options.overwrite_log = ReadBool(nh, "overwrite_log", false);
-  options.velocity_source = ParseVelocitySource(nh, ReadString(nh, "velocity_source", "odom"));
-  options.learn_on_exit = ReadBool(nh, "learn_on_exit", false);
-  options.model_path = ReadString(nh, "model", "");
-  options.feature_model = ReadString(nh, "feature_model", kDefaultFeatureModel);
-  if (!CreateFeatureModel(options.feature_model)) {
-    throw ImitationOptionsError("parameter " + nh.resolveName("feature_model") + ": unknown model '" +
-                                options.feature_model + "' (known: " + KnownFeatureModelNames() + ")");
+  if (o.model_path.empty() && (!learn || o.learn_on_exit)) {
+    p.Fail("model", learn ? "required with learn_on_exit" : "required in run mode");
   }
-  if (options.model_path.empty() && (!learn || options.learn_on_exit)) {
-    throw ImitationOptionsError("parameter " + nh.resolveName("model") + ": required " +
-                                (learn ? "with learn_on_exit" : "in run mode"));
-  }
-
-  // Limits: the robot file first, then single parameters in ROS units.
-  options.robot_file = ReadString(nh, "robot_file", DefaultRobotFile());
+  o.robot_file = p.String("robot_file", DefaultRobotFile());
   RobotParams robot;
-  if (!options.robot_file.empty()) {
-    try {
-      robot = LoadRobotParams(options.robot_file);
-    } catch (const std::exception& e) {
-      throw ImitationOptionsError("parameter " + nh.resolveName("robot_file") + ": " + e.what());
-    }
-  }
-  VelocityLimits& limits = options.limits;
-  limits.max_trans_mm_s =
-      kMmPerM * ReadNumber(nh, "max_linear_speed", robot.max_trans_mm_s / kMmPerM, true);
-  limits.max_rot_deg_s =
-      kDegPerRad * ReadNumber(nh, "max_angular_speed", robot.max_rot_deg_s / kDegPerRad, true);
-  limits.trans_accel_mm_s2 =
-      kMmPerM * ReadNumber(nh, "linear_accel", robot.trans_accel_mm_s2 / kMmPerM, false);
-  limits.trans_decel_mm_s2 =
-      kMmPerM * ReadNumber(nh, "linear_decel", robot.trans_decel_mm_s2 / kMmPerM, false);
-  limits.rot_accel_deg_s2 =
-      kDegPerRad * ReadNumber(nh, "angular_accel", robot.rot_accel_deg_s2 / kDegPerRad, false);
-  limits.rot_decel_deg_s2 =
-      kDegPerRad * ReadNumber(nh, "angular_decel", robot.rot_decel_deg_s2 / kDegPerRad, false);
-
-  options.policy.max_trans_mm_s = limits.max_trans_mm_s;
-  options.policy.max_rot_deg_s = limits.max_rot_deg_s;
-  const std::string fallback = ReadString(nh, "fallback", ToString(options.policy.fallback));
   try {
-    options.policy.fallback = ParseFallbackMode(fallback);
+    if (!o.robot_file.empty()) robot = LoadRobotParams(o.robot_file);
   } catch (const std::exception& e) {
-    throw ImitationOptionsError("parameter " + nh.resolveName("fallback") + ": " + e.what());
+    p.Fail("robot_file", e.what());
   }
-  int seed = 0;
-  if (ReadIfSet(nh, "seed", "an integer", &seed) && seed < 0) {
-    throw ImitationOptionsError("parameter " + nh.resolveName("seed") + ": must be >= 0");
-  }
-  options.policy.seed = static_cast<uint64_t>(seed);
-
-  options.arbiter.scan_timeout_s = ReadNumber(nh, "scan_timeout", 0.5, true);
-  options.arbiter.takeover_quiet_s = ReadNumber(nh, "takeover_quiet_time", 2.0, false);
-  options.arbiter.start_paused = ReadBool(nh, "start_paused", false);
-  options.watchdog_rate_hz = ReadNumber(nh, "watchdog_rate", 20.0, true);
-  options.publish_markers = ReadBool(nh, "publish_markers", true);
-  options.text_frame = ReadString(nh, "text_frame", "");
-  ReadIfSet(nh, "text_x", "a number", &options.text_x_m);
-  ReadIfSet(nh, "text_y", "a number", &options.text_y_m);
-  ReadIfSet(nh, "text_z", "a number", &options.text_z_m);
-  return options;
+  // Limits: the robot file's, unless set one by one (m/s, rad/s).
+  const auto metres = [&](const char* name, double mm, NumberRange range) {
+    return kMmPerM * p.Number(name, mm / kMmPerM, range);
+  };
+  const auto radians = [&](const char* name, double deg, NumberRange range) {
+    return kDegPerRad * p.Number(name, deg / kDegPerRad, range);
+  };
+  VelocityLimits limits;
+  limits.max_trans_mm_s = metres("max_linear_speed", robot.max_trans_mm_s, NumberRange::kPositive);
+  limits.max_rot_deg_s = radians("max_angular_speed", robot.max_rot_deg_s, NumberRange::kPositive);
+  limits.trans_accel_mm_s2 = metres("linear_accel", robot.trans_accel_mm_s2, NumberRange::kNonNegative);
+  limits.trans_decel_mm_s2 = metres("linear_decel", robot.trans_decel_mm_s2, NumberRange::kNonNegative);
+  limits.rot_accel_deg_s2 = radians("angular_accel", robot.rot_accel_deg_s2, NumberRange::kNonNegative);
+  limits.rot_decel_deg_s2 = radians("angular_decel", robot.rot_decel_deg_s2, NumberRange::kNonNegative);
+  o.session.limits = limits;
+  o.policy.max_trans_mm_s = limits.max_trans_mm_s;
+  o.policy.max_rot_deg_s = limits.max_rot_deg_s;
+  o.policy.fallback = p.Choice<FallbackMode>("fallback", "nearest",
+                                             {{"nearest", FallbackMode::kNearest}, {"stop", FallbackMode::kStop}});
+  o.policy.seed = static_cast<uint64_t>(p.Int("seed", 0, 0));
+  o.session.arbiter.scan_timeout_s = p.Number("scan_timeout", 0.5, NumberRange::kPositive);
+  o.session.arbiter.takeover_quiet_s = p.Number("takeover_quiet_time", 2.0, NumberRange::kNonNegative);
+  o.session.arbiter.start_paused = p.Bool("start_paused", false);
+  o.session.record = learn ? RecordSteps::kAll : RecordSteps::kOperator;
+  o.watchdog_rate_hz = p.Number("watchdog_rate", 20.0, NumberRange::kPositive);
+  o.publish_markers = p.Bool("publish_markers", true);
+  o.text_frame = p.String("text_frame", "");
+  o.text_x_m = p.Number("text_x", 0.0);
+  o.text_y_m = p.Number("text_y", 0.0);
+  o.text_z_m = p.Number("text_z", 0.8);
+  return o;
 }
 
 std::string ToString(const ImitationOptions& o) {
+  const VelocityLimits& l = *o.session.limits;
+  const DriveArbiterOptions& a = o.session.arbiter;
   std::ostringstream out;
-  out << "mode: " << ToString(o.mode) << "\n"
-      << "log: " << o.log_path << (o.overwrite_log ? " (may overwrite)" : "") << "\n"
-      << "velocity_source: " << ToString(o.velocity_source) << "\n"
-      << "model: " << (o.model_path.empty() ? "(none)" : o.model_path) << "\n"
-      << "learn_on_exit: " << (o.learn_on_exit ? "true" : "false") << "\n"
-      << "feature_model (learn mode): " << o.feature_model << "\n"
-      << "robot_file: " << (o.robot_file.empty() ? "(built-in p3dx defaults)" : o.robot_file)
-      << "\n"
-      << "max speed: " << o.limits.max_trans_mm_s << " mm/s, " << o.limits.max_rot_deg_s
-      << " deg/s\n"
-      << "accel / decel: " << o.limits.trans_accel_mm_s2 << " / " << o.limits.trans_decel_mm_s2
-      << " mm/s^2, " << o.limits.rot_accel_deg_s2 << " / " << o.limits.rot_decel_deg_s2
-      << " deg/s^2 (0 = unlimited)\n"
-      << "fallback: " << ToString(o.policy.fallback) << ", seed: " << o.policy.seed << "\n"
-      << "scan_timeout: " << o.arbiter.scan_timeout_s << " s, takeover_quiet_time: "
-      << o.arbiter.takeover_quiet_s << " s (0 = until resumed), start_paused: "
-      << (o.arbiter.start_paused ? "true" : "false") << "\n"
-      << "watchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: "
-      << (o.publish_markers ? "true" : "false") << "\n"
-      << "text: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at ("
-      << o.text_x_m << ", " << o.text_y_m << ", " << o.text_z_m << ") m";
+  out << "mode: " << (o.mode == ImitationMode::kLearn ? "learn" : "run") << ", log: " << o.log_path
+      << (o.overwrite_log ? " (may overwrite)" : "") << ", velocity_source: "
+      << (o.velocity_source == VelocitySource::kOdometry ? "odom" : "command") << "\nmodel: "
+      << (o.model_path.empty() ? "(none)" : o.model_path) << ", learn_on_exit: " << o.learn_on_exit
+      << ", feature_model (learn mode): " << o.feature_model << "\nrobot_file: "
+      << (o.robot_file.empty() ? "(built-in p3dx defaults)" : o.robot_file) << "\nmax speed: " << l.max_trans_mm_s
+      << " mm/s, " << l.max_rot_deg_s << " deg/s; accel / decel: " << l.trans_accel_mm_s2 << " / "
+      << l.trans_decel_mm_s2 << " mm/s^2, " << l.rot_accel_deg_s2 << " / " << l.rot_decel_deg_s2
+      << " deg/s^2 (0 = unlimited)\nfallback: " << ToString(o.policy.fallback) << ", seed: " << o.policy.seed
+      << "\nscan_timeout: " << a.scan_timeout_s << " s (ROS and wall clock), takeover_quiet_time: "
+      << a.takeover_quiet_s << " s (0 = until resumed), start_paused: " << a.start_paused
+      << "\nwatchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: " << o.publish_markers
+      << "\ntext: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at (" << o.text_x_m << ", "
+      << o.text_y_m << ", " << o.text_z_m << ") m";
   return out.str();
 }
 

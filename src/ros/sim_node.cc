@@ -11,49 +11,26 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "bayes_imitation/ros/msg_conversion.h"
+#include "bayes_imitation/ros/node_params.h"
 #include "sim_markers.h"
 
 namespace bayes_imitation {
-namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
-
-geometry_msgs::Quaternion Yaw(double yaw_rad) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw_rad / 2);
-  q.w = std::cos(yaw_rad / 2);
-  return q;
-}
-
-geometry_msgs::TransformStamped Transform(const ros::Time& stamp, const std::string& parent,
-                                          const std::string& child, double x_m, double y_m, double yaw_rad) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform.translation.x = x_m;
-  t.transform.translation.y = y_m;
-  t.transform.rotation = Yaw(yaw_rad);
-  return t;
-}
-
-}  // namespace
-
 SimNodeOptions ReadSimNodeOptions(const ros::NodeHandle& private_nh) {
+  const ParamReader p(private_nh);
   SimNodeOptions o;
-  private_nh.param("world", o.world, o.world);
-  private_nh.param("worlds_dir", o.worlds_dir, std::string(BAYES_IMITATION_SOURCE_DIR) + "/worlds");
-  private_nh.param("seed", o.seed, o.seed);
-  double value = 0.0;
-  if (private_nh.getParam("noise_stddev_mm", value)) o.noise_stddev_mm = value;
-  if (private_nh.getParam("dropout_probability", value)) o.dropout_probability = value;
-  private_nh.param("start", o.start, o.start);
-  private_nh.param("speed", o.speed, o.speed);
-  private_nh.param("cmd_vel_timeout", o.cmd_vel_timeout_s, o.cmd_vel_timeout_s);
-  private_nh.param("odom_rate", o.odom_rate_hz, o.odom_rate_hz);
-  private_nh.param("map_frame", o.map_frame, o.map_frame);
-  private_nh.param("odom_frame", o.odom_frame, o.odom_frame);
-  ros::param::param("/use_sim_time", o.use_sim_time, false);
+  o.world = p.String("world", o.world);
+  o.worlds_dir = p.String("worlds_dir", std::string(BAYES_IMITATION_SOURCE_DIR) + "/worlds");
+  o.seed = p.Int("seed", o.seed, 0);
+  o.noise_stddev_mm = p.OptionalNumber("noise_stddev_mm", NumberRange::kNonNegative);
+  o.dropout_probability = p.OptionalNumber("dropout_probability", NumberRange::kNonNegative);
+  if (o.dropout_probability && *o.dropout_probability > 1.0) p.Fail("dropout_probability", "must be in [0, 1]");
+  o.start = p.String("start", o.start);
+  o.speed = p.Number("speed", o.speed, NumberRange::kNonNegative);
+  o.cmd_vel_timeout_s = p.Number("cmd_vel_timeout", o.cmd_vel_timeout_s, NumberRange::kPositive);
+  o.odom_rate_hz = p.Number("odom_rate", o.odom_rate_hz, NumberRange::kPositive);
+  o.map_frame = p.String("map_frame", o.map_frame);
+  o.odom_frame = p.String("odom_frame", o.odom_frame);
+  ros::param::param("/use_sim_time", o.use_sim_time, false);  // global, not the node's own
   return o;
 }
 
@@ -101,10 +78,9 @@ ros::Time SimNode::Stamp() const {
 }
 
 void SimNode::OnCmdVel(const geometry_msgs::Twist& twist) {
-  double trans_mm_s = 0.0, rot_deg_s = 0.0;
-  TwistToMmDeg(twist, &trans_mm_s, &rot_deg_s);
-  sim_->SetVel(trans_mm_s);
-  sim_->SetRotVel(rot_deg_s);
+  const Velocities command = VelocitiesFromTwist(twist);
+  sim_->SetVel(command.trans_mm_s);
+  sim_->SetRotVel(command.rot_deg_s);
   last_cmd_time_s_ = sim_->time_s();
   moving_by_cmd_ = true;
 }
@@ -125,15 +101,12 @@ bool SimNode::LiftAndReplace(const Pose2D& pose, std::string* message) {
 
 void SimNode::OnSetPose(const geometry_msgs::Pose2D& pose) {
   std::string message;
-  LiftAndReplace(Pose2D{pose.x * 1000.0, pose.y * 1000.0, pose.theta / kDegToRad}, &message);
+  LiftAndReplace(PoseFromPose2DMsg(pose), &message);
 }
 
 void SimNode::OnInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
-  const auto& q = msg.pose.pose.orientation;
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
   std::string message;
-  LiftAndReplace(Pose2D{msg.pose.pose.position.x * 1000.0, msg.pose.pose.position.y * 1000.0, yaw / kDegToRad},
-                 &message);
+  LiftAndReplace(PoseFromPoseMsg(msg.pose.pose), &message);
 }
 
 bool SimNode::OnReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
@@ -159,19 +132,9 @@ bool SimNode::OnReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& 
 
 void SimNode::PublishScan() {
   const Scan scan = *sim_->LatestScan();
-  sensor_msgs::LaserScan msg;
-  msg.header.stamp = start_stamp_ + ros::Duration(scan.time_s);
-  msg.header.frame_id = world_.robot.laser.frame;
-  msg.angle_min = kFirstBeamDeg * kDegToRad;
-  msg.angle_max = BeamAngleDeg(kScanBeams - 1) * kDegToRad;
-  msg.angle_increment = kBeamStepDeg * kDegToRad;
-  msg.scan_time = 1.0 / world_.robot.laser.rate_hz;
-  msg.time_increment = 0.0;  // the simulated sweep is instantaneous
-  msg.range_min = world_.robot.laser.min_range_mm / 1000.0;
-  msg.range_max = world_.robot.laser.max_range_mm / 1000.0;
-  msg.ranges.reserve(kScanBeams);
-  for (double r : scan.ranges_mm) msg.ranges.push_back(static_cast<float>(r / 1000.0));
-  scan_pub_.publish(msg);
+  const LaserParams& laser = world_.robot.laser;
+  scan_pub_.publish(LaserScanFromScan(scan, start_stamp_ + ros::Duration(scan.time_s), laser.frame,
+                                      laser.min_range_mm, laser.max_range_mm, laser.rate_hz));
 }
 
 void SimNode::PublishOdometry() {
@@ -179,33 +142,20 @@ void SimNode::PublishOdometry() {
   const Pose2D odom = sim_->GetPose(), truth = sim_->TruePose();
   const std::string& base = world_.robot.base_frame;
 
-  nav_msgs::Odometry msg;
-  msg.header.stamp = stamp;
-  msg.header.frame_id = options_.odom_frame;
-  msg.child_frame_id = base;
-  msg.pose.pose.position.x = odom.x_mm / 1000.0;
-  msg.pose.pose.position.y = odom.y_mm / 1000.0;
-  msg.pose.pose.orientation = Yaw(odom.theta_deg * kDegToRad);
-  msg.twist.twist.linear.x = sim_->GetVel() / 1000.0;
-  msg.twist.twist.angular.z = sim_->GetRotVel() * kDegToRad;
+  const Velocities velocities{sim_->GetVel(), sim_->GetRotVel()};
+  const nav_msgs::Odometry msg = OdometryFromPose(odom, velocities, stamp, options_.odom_frame, base);
   odom_pub_.publish(msg);
-  tf_.sendTransform(Transform(stamp, options_.odom_frame, base, msg.pose.pose.position.x,
-                              msg.pose.pose.position.y, odom.theta_deg * kDegToRad));
+  tf_.sendTransform(TransformFromPose(odom, stamp, options_.odom_frame, base));
 
-  nav_msgs::Odometry truth_msg = msg;
-  truth_msg.header.frame_id = options_.map_frame;
-  truth_msg.pose.pose.position.x = truth.x_mm / 1000.0;
-  truth_msg.pose.pose.position.y = truth.y_mm / 1000.0;
-  truth_msg.pose.pose.orientation = Yaw(truth.theta_deg * kDegToRad);
-  truth_pub_.publish(truth_msg);
+  truth_pub_.publish(OdometryFromPose(truth, velocities, stamp, options_.map_frame, base));
 
   // map -> odom = truth * odom^-1: a perfect localiser, so rviz shows the
   // robot where it is even after a lift-and-replace that odometry missed.
-  const double dth = (truth.theta_deg - odom.theta_deg) * kDegToRad;
-  const double c = std::cos(dth), s = std::sin(dth);
-  const double ox = odom.x_mm / 1000.0, oy = odom.y_mm / 1000.0;
-  tf_.sendTransform(Transform(stamp, options_.map_frame, options_.odom_frame,
-                              truth.x_mm / 1000.0 - (c * ox - s * oy), truth.y_mm / 1000.0 - (s * ox + c * oy), dth));
+  const double dth_deg = truth.theta_deg - odom.theta_deg;
+  const double c = std::cos(dth_deg * M_PI / 180.0), s = std::sin(dth_deg * M_PI / 180.0);
+  const Pose2D map_to_odom{truth.x_mm - (c * odom.x_mm - s * odom.y_mm), truth.y_mm - (s * odom.x_mm + c * odom.y_mm),
+                           dth_deg};
+  tf_.sendTransform(TransformFromPose(map_to_odom, stamp, options_.map_frame, options_.odom_frame));
 }
 
 void SimNode::PublishBumps() {
@@ -215,8 +165,7 @@ void SimNode::PublishBumps() {
     geometry_msgs::PointStamped msg;
     msg.header.stamp = start_stamp_ + ros::Duration(bump.time_s);
     msg.header.frame_id = options_.map_frame;
-    msg.point.x = bump.where.x_mm / 1000.0;
-    msg.point.y = bump.where.y_mm / 1000.0;
+    msg.point = PointFromMm(bump.where.x_mm, bump.where.y_mm);
     bump_pub_.publish(msg);
     ROS_WARN("sim_node: bump into %s at t=%.2f s at (%.0f, %.0f) mm", bump.obstacle.c_str(), bump.time_s,
              bump.where.x_mm, bump.where.y_mm);

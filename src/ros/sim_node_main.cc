@@ -1,6 +1,7 @@
 // sim_node: the Box2D P3DX + URG simulator as a ROS node (see sim_node.h).
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
 #include "sim_node.h"
 
@@ -21,8 +22,15 @@ int main(int argc, char** argv) {
   if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh;
+  bayes_imitation::SimNodeOptions options;
   try {
-    bayes_imitation::SimNode node(nh, bayes_imitation::ReadSimNodeOptions(ros::NodeHandle("~")));
+    options = bayes_imitation::ReadSimNodeOptions(ros::NodeHandle("~"));
+  } catch (const bayes_imitation::ParameterError& e) {
+    ROS_FATAL("sim_node: %s", e.what());
+    return bayes_imitation::kBadParameterExit;
+  }
+  try {
+    bayes_imitation::SimNode node(nh, options);
     node.Run();
   } catch (const std::exception& e) {
     // World and robot errors name the file, line and field.

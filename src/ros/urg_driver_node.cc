@@ -1,5 +1,7 @@
 #include "urg_driver_node.h"
 
+#include "bayes_imitation/ros/node_params.h"
+
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <diagnostic_msgs/KeyValue.h>
 
@@ -24,43 +26,30 @@ diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
   return Entry(key, text.str());
 }
 
-// Reads ~name into `value` if set; false with a message if it has the wrong type.
-template <typename T>
-bool ReadParam(const ros::NodeHandle& pnh, const std::string& name, const char* type, T* value,
-               std::string* error) {
-  if (!pnh.hasParam(name)) return true;
-  if (pnh.getParam(name, *value)) return true;
-  *error = "parameter " + pnh.resolveName(name) + " must be " + type;
-  return false;
-}
-
 }  // namespace
 
-std::string ReadUrgNodeOptions(const ros::NodeHandle& pnh, UrgNodeOptions* options) {
+UrgNodeOptions ReadUrgNodeOptions(const ros::NodeHandle& pnh) {
+  const ParamReader p(pnh);
   UrgNodeOptions o;
   urg::UrgDriverOptions& d = o.driver;
-  std::string error;
-  const bool read =
-      ReadParam(pnh, "serial_port", "a string", &d.serial_port, &error) &&
-      ReadParam(pnh, "serial_baud", "an integer", &d.serial_baud, &error) &&
-      ReadParam(pnh, "frame_id", "a string", &o.frame_id, &error) &&
-      ReadParam(pnh, "angle_min", "a number (rad)", &d.angle_min_rad, &error) &&
-      ReadParam(pnh, "angle_max", "a number (rad)", &d.angle_max_rad, &error) &&
-      ReadParam(pnh, "cluster", "an integer", &d.cluster, &error) &&
-      ReadParam(pnh, "skip", "an integer", &d.skip, &error) &&
-      ReadParam(pnh, "time_offset", "a number (s)", &d.time_offset_s, &error) &&
-      ReadParam(pnh, "error_limit", "an integer", &d.error_limit, &error) &&
-      ReadParam(pnh, "read_timeout", "a number (s)", &d.read_timeout_s, &error) &&
-      ReadParam(pnh, "reconnect_max", "a number (s)", &d.reconnect_max_s, &error) &&
-      ReadParam(pnh, "diagnostics_period", "a number (s)", &o.diagnostics_period_s, &error);
-  if (!read) return error;
+  d.serial_port = p.String("serial_port", d.serial_port);
+  d.serial_baud = p.Int("serial_baud", d.serial_baud);
+  o.frame_id = p.String("frame_id", o.frame_id);
+  d.angle_min_rad = p.Number("angle_min", d.angle_min_rad);
+  d.angle_max_rad = p.Number("angle_max", d.angle_max_rad);
+  d.cluster = p.Int("cluster", d.cluster);
+  d.skip = p.Int("skip", d.skip);
+  d.time_offset_s = p.Number("time_offset", d.time_offset_s);
+  d.error_limit = p.Int("error_limit", d.error_limit);
+  d.read_timeout_s = p.Number("read_timeout", d.read_timeout_s);
+  d.reconnect_max_s = p.Number("reconnect_max", d.reconnect_max_s);
+  o.diagnostics_period_s = p.Number("diagnostics_period", o.diagnostics_period_s, NumberRange::kPositive);
+  if (o.frame_id.empty()) p.Fail("frame_id", "is empty");
   d.reconnect_max_s = std::max(d.reconnect_max_s, d.reconnect_initial_s);
-  error = urg::ValidateOptions(d);
-  if (error.empty() && o.frame_id.empty()) error = "frame_id is empty";
-  if (error.empty() && !(o.diagnostics_period_s > 0)) error = "diagnostics_period must be positive";
-  if (!error.empty()) return pnh.getNamespace() + ": " + error;
-  *options = o;
-  return "";
+  // The driver's own rules (baud rates, cluster, skip, ...) name the parameter.
+  const std::string error = urg::ValidateOptions(d);
+  if (!error.empty()) throw ParameterError(pnh.getNamespace() + ": " + error);
+  return o;
 }
 
 sensor_msgs::LaserScan ToLaserScan(const urg::FullScan& scan, const std::string& frame_id) {

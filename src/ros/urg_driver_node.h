@@ -26,8 +26,9 @@ struct UrgNodeOptions {
 
 // Reads ~serial_port, ~serial_baud, ~frame_id, ~angle_min, ~angle_max,
 // ~cluster, ~skip, ~time_offset, ~error_limit, ~read_timeout,
-// ~reconnect_max, ~diagnostics_period. Returns "" or what is invalid.
-std::string ReadUrgNodeOptions(const ros::NodeHandle& private_nh, UrgNodeOptions* options);
+// ~reconnect_max, ~diagnostics_period. Throws ParameterError naming what is
+// invalid (ros/node_params.h).
+UrgNodeOptions ReadUrgNodeOptions(const ros::NodeHandle& private_nh);
 
 // A full-resolution URG scan as a LaserScan in SI units; URG error codes
 // (readings below DMIN) become NaN: the feature spec treats them as invalid.

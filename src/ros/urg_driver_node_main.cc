@@ -3,6 +3,7 @@
 
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
 #include "urg_driver_node.h"
 
@@ -27,10 +28,11 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   bayes_imitation::UrgNodeOptions options;
-  const std::string error = bayes_imitation::ReadUrgNodeOptions(pnh, &options);
-  if (!error.empty()) {
-    ROS_FATAL("urg_driver_node: invalid parameter: %s", error.c_str());
-    return 1;
+  try {
+    options = bayes_imitation::ReadUrgNodeOptions(pnh);
+  } catch (const bayes_imitation::ParameterError& e) {
+    ROS_FATAL("urg_driver_node: %s", e.what());
+    return bayes_imitation::kBadParameterExit;
   }
   const auto& d = options.driver;
   ROS_INFO(

@@ -34,3 +34,12 @@ add_dependencies(imitation_learn_bag_test learn)
 
 # teleop_keyboard's keys, timeout and exit, through a pseudo-terminal.
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/imitation_teleop.test)
+
+# The scan watchdog on a frozen /clock (use_sim_time, simulator SIGSTOPped).
+add_rostest_gtest(imitation_frozen_clock_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_frozen_clock.test
+  ${PROJECT_SOURCE_DIR}/test/ros/imitation_frozen_clock_test.cpp)
+target_include_directories(imitation_frozen_clock_test PRIVATE ${PROJECT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
+target_link_libraries(imitation_frozen_clock_test bayes_imitation_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_compile_definitions(imitation_frozen_clock_test PRIVATE
+  IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>" SIM_NODE_PATH="$<TARGET_FILE:sim_node>")
+add_dependencies(imitation_frozen_clock_test imitation_node sim_node)

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "urg_driver_node.h"
+#include "bayes_imitation/ros/node_params.h"
 
 namespace {
 
@@ -180,7 +181,7 @@ TEST(UrgNodeOptionsTest, ReadsUrgNodeParameterNames) {
   pnh.setParam("time_offset", -0.02);
   pnh.setParam("error_limit", 7);
   bayes_imitation::UrgNodeOptions options;
-  ASSERT_EQ(bayes_imitation::ReadUrgNodeOptions(pnh, &options), "");
+  ASSERT_NO_THROW(options = bayes_imitation::ReadUrgNodeOptions(pnh));
   EXPECT_EQ(options.driver.serial_port, "/dev/ttyACM3");
   EXPECT_EQ(options.driver.serial_baud, 38400);
   EXPECT_EQ(options.frame_id, "front_laser");
@@ -195,13 +196,21 @@ TEST(UrgNodeOptionsTest, ReadsUrgNodeParameterNames) {
 TEST(UrgNodeOptionsTest, WrongTypeOrRangeIsNamed) {
   ros::NodeHandle pnh("/urg_options_bad");
   pnh.setParam("serial_baud", std::string("fast"));
-  bayes_imitation::UrgNodeOptions options;
-  std::string error = bayes_imitation::ReadUrgNodeOptions(pnh, &options);
-  EXPECT_NE(error.find("/urg_options_bad/serial_baud must be an integer"), std::string::npos)
+  // The one parameter reader of every node (ros/node_params.h) names it.
+  const auto error_of = [&pnh]() -> std::string {
+    try {
+      bayes_imitation::ReadUrgNodeOptions(pnh);
+    } catch (const bayes_imitation::ParameterError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string error = error_of();
+  EXPECT_NE(error.find("parameter /urg_options_bad/serial_baud: expected an integer"), std::string::npos)
       << error;
   pnh.setParam("serial_baud", 115200);
   pnh.setParam("skip", 10);
-  error = bayes_imitation::ReadUrgNodeOptions(pnh, &options);
+  error = error_of();
   EXPECT_NE(error.find("skip must be in 0..9"), std::string::npos) << error;
 }
 

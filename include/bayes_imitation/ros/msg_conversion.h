@@ -1,23 +1,67 @@
 #ifndef BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 #define BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 
+#include <string>
+
+#include <geometry_msgs/Point.h>
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/Pose2D.h>
+#include <geometry_msgs/Quaternion.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include "bayes_imitation/core/pose.h"
 #include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/step_context.h"
 
+// Every conversion between ROS messages (REP-103: metres, radians) and the
+// core's ARIA units (mm, deg), in one place as cartographer_ros keeps them.
 namespace bayes_imitation {
 
-// Converts a ROS scan (REP-103: metres, radians) into the core's Scan: ranges
-// in mm, resampled to the paper's 161 beams by nearest angle. NaN stays NaN
-// (invalid), +inf stays +inf (reads as 3995 mm). time_s is the header stamp.
+// A ROS scan -> the core's Scan: ranges in mm, resampled to the paper's 161
+// beams by nearest angle; time_s is the header stamp. REP-117: a reading
+// below range_min is invalid (NaN), one beyond range_max had no echo within
+// the sensor's range (+inf, which reads as kMaxRangeMm); NaN stays NaN and
+// +inf stays +inf. A range_min / range_max that is not finite and positive
+// is ignored (unset in the message).
 Scan ScanFromLaserScan(const sensor_msgs::LaserScan& msg);
 
-// Twist (m/s, rad/s) -> the core's translation mm/s and rotation deg/s.
-void TwistToMmDeg(const geometry_msgs::Twist& twist, double* trans_mm_s, double* rot_deg_s);
+// The core's scan -> LaserScan in the paper's geometry (161 beams, -80..80
+// deg), readings as they are (0 = an URG error code, below range_min).
+sensor_msgs::LaserScan LaserScanFromScan(const Scan& scan, const ros::Time& stamp,
+                                         const std::string& frame_id, double min_range_mm,
+                                         double max_range_mm, double rate_hz);
 
-// The core's translation mm/s and rotation deg/s -> Twist (m/s, rad/s).
+// Twist (m/s, rad/s) <-> the core's translation mm/s and rotation deg/s.
+Velocities VelocitiesFromTwist(const geometry_msgs::Twist& twist);
+geometry_msgs::Twist TwistFromVelocities(const Velocities& velocities);
+// The same with two numbers (kept for callers that hold them apart).
+void TwistToMmDeg(const geometry_msgs::Twist& twist, double* trans_mm_s, double* rot_deg_s);
 geometry_msgs::Twist TwistFromMmDeg(double trans_mm_s, double rot_deg_s);
+
+// Yaw (rad) <-> quaternion about z.
+geometry_msgs::Quaternion QuaternionFromYaw(double yaw_rad);
+double YawFromQuaternion(const geometry_msgs::Quaternion& q);
+
+// Poses in mm and deg, as logs and models keep them: an odometry message's,
+// a Pose's (its yaw; initialpose), a Pose2D's (set_pose).
+Pose2D PoseFromOdometry(const nav_msgs::Odometry& odom);
+Pose2D PoseFromPoseMsg(const geometry_msgs::Pose& pose);
+Pose2D PoseFromPose2DMsg(const geometry_msgs::Pose2D& pose);
+// An Odometry message in `frame` for `child_frame` from a pose (mm, deg) and
+// velocities (mm/s, deg/s).
+nav_msgs::Odometry OdometryFromPose(const Pose2D& pose, const Velocities& velocities,
+                                    const ros::Time& stamp, const std::string& frame,
+                                    const std::string& child_frame);
+
+// A tf transform parent -> child from a pose (mm, deg).
+geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros::Time& stamp,
+                                                 const std::string& parent, const std::string& child);
+// A point (mm) in metres, z = 0.
+geometry_msgs::Point PointFromMm(double x_mm, double y_mm);
 
 }  // namespace bayes_imitation
 

@@ -1,0 +1,92 @@
+// ros/node_params: the parameter reader every node uses, and each node's
+// exit code 2 with a message naming a bad parameter.
+#include "bayes_imitation/ros/node_params.h"
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include "test/ros/imitation_test_util.h"
+
+namespace bayes_imitation {
+namespace {
+
+using testing::NodeProcess;
+using testing::TempPath;
+
+std::string ErrorOf(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParamReaderTest, DefaultsTypesAndRanges) {
+  ros::NodeHandle nh("/param_reader_test");
+  nh.setParam("name", std::string("box"));
+  nh.setParam("count", 3);
+  nh.setParam("rate", 2);  // an integer is a number too
+  nh.setParam("flag", true);
+  nh.setParam("negative", -0.5);
+  const ParamReader p(nh);
+  EXPECT_EQ(p.String("name", "x"), "box");
+  EXPECT_EQ(p.String("unset", "x"), "x");
+  EXPECT_EQ(p.Int("count", 0, 0, 5), 3);
+  EXPECT_DOUBLE_EQ(p.Number("rate", 1.0, NumberRange::kPositive), 2.0);
+  EXPECT_TRUE(p.Bool("flag", false));
+  EXPECT_FALSE(p.OptionalNumber("unset"));
+  EXPECT_DOUBLE_EQ(*p.OptionalNumber("negative"), -0.5);
+  EXPECT_EQ(p.Choice<int>("name", "a", {{"a", 1}, {"box", 2}}), 2);
+
+  EXPECT_EQ(ErrorOf([&] { p.Int("name", 0); }), "parameter /param_reader_test/name: expected an integer");
+  EXPECT_EQ(ErrorOf([&] { p.Bool("count", false); }), "parameter /param_reader_test/count: expected true or false");
+  EXPECT_EQ(ErrorOf([&] { p.String("count", ""); }), "parameter /param_reader_test/count: expected a string");
+  EXPECT_EQ(ErrorOf([&] { p.Int("count", 0, 4); }), "parameter /param_reader_test/count: 3 must be >= 4");
+  EXPECT_EQ(ErrorOf([&] { p.Int("count", 0, 0, 2); }), "parameter /param_reader_test/count: 3 must be in [0, 2]");
+  EXPECT_EQ(ErrorOf([&] { p.Number("negative", 0.0, NumberRange::kNonNegative); }),
+            "parameter /param_reader_test/negative: -0.5 must be >= 0");
+  EXPECT_EQ(ErrorOf([&] { p.Number("negative", 0.0, NumberRange::kPositive); }),
+            "parameter /param_reader_test/negative: -0.5 must be > 0");
+  EXPECT_EQ(ErrorOf([&] { p.Choice<int>("name", "a", {{"a", 1}, {"b", 2}}); }),
+            "parameter /param_reader_test/name: 'box' is not a or b");
+}
+
+struct BadParameter {
+  const char* binary;
+  std::vector<std::string> args;
+  const char* named;  // what the message must contain
+};
+
+TEST(NodeParamsTest, EveryNodeExitsWithCodeTwoNamingTheBadParameter) {
+  const std::vector<BadParameter> cases = {
+      {CELL_NODE_PATH, {"__name:=bad_cell", "_feature_model:=fancy"}, "/bad_cell/feature_model: unknown model"},
+      {SIM_NODE_PATH, {"__name:=bad_sim", "_seed:=-3"}, "/bad_sim/seed: -3 must be >= 0"},
+      {SIM_NODE_PATH, {"__name:=bad_sim_rate", "_odom_rate:=fast"}, "/bad_sim_rate/odom_rate: expected a number"},
+      {URG_DRIVER_NODE_PATH, {"__name:=bad_urg", "_serial_baud:=fast"}, "/bad_urg/serial_baud: expected an integer"},
+      {IMITATION_NODE_PATH, {"__name:=bad_imitation", "_mode:=fly"}, "/bad_imitation/mode: 'fly' is not learn or run"},
+      {IMITATION_NODE_PATH,
+       {"__name:=bad_imitation_timeout", "_mode:=learn", "_scan_timeout:=0", "_log:=" + TempPath("bad.log")},
+       "/bad_imitation_timeout/scan_timeout: 0 must be > 0"},
+  };
+  for (const BadParameter& c : cases) {
+    NodeProcess node(c.binary, c.args, TempPath("bad_param.out"));
+    EXPECT_EQ(node.WaitForExit(20.0), kBadParameterExit) << c.binary << "\n" << node.Output();
+    EXPECT_NE(node.Output().find(c.named), std::string::npos) << c.named << "\n" << node.Output();
+  }
+}
+
+}  // namespace
+}  // namespace bayes_imitation
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "node_params_test");
+  ros::NodeHandle nh;
+  const int result = RUN_ALL_TESTS();
+  bayes_imitation::testing::RemoveTempFiles();
+  return result;
+}
