@@ -14,11 +14,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 namespace bayes_imitation {
 namespace {

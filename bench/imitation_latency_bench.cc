@@ -26,8 +26,8 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/welford.h"
 
 namespace {
 

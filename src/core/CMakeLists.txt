@@ -1,29 +1,36 @@
-# bayes_imitation_core: features, CPT, policy, logs, model files.
+# bayes_imitation_core: features, CPT, policy, logs, model files, one folder per
+# concern (src/core/X/ beside include/bayes_imitation/core/X/).
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
 add_library(bayes_imitation_core
-  cell_table.cc
-  cell_tracker.cc
-  cones_feature_model.cc
-  config_feature_model.cc
-  conflict.cc
-  drive_arbiter.cc
-  explain.cc
-  feature_model_factory.cc
-  learn_from_source.cc
-  learner.cc
-  memory_feature_model.cc
-  mixture_feature_model.cc
-  model_file.cc
-  paper_feature_model.cc
-  phase_feature_model.cc
-  policy.cc
-  provenance.cc
-  robot_params.cc
-  scan_log.cc
-  scan_resampling.cc
-  side_weighted_feature_model.cc
-  velocity_limiter.cc
-  welford.cc
+  # features/: scan -> cell: the feature models and their registry
+  features/cell_tracker.cc
+  features/cones_feature_model.cc
+  features/config_feature_model.cc
+  features/feature_model_factory.cc
+  features/memory_feature_model.cc
+  features/mixture_feature_model.cc
+  features/paper_feature_model.cc
+  features/phase_feature_model.cc
+  features/scan_resampling.cc
+  features/side_weighted_feature_model.cc
+  # learning/: the CPT (Welford accumulators per cell), learning and provenance
+  learning/cell_table.cc
+  learning/learn_from_source.cc
+  learning/learner.cc
+  learning/provenance.cc
+  learning/welford.cc
+  # inference/: the policy: a decision from a scan and a model
+  inference/policy.cc
+  # explain/: why a decision was taken, where teachers disagree
+  explain/conflict.cc
+  explain/explain.cc
+  # io/: model files, scan logs, robot files
+  io/model_file.cc
+  io/robot_params.cc
+  io/scan_log.cc
+  # runtime/: run-time control: who drives, velocity limits
+  runtime/drive_arbiter.cc
+  runtime/velocity_limiter.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/welford.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/experiments/seeds.h"

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/seeds.h"
 #include "bayes_imitation/hal/policy_loop.h"

@@ -12,7 +12,7 @@
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 
-#include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_usage.h"
 

@@ -8,7 +8,7 @@
 
 #include <geometry_msgs/Point.h>
 
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 namespace {

@@ -7,10 +7,10 @@
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/drive_arbiter.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 
 namespace bayes_imitation {
 

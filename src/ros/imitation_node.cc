@@ -10,8 +10,8 @@
 #include <tf2/utils.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "src/ros/imitation_markers.h"
 

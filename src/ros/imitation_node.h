@@ -12,14 +12,14 @@
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 
-#include "bayes_imitation/core/drive_arbiter.h"
-#include "bayes_imitation/core/explain.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/scan_log.h"
-#include "bayes_imitation/core/velocity_limiter.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/core/runtime/velocity_limiter.h"
 #include "src/ros/imitation_options.h"
 
 namespace bayes_imitation {

@@ -7,7 +7,7 @@
 
 #include <ros/package.h>
 
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/io/robot_params.h"
 
 namespace bayes_imitation {
 namespace {

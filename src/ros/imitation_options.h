@@ -6,10 +6,10 @@
 
 #include <ros/node_handle.h>
 
-#include "bayes_imitation/core/drive_arbiter.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/velocity_limiter.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/runtime/velocity_limiter.h"
 
 namespace bayes_imitation {
 

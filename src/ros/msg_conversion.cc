@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "bayes_imitation/core/scan_resampling.h"
+#include "bayes_imitation/core/features/scan_resampling.h"
 
 namespace bayes_imitation {
 namespace {

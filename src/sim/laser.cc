@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bayes_imitation/core/scan_resampling.h"
+#include "bayes_imitation/core/features/scan_resampling.h"
 
 namespace bayes_imitation {
 namespace sim {

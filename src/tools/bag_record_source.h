@@ -12,9 +12,9 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/record_source.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/learning/record_source.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 namespace bayes_imitation {
 

@@ -2,10 +2,10 @@
 #include <iostream>
 #include <string>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {

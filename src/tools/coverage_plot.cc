@@ -19,9 +19,9 @@
 #include <tuple>
 #include <vector>
 
-#include "bayes_imitation/core/conflict.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/explain/conflict.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 
 extern char** environ;
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <thread>
 
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/experiments/evaluation.h"
 #include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/sim/world.h"

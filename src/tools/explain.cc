@@ -5,13 +5,13 @@
 #include <iostream>
 #include <string>
 
-#include "bayes_imitation/core/conflict.h"
-#include "bayes_imitation/core/explain.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/provenance.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/explain/conflict.h"
+#include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/learning/provenance.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {

@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/conflict.h"
-#include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/explain/conflict.h"
+#include "bayes_imitation/core/explain/explain.h"
 #include "coverage_plot.h"
 #include "tool_common.h"
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/record_source.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/record_source.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "bag_record_source.h"
 #include "tool_common.h"
 

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <string>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/provenance.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {

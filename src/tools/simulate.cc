@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/hal/policy_loop.h"
 #include "bayes_imitation/sim/pacer.h"
 #include "bayes_imitation/sim/simulator.h"

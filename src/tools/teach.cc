@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/experiments/teaching.h"
 #include "bayes_imitation/sim/world.h"
 #include "evaluate_world.h"

@@ -4,7 +4,7 @@
 #include <exception>
 #include <iostream>
 
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 
 namespace bayes_imitation {
 namespace tools {

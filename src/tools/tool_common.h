@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/io/model_file.h"
 
 namespace bayes_imitation {
 namespace tools {

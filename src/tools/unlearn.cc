@@ -4,10 +4,10 @@
 #include <sstream>
 #include <string>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/provenance.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/provenance.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "tool_common.h"
 
 namespace bayes_imitation {

@@ -1,5 +1,5 @@
 // CellTable: per-cell accumulators, bounds, merge.
-#include "bayes_imitation/core/cell_table.h"
+#include "bayes_imitation/core/learning/cell_table.h"
 
 #include <stdexcept>
 

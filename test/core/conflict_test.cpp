@@ -1,13 +1,13 @@
 // Conflict score: high when sessions command opposite turns in one cell,
 // low when they agree; hand-computed values.
-#include "bayes_imitation/core/conflict.h"
+#include "bayes_imitation/core/explain/conflict.h"
 
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -10,11 +10,11 @@
 #include <utility>
 #include <vector>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/record_source.h"
-#include "bayes_imitation/core/scan.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/record_source.h"
+#include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 namespace bayes_imitation {
 namespace testing_util {

@@ -14,10 +14,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "core_test_util.h"
 
 #ifndef LEARN_EXE

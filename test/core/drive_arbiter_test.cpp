@@ -1,6 +1,6 @@
 // The run mode's who-drives rule: takeover, quiet time, pause / resume and the
 // scan watchdog. Expected values follow from the options by hand.
-#include "bayes_imitation/core/drive_arbiter.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // Explain: who taught a cell, with shares and time ranges, on a crafted model.
-#include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/explain/explain.h"
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

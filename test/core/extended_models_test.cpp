@@ -9,14 +9,14 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/cones_feature_model.h"
-#include "bayes_imitation/core/config_feature_model.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/memory_feature_model.h"
-#include "bayes_imitation/core/mixture_feature_model.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/step_context.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/features/cones_feature_model.h"
+#include "bayes_imitation/core/features/config_feature_model.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/memory_feature_model.h"
+#include "bayes_imitation/core/features/mixture_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/features/step_context.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

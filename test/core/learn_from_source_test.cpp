@@ -1,12 +1,12 @@
 // LearnFromSource: every record of a source into the learner, with provenance.
-#include "bayes_imitation/core/learn_from_source.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
 
 #include <memory>
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

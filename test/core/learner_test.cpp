@@ -1,5 +1,5 @@
 // Learner: samples go to the scan's cell; scans without a cell are counted.
-#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/learning/learner.h"
 
 #include <cmath>
 #include <limits>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

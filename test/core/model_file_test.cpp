@@ -1,5 +1,5 @@
 // Model file: bit-exact round trip, atomic write, validation messages.
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/io/model_file.h"
 
 #include <cmath>
 #include <cstring>
@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/config_feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/features/config_feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/provenance.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

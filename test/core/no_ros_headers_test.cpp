@@ -46,7 +46,7 @@ TEST(NoRosHeadersTest, PatternCatchesRosIncludes) {
                            "#include <std_srvs/Empty.h>"}) {
     EXPECT_TRUE(std::regex_search(std::string(line), RosInclude())) << line;
   }
-  for (const char* line : {"#include <vector>", "#include \"bayes_imitation/core/scan.h\"",
+  for (const char* line : {"#include <vector>", "#include \"bayes_imitation/core/features/scan.h\"",
                            "#include <yaml-cpp/yaml.h>", "#include <box2d/box2d.h>",
                            "// see <ros/ros.h>", "#include <urdf_model/model.h>",
                            "#include <urdf_parser/urdf_parser.h>"}) {
@@ -56,7 +56,7 @@ TEST(NoRosHeadersTest, PatternCatchesRosIncludes) {
 
 TEST(NoRosHeadersTest, CoreHalSimUrgIncludeNoRosHeader) {
   const fs::path root(BAYES_IMITATION_SOURCE_DIR);
-  ASSERT_TRUE(fs::exists(root / "include/bayes_imitation/core/scan.h")) << root;
+  ASSERT_TRUE(fs::exists(root / "include/bayes_imitation/core/features/scan.h")) << root;
   std::vector<std::string> offending;
   int files = 0;
   for (const char* dir : {"include/bayes_imitation/core", "include/bayes_imitation/hal",

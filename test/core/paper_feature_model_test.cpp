@@ -1,5 +1,5 @@
 // The spec's worked examples and every edge case of shared/spec/features.md.
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/reading.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/reading.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -1,6 +1,6 @@
 // The phase model (docs/models.md, model "phase"): learning labels, and the
 // PhaseTracker's forward algorithm against values computed by hand.
-#include "bayes_imitation/core/phase_feature_model.h"
+#include "bayes_imitation/core/features/phase_feature_model.h"
 
 #include <cmath>
 #include <memory>
@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/learning/welford.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

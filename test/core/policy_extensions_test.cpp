@@ -9,11 +9,11 @@
 #include <random>
 #include <vector>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -1,5 +1,5 @@
 // Policy: sampling from the cell's Gaussians, clamping, stops, fallback order.
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/inference/policy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -1,6 +1,6 @@
 // Provenance: sessions and segments of a learned model, exact un-teaching,
 // incremental teaching, merging models with sessions.
-#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/learning/provenance.h"
 
 #include <cmath>
 #include <cstring>
@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -1,5 +1,5 @@
 // Scan log reader and writer: the spec's format and every error path.
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {

@@ -1,12 +1,12 @@
 // Resampling other laser geometries to the paper's 161 beams by nearest angle.
-#include "bayes_imitation/core/scan_resampling.h"
+#include "bayes_imitation/core/features/scan_resampling.h"
 
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 
 namespace bayes_imitation {
 namespace {

@@ -1,5 +1,5 @@
 // The worked examples of docs/side_weighted_model.md and its edge cases.
-#include "bayes_imitation/core/side_weighted_feature_model.h"
+#include "bayes_imitation/core/features/side_weighted_feature_model.h"
 
 #include <cmath>
 #include <limits>
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 namespace {

@@ -1,5 +1,5 @@
 // Speed clamping and acceleration ramps; expected values are rate * dt by hand.
-#include "bayes_imitation/core/velocity_limiter.h"
+#include "bayes_imitation/core/runtime/velocity_limiter.h"
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // Welford accumulator: known moments, exact merge, numerical stability.
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/learning/welford.h"
 
 #include <cmath>
 #include <random>

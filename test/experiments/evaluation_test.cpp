@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
-#include "bayes_imitation/core/scan_log.h"
-#include "bayes_imitation/core/paper_feature_model.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 
 #include "bayes_imitation/experiments/teaching.h"
 

@@ -10,7 +10,7 @@
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "test/ros/imitation_test_util.h"
 
 namespace bayes_imitation {

@@ -12,7 +12,7 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/io/model_file.h"
 
 namespace bayes_imitation {
 namespace {

@@ -15,8 +15,8 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "test/ros/imitation_test_util.h"
 
 namespace bayes_imitation {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 namespace {

@@ -19,12 +19,12 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/config_feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/scan_log.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/features/config_feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/core/learning/welford.h"
 #include "test/core/core_test_util.h"
 #include "test/ros/imitation_test_util.h"
 

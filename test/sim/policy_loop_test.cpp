@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/sim/simulator.h"
 
 namespace bayes_imitation {

@@ -1,4 +1,4 @@
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/io/robot_params.h"
 
 #include <string>
 

@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 namespace bayes_imitation {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/sim/world.h"
 
 namespace bayes_imitation {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/experiments/scripted_operator.h"
 #include "bayes_imitation/sim/world.h"
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <random>
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/sim/diff_drive.h"

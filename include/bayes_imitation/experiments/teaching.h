@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/experiments/scripted_operator.h"
 #include "bayes_imitation/experiments/trial_monitor.h"
 #include "bayes_imitation/sim/world.h"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/sim/world.h"
 

@@ -3,8 +3,8 @@
 
 #include <optional>
 
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/hal/range_device.h"
 #include "bayes_imitation/hal/robot_base.h"
 

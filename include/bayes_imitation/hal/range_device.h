@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 

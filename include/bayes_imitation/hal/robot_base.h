@@ -1,7 +1,7 @@
 #ifndef BAYES_IMITATION_HAL_ROBOT_BASE_H_
 #define BAYES_IMITATION_HAL_ROBOT_BASE_H_
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 
 namespace bayes_imitation {
 

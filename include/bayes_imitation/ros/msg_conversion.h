@@ -4,7 +4,7 @@
 #include <geometry_msgs/Twist.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 

@@ -1,7 +1,7 @@
 #ifndef BAYES_IMITATION_SIM_DIFF_DRIVE_H_
 #define BAYES_IMITATION_SIM_DIFF_DRIVE_H_
 
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/io/robot_params.h"
 
 namespace bayes_imitation {
 namespace sim {

@@ -7,9 +7,9 @@
 
 #include <box2d/box2d.h>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/robot_params.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/io/robot_params.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 namespace sim {

@@ -10,8 +10,8 @@
 
 #include <box2d/box2d.h>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/hal/range_device.h"
 #include "bayes_imitation/hal/robot_base.h"
 #include "bayes_imitation/sim/diff_drive.h"

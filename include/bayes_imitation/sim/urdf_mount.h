@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 
 namespace bayes_imitation {
 namespace sim {

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/sim/yaml_block.h"
 
 namespace bayes_imitation {

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/hal/range_device.h"
 #include "bayes_imitation/urg/clock_sync.h"
 #include "bayes_imitation/urg/scip_codec.h"

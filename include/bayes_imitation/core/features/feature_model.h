@@ -1,0 +1,95 @@
+#ifndef BAYES_IMITATION_CORE_FEATURES_FEATURE_MODEL_H_
+#define BAYES_IMITATION_CORE_FEATURES_FEATURE_MODEL_H_
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/core/features/step_context.h"
+
+namespace bayes_imitation {
+
+class CellTable;
+class CellTrackerInterface;
+
+// Maps a scan to one discrete cell of the CPT. The learner and the policy only
+// see this interface, so models with other cell counts plug in unchanged.
+class FeatureModelInterface {
+ public:
+  virtual ~FeatureModelInterface() = default;
+
+  // Name stored in model files, e.g. "paper".
+  virtual std::string Name() const = 0;
+  // Number of cells; cells are 0 .. CellCount() - 1.
+  virtual int CellCount() const = 0;
+  // The scan's cell, or nullopt when the scan has too few valid readings.
+  virtual std::optional<int> Cell(const Scan& scan) const = 0;
+  // Human-readable description of a cell for tools and rviz, e.g. "D=3 A=15 (3,0)".
+  virtual std::string DescribeCell(int cell) const = 0;
+
+  // --- Models beyond the paper's network (docs/models.md). The defaults
+  // --- describe a model whose cell depends on the scan alone.
+
+  // The cell of one step when learning and, for models without a tracker
+  // state, when running. Models with parents beyond the scan (previous
+  // action, odometry, run time) override it. Default: Cell(scan).
+  virtual std::optional<int> Cell(const Scan& scan, const StepContext& context) const {
+    (void)context;
+    return Cell(scan);
+  }
+
+  // Per-cell mixtures: cells come in groups of Components() consecutive
+  // cells, one per mixture component. Learning puts a sample into component
+  // Component(taught velocities) of the group that Cell() returns (its first
+  // cell); running samples a component by its weight. Default: 1, 0.
+  virtual int Components() const { return 1; }
+  virtual int Component(const Velocities& taught) const {
+    (void)taught;
+    return 0;
+  }
+
+  // Back-off (hierarchical smoothing): the coarser model this one refines,
+  // or nullptr. Every fine cell maps to one coarse cell; a coarse cell's
+  // statistics are the exact merge of its fine cells. Default: none.
+  virtual std::shared_ptr<const FeatureModelInterface> Coarse() const { return nullptr; }
+  // The coarse cell of a fine cell (only called when Coarse() is set).
+  virtual int CoarseCell(int cell) const { return cell; }
+
+  // Whether Cell(scan, context) reads context.odometry; callers without
+  // odometry must not use such a model.
+  virtual bool NeedsOdometry() const { return false; }
+
+  // A new per-run inference state for running: it turns each step into a
+  // cell. Default: a stateless tracker that calls Cell(scan, context).
+  // Models with a hidden state (phase) return one that filters it using the
+  // learned `table` (which must outlive the tracker).
+  virtual std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const;
+};
+
+// The per-run inference state of a model: one call per scan, in order.
+class CellTrackerInterface {
+ public:
+  virtual ~CellTrackerInterface() = default;
+  // The step's cell (for mixtures: the first cell of its group), or nullopt
+  // when the scan has no cell.
+  virtual std::optional<int> Update(const Scan& scan, const StepContext& context) = 0;
+  // A short state description for rviz and logs ("" when stateless).
+  virtual std::string Describe() const { return ""; }
+};
+
+// The model `learn`, `teach` and learn.launch use unless told otherwise: the
+// one that measured best over the three scenarios (docs/results/models.md).
+inline constexpr const char* kDefaultFeatureModel = "config";
+
+// Creates a feature model by name (see KnownFeatureModelNames(); "side" is
+// accepted for "side_weighted"); returns nullptr for an unknown name.
+std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& name);
+
+// The names CreateFeatureModel knows, comma separated, for error messages
+// and --help texts that list the choices.
+std::string KnownFeatureModelNames();
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_CORE_FEATURES_FEATURE_MODEL_H_

@@ -1,0 +1,68 @@
+#ifndef BAYES_IMITATION_CORE_LEARNING_LEARN_FROM_SOURCE_H_
+#define BAYES_IMITATION_CORE_LEARNING_LEARN_FROM_SOURCE_H_
+
+#include <cstdint>
+#include <functional>
+
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/record_source.h"
+
+namespace bayes_imitation {
+
+// Called every kLearnProgressEvery records with the source being read.
+using LearnProgress = std::function<void(const RecordSourceInterface& source)>;
+constexpr int64_t kLearnProgressEvery = 1024;
+
+// Feeds every record of `source` to `learner` and returns the input's
+// provenance for the model file (path, bytes, records, skipped counts).
+// Exceptions of the source (bad records when not skipping) propagate.
+ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
+                           const LearnProgress& progress = {});
+
+// Where the segments of a session start (a segment is also a run for the
+// step context: see LogContext).
+struct SegmentOptions {
+  // A record more than gap_s after the one before it starts a new segment:
+  // in run mode the node records only while the operator drives, so each
+  // takeover is a segment; in learn mode a pause of the drive is one. A
+  // record whose time goes backwards (logs concatenated) starts one too.
+  double gap_s = 1.0;
+};
+
+// Rebuilds the StepContext of each record of a log, in order
+// (docs/models.md, "Context from a log"): a record starts a new run when it
+// is the first, its time goes backwards or it comes more than gap_s after
+// the one before; run_time_s counts from the run's first record, previous
+// is the record before's velocities within the run, odometry is robotGlobal.
+class LogContext {
+ public:
+  explicit LogContext(double gap_s = 1.0) : gap_s_(gap_s) {}
+  StepContext Next(const ScanLogRecord& record);
+
+ private:
+  double gap_s_;
+  bool started_ = false;
+  double run_start_s_ = 0.0;
+  double last_s_ = 0.0;
+  Velocities last_;
+};
+
+// Learns every record of `source` as a new teaching session of `model`:
+// gives it the next session id (NextSessionId), splits it into segments,
+// keeps each segment's samples per cell as its own contribution, and sets
+// each touched cell's total to the merge of its contributions, so removing
+// the session later gives back exactly the model without it. A model without
+// provenance gets it first (EnsureProvenance: its samples become session 0).
+// Non-finite velocities throw std::invalid_argument naming the source and
+// scan id; exceptions of the source propagate; either way `model` is
+// unchanged. Returns the new input (the last of model->inputs).
+const ModelInput& LearnSession(RecordSourceInterface* source,
+                               const FeatureModelInterface& feature_model, Model* model,
+                               const SegmentOptions& options = {},
+                               const LearnProgress& progress = {});
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_CORE_LEARNING_LEARN_FROM_SOURCE_H_

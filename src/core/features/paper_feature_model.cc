@@ -1,0 +1,133 @@
+#include "bayes_imitation/core/features/paper_feature_model.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace bayes_imitation {
+
+namespace {
+
+// kConeBegin[k] is the first beam of cone k, kConeBegin[6] = 161, from
+// cone(i) = min(5, floor(6 i / 160)): {0, 27, 54, 80, 107, 134, 161}.
+constexpr std::array<int, PaperFeatureModel::kCones + 1> ConeBegins() {
+  std::array<int, PaperFeatureModel::kCones + 1> begins{};
+  for (int i = kScanBeams - 1; i >= 0; --i) begins[PaperFeatureModel::ConeOfBeam(i)] = i;
+  begins[PaperFeatureModel::kCones] = kScanBeams;
+  return begins;
+}
+constexpr std::array<int, PaperFeatureModel::kCones + 1> kConeBegin = ConeBegins();
+
+// The reading as the cone minimum sees it: an invalid reading (below 20 mm,
+// NaN: the comparison is false) becomes 3995, which is what a cone without
+// valid readings reads anyway; above 3995 and +inf are clipped to 3995.
+inline double ConeValue(double r) {
+  const double clipped = r < kMaxRangeMm ? r : kMaxRangeMm;
+  return r >= kMinValidRangeMm ? clipped : kMaxRangeMm;
+}
+
+// Two readings at a time (GCC/Clang vector extension: SSE2 on x86-64, NEON
+// on arm64, plain code elsewhere). The features must cost under 100 ns a scan
+// (>= 10 M scans/s); scalar code needs about 125 ns for the 161 readings.
+typedef double Double2 __attribute__((vector_size(16)));
+typedef long long Mask2 __attribute__((vector_size(16)));
+
+// Smallest valid reading of beams [begin, end) (3995 when none is valid),
+// adding the number of valid readings to *valid. Same rule as ConeValue.
+inline double ConeMin(const double* r, int begin, int end, int* valid) {
+  const Double2 lo = {kMinValidRangeMm, kMinValidRangeMm};
+  const Double2 hi = {kMaxRangeMm, kMaxRangeMm};
+  Double2 m = hi, n = hi;  // two independent minima: 4 readings a step
+  Mask2 count2 = {0, 0};
+  int i = begin;
+  for (; i + 4 <= end; i += 4) {
+    Double2 x, y;
+    std::memcpy(&x, r + i, sizeof(x));
+    std::memcpy(&y, r + i + 2, sizeof(y));
+    const Mask2 ok_x = x >= lo;  // all ones where valid; false for NaN
+    const Mask2 ok_y = y >= lo;
+    // The minima start at 3995, so readings above it (and +inf) need no clip.
+    const Double2 vx = ok_x ? x : hi;
+    const Double2 vy = ok_y ? y : hi;
+    m = vx < m ? vx : m;
+    n = vy < n ? vy : n;
+    count2 -= ok_x;
+    count2 -= ok_y;
+  }
+  m = n < m ? n : m;
+  double best = m[0] < m[1] ? m[0] : m[1];
+  int count = static_cast<int>(count2[0] + count2[1]);
+  for (; i < end; ++i) {
+    const double v = ConeValue(r[i]);
+    best = v < best ? v : best;
+    count += r[i] >= kMinValidRangeMm;
+  }
+  *valid += count;
+  return best;
+}
+
+}  // namespace
+
+std::optional<PaperFeatureModel::Features> PaperFeatureModel::Compute(const Scan& scan) const {
+  // Same rule as ValidReadingMm (reading.h), applied per cone without branches.
+  Features f;
+  int valid = 0;
+  const double* r = scan.ranges_mm.data();
+  for (int k = 0; k < kCones; ++k) {
+    f.cone_min_mm[k] = ConeMin(r, kConeBegin[k], kConeBegin[k + 1], &valid);
+  }
+  // "Fewer than half of its readings valid": 2 * valid < 161.
+  if (2 * valid < kScanBeams) return std::nullopt;
+
+  // Order cones by (m[k], k): strict < keeps the lower index on ties.
+  int a = 0;
+  for (int k = 1; k < kCones; ++k) {
+    if (f.cone_min_mm[k] < f.cone_min_mm[a]) a = k;
+  }
+  int b = (a == 0) ? 1 : 0;
+  for (int k = 0; k < kCones; ++k) {
+    if (k != a && f.cone_min_mm[k] < f.cone_min_mm[b]) b = k;
+  }
+  f.first_cone = a;
+  f.second_cone = b;
+  f.distance = DistanceOf(f.cone_min_mm[a]);
+  f.angle = AngleOf(a, b);
+  f.cell = kAngles * (f.distance - 1) + f.angle;
+  return f;
+}
+
+std::optional<int> PaperFeatureModel::Cell(const Scan& scan) const {
+  const std::optional<Features> f = Compute(scan);
+  if (!f) return std::nullopt;
+  return f->cell;
+}
+
+int PaperFeatureModel::DistanceOf(double nearest_mm) {
+  const double clipped = nearest_mm < kDistanceClipMm ? nearest_mm : kDistanceClipMm;
+  // std::lround rounds halves away from zero, i.e. up for our positive values.
+  const long d = std::lround(clipped / 100.0);
+  return d < 1 ? 1 : static_cast<int>(d);
+}
+
+void PaperFeatureModel::ConesOfAngle(int angle, int* a, int* b) {
+  *a = angle / 5;
+  const int rest = angle % 5;
+  *b = rest < *a ? rest : rest + 1;
+}
+
+std::string PaperFeatureModel::DescribeCell(int cell) const {
+  std::ostringstream out;
+  if (cell < 0 || cell >= kCells) {
+    out << "invalid cell " << cell;
+    return out.str();
+  }
+  const int distance = cell / kAngles + 1;
+  const int angle = cell % kAngles;
+  int a = 0, b = 0;
+  ConesOfAngle(angle, &a, &b);
+  out << "D=" << distance << " A=" << angle << " (cones " << a << "," << b << ")";
+  return out.str();
+}
+
+}  // namespace bayes_imitation

@@ -1,0 +1,269 @@
+#include "bayes_imitation/core/inference/policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include "bayes_imitation/core/features/paper_feature_model.h"
+
+namespace bayes_imitation {
+namespace {
+
+void CheckLimit(double limit, const char* name) {
+  if (!std::isfinite(limit) || limit <= 0.0) {
+    throw std::invalid_argument(std::string("policy limit ") + name + " must be finite and > 0, got " +
+                                std::to_string(limit));
+  }
+}
+
+const FeatureModelInterface& CheckedModel(
+    const std::shared_ptr<const FeatureModelInterface>& model) {
+  if (!model) throw std::invalid_argument("Policy needs a feature model");
+  return *model;
+}
+
+bool IsPaperModel(const FeatureModelInterface& model) {
+  return model.Name() == "paper" && model.CellCount() == PaperFeatureModel::kCells;
+}
+
+// The documented order key of candidate `other` for the paper's `cell`.
+std::tuple<int, int, int, int, int> PaperKey(int cell, int other) {
+  int a = 0, b = 0, a2 = 0, b2 = 0;
+  PaperFeatureModel::ConesOfAngle(cell % PaperFeatureModel::kAngles, &a, &b);
+  PaperFeatureModel::ConesOfAngle(other % PaperFeatureModel::kAngles, &a2, &b2);
+  const int d = cell / PaperFeatureModel::kAngles + 1;
+  const int d2 = other / PaperFeatureModel::kAngles + 1;
+  return {std::abs(a2 - a), std::abs(b2 - b), std::abs(d2 - d), d2, other};
+}
+
+}  // namespace
+
+std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) {
+  const int count = model.CellCount();
+  if (cell < 0 || cell >= count) {
+    throw std::out_of_range("cell " + std::to_string(cell) + " outside 0.." +
+                            std::to_string(count - 1));
+  }
+  std::vector<int> order;
+  order.reserve(static_cast<size_t>(count > 0 ? count - 1 : 0));
+  for (int c = 0; c < count; ++c) {
+    if (c != cell) order.push_back(c);
+  }
+  if (IsPaperModel(model)) {
+    std::sort(order.begin(), order.end(),
+              [cell](int x, int y) { return PaperKey(cell, x) < PaperKey(cell, y); });
+  } else {
+    std::sort(order.begin(), order.end(), [cell](int x, int y) {
+      return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
+    });
+  }
+  return order;
+}
+
+namespace {
+
+// For each cell of `table`: itself when seen, else the first seen cell of
+// NearestCellOrder (fallback nearest), else -1 (stop).
+std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellTable& table,
+                                 FallbackMode fallback) {
+  std::vector<int> used(static_cast<size_t>(table.CellCount()), -1);
+  for (int c = 0; c < table.CellCount(); ++c) {
+    if (table.At(c).translation_mm_s.n() > 0) {
+      used[c] = c;
+    } else if (fallback == FallbackMode::kNearest) {
+      for (int candidate : NearestCellOrder(model, c)) {
+        if (table.At(candidate).translation_mm_s.n() > 0) {
+          used[c] = candidate;
+          break;
+        }
+      }
+    }
+  }
+  return used;
+}
+
+}  // namespace
+
+CellTable CoarseTable(const FeatureModelInterface& model, const CellTable& fine) {
+  const std::shared_ptr<const FeatureModelInterface> coarse = model.Coarse();
+  if (!coarse) throw std::invalid_argument("feature model '" + model.Name() + "' has no coarse model");
+  if (fine.CellCount() != model.CellCount()) {
+    throw std::invalid_argument("table has " + std::to_string(fine.CellCount()) + " cells, feature model '" +
+                                model.Name() + "' has " + std::to_string(model.CellCount()));
+  }
+  CellTable table(coarse->CellCount());
+  for (int c = 0; c < fine.CellCount(); ++c) {
+    const CellStats& stats = fine.At(c);
+    if (stats.translation_mm_s.n() == 0) continue;
+    CellStats& into = table.Mutable(model.CoarseCell(c));
+    into.translation_mm_s.Merge(stats.translation_mm_s);
+    into.rotation_deg_s.Merge(stats.rotation_deg_s);
+  }
+  return table;
+}
+
+Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable table,
+               PolicyOptions options)
+    : model_(std::move(model)), table_(std::move(table)), options_(options), rng_(options.seed) {
+  const int count = CheckedModel(model_).CellCount();
+  if (table_.CellCount() != count) {
+    throw std::invalid_argument("table has " + std::to_string(table_.CellCount()) +
+                                " cells, feature model '" + model_->Name() + "' has " +
+                                std::to_string(count));
+  }
+  CheckLimit(options_.max_trans_mm_s, "max_trans_mm_s");
+  CheckLimit(options_.max_rot_deg_s, "max_rot_deg_s");
+  if (options_.backoff_min_samples < 1) throw std::invalid_argument("backoff_min_samples must be >= 1");
+
+  const auto gaussians_of = [](const CellTable& t) {
+    std::vector<CellGaussians> g(static_cast<size_t>(t.CellCount()));
+    for (int c = 0; c < t.CellCount(); ++c) {
+      const CellStats& stats = t.At(c);
+      g[c] = {stats.translation_mm_s.mean(), std::sqrt(stats.translation_mm_s.Variance()),
+              stats.rotation_deg_s.mean(), std::sqrt(stats.rotation_deg_s.Variance())};
+    }
+    return g;
+  };
+  gaussians_ = gaussians_of(table_);
+  coarse_ = model_->Coarse();
+  // Resolve the fallback once per cell so Decide() is a table look-up. With
+  // a coarse model the fallback happens among the (few) coarse cells.
+  if (coarse_) {
+    const CellTable coarse_table = CoarseTable(*model_, table_);
+    coarse_gaussians_ = gaussians_of(coarse_table);
+    coarse_used_ = ResolveFallback(*coarse_, coarse_table, options_.fallback);
+  } else {
+    used_cell_ = ResolveFallback(*model_, table_, options_.fallback);
+  }
+  tracker_ = model_->NewTracker(table_);
+}
+
+std::optional<int> Policy::CellUsedFor(int cell) const {
+  if (cell < 0 || cell >= table_.CellCount()) {
+    throw std::out_of_range("cell " + std::to_string(cell) + " outside the model");
+  }
+  if (coarse_) {
+    if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) return cell;
+    return std::nullopt;
+  }
+  const int used = used_cell_[static_cast<size_t>(cell)];
+  if (used < 0) return std::nullopt;
+  return used;
+}
+
+int Policy::DrawComponent(int group) {
+  const int components = model_->Components();
+  if (components <= 1) return group;
+  int64_t total = 0;
+  for (int k = 0; k < components; ++k) total += table_.At(group + k).translation_mm_s.n();
+  int64_t kept_total = 0;
+  std::vector<int64_t> kept(static_cast<size_t>(components), 0);
+  for (int k = 0; k < components; ++k) {
+    const int64_t n = table_.At(group + k).translation_mm_s.n();
+    if (n >= options_.mixture_min_samples && n >= options_.mixture_min_share * total) {
+      kept[k] = n;
+      kept_total += n;
+    }
+  }
+  if (kept_total == 0) return group;
+  double u = uniform_(rng_) * static_cast<double>(kept_total);
+  for (int k = 0; k < components; ++k) {
+    if (kept[k] == 0) continue;
+    if (u < static_cast<double>(kept[k])) return group + k;
+    u -= static_cast<double>(kept[k]);
+  }
+  for (int k = components - 1; k >= 0; --k) {
+    if (kept[k] > 0) return group + k;
+  }
+  return group;
+}
+
+PolicyDecision Policy::Draw(PolicyDecision decision, const CellGaussians& g) {
+  const double v = g.trans_mean + g.trans_sd * normal_(rng_);
+  const double w = g.rot_mean + g.rot_sd * normal_(rng_);
+  decision.trans_mm_s = std::clamp(v, -options_.max_trans_mm_s, options_.max_trans_mm_s);
+  decision.rot_deg_s = std::clamp(w, -options_.max_rot_deg_s, options_.max_rot_deg_s);
+  return decision;
+}
+
+PolicyDecision Policy::Decide(const Scan& scan, const std::optional<Pose2D>& odometry) {
+  StepContext context;
+  context.odometry = odometry;
+  context.previous = previous_;
+  if (!first_scan_s_) first_scan_s_ = scan.time_s;
+  context.run_time_s = scan.time_s - *first_scan_s_;
+  return Decide(scan, context);
+}
+
+PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
+  PolicyDecision decision = DecideUnrecorded(scan, context);
+  previous_ = Velocities{decision.trans_mm_s, decision.rot_deg_s};
+  return decision;
+}
+
+PolicyDecision Policy::DecideUnrecorded(const Scan& scan, const StepContext& context) {
+  PolicyDecision decision;
+  decision.scan_cell = tracker_->Update(scan, context);
+  if (!decision.scan_cell) {
+    decision.source = PolicyDecision::Source::kStopNoCell;
+    return decision;
+  }
+  const int cell = DrawComponent(*decision.scan_cell);
+  if (coarse_) {
+    if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) {
+      decision.source = PolicyDecision::Source::kCell;
+      decision.used_cell = cell;
+      return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
+    }
+    const int coarse_cell = model_->CoarseCell(cell);
+    const int used = coarse_used_[static_cast<size_t>(coarse_cell)];
+    if (used < 0) {
+      decision.source = PolicyDecision::Source::kStopUnseenCell;
+      return decision;
+    }
+    decision.source = used == coarse_cell ? PolicyDecision::Source::kBackOff
+                                          : PolicyDecision::Source::kNearestCell;
+    decision.used_coarse_cell = used;
+    return Draw(decision, coarse_gaussians_[static_cast<size_t>(used)]);
+  }
+  const int used = used_cell_[static_cast<size_t>(cell)];
+  if (used < 0) {
+    decision.source = PolicyDecision::Source::kStopUnseenCell;
+    return decision;
+  }
+  decision.source =
+      used == cell ? PolicyDecision::Source::kCell : PolicyDecision::Source::kNearestCell;
+  decision.used_cell = used;
+  return Draw(decision, gaussians_[static_cast<size_t>(used)]);
+}
+
+std::string ToString(PolicyDecision::Source source) {
+  switch (source) {
+    case PolicyDecision::Source::kCell:
+      return "cell";
+    case PolicyDecision::Source::kNearestCell:
+      return "nearest_cell";
+    case PolicyDecision::Source::kStopUnseenCell:
+      return "stop_unseen_cell";
+    case PolicyDecision::Source::kStopNoCell:
+      return "stop_no_cell";
+    case PolicyDecision::Source::kBackOff:
+      return "backoff";
+  }
+  return "unknown";
+}
+
+FallbackMode ParseFallbackMode(const std::string& name) {
+  if (name == "stop") return FallbackMode::kStop;
+  if (name == "nearest") return FallbackMode::kNearest;
+  throw std::invalid_argument("unknown fallback '" + name + "' (expected 'stop' or 'nearest')");
+}
+
+std::string ToString(FallbackMode mode) {
+  return mode == FallbackMode::kStop ? "stop" : "nearest";
+}
+
+}  // namespace bayes_imitation

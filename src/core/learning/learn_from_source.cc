@@ -1,0 +1,156 @@
+#include "bayes_imitation/core/learning/learn_from_source.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "bayes_imitation/core/learning/provenance.h"
+#include "bayes_imitation/core/io/scan_log.h"
+
+namespace bayes_imitation {
+
+StepContext LogContext::Next(const ScanLogRecord& record) {
+  StepContext context;
+  context.odometry = record.robot_global;
+  const bool new_run = !started_ || record.time_s < last_s_ || record.time_s - last_s_ > gap_s_;
+  if (new_run) {
+    run_start_s_ = record.time_s;
+  } else {
+    context.previous = last_;
+  }
+  context.run_time_s = record.time_s - run_start_s_;
+  started_ = true;
+  last_s_ = record.time_s;
+  last_ = Velocities{record.trans_mm_s, record.rot_deg_s};
+  return context;
+}
+
+ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
+                           const LearnProgress& progress) {
+  const int64_t skipped_before = learner->skipped_no_cell();
+  ScanLogRecord record;
+  int64_t count = 0;
+  LogContext context;
+  while (source->Next(&record)) {
+    learner->Add(record.scan, context.Next(record), record.trans_mm_s, record.rot_deg_s);
+    if (progress && ++count % kLearnProgressEvery == 0) progress(*source);
+  }
+  ModelInput input;
+  input.path = source->Description();
+  input.bytes = source->Bytes();
+  input.records = source->records_read();
+  input.skipped_no_cell = learner->skipped_no_cell() - skipped_before;
+  input.skipped_bad = source->bad_records_skipped();
+  return input;
+}
+
+const ModelInput& LearnSession(RecordSourceInterface* source,
+                               const FeatureModelInterface& feature_model, Model* model,
+                               const SegmentOptions& options, const LearnProgress& progress) {
+  if (feature_model.CellCount() != model->table.CellCount()) {
+    throw std::invalid_argument("feature model '" + feature_model.Name() + "' has " +
+                                std::to_string(feature_model.CellCount()) +
+                                " cells, the model's table " +
+                                std::to_string(model->table.CellCount()));
+  }
+  // Work on a copy so an error leaves the model as it was.
+  Model updated = *model;
+  EnsureProvenance(&updated);
+  ModelInput input;
+  input.session = NextSessionId(updated);
+
+  // The current segment's samples per cell, flushed into contributions when
+  // the next segment starts.
+  std::vector<CellStats> segment_cells(static_cast<size_t>(feature_model.CellCount()));
+  std::vector<ContributionRange> segment_ranges(segment_cells.size());
+  std::vector<int> segment_touched;
+  std::vector<CellContribution> added;
+  ModelSegment segment;
+  const auto flush = [&]() {
+    if (segment.id == 0) return;
+    for (int cell : segment_touched) {
+      CellContribution c;
+      c.cell = cell;
+      c.session = input.session;
+      c.segment = segment.id;
+      // Kept as the file keeps it: the in-memory model equals its reload.
+      CellStats& stats = segment_cells[static_cast<size_t>(cell)];
+      c.stats.translation_mm_s = Normalized(stats.translation_mm_s);
+      c.stats.rotation_deg_s = Normalized(stats.rotation_deg_s);
+      stats = CellStats();
+      c.range = segment_ranges[static_cast<size_t>(cell)];
+      added.push_back(std::move(c));
+    }
+    segment_touched.clear();
+    input.segments.push_back(segment);
+  };
+
+  ScanLogRecord record;
+  int64_t records = 0;
+  LogContext context(options.gap_s);
+  while (source->Next(&record)) {
+    if (!std::isfinite(record.trans_mm_s) || !std::isfinite(record.rot_deg_s)) {
+      throw std::invalid_argument(source->Description() + ": scan " +
+                                  std::to_string(record.scan_id) + ": non-finite velocity");
+    }
+    const bool new_segment = segment.id == 0 || record.time_s < segment.end_s ||
+                             record.time_s - segment.end_s > options.gap_s;
+    if (new_segment) {
+      const int next_id = segment.id + 1;
+      flush();
+      segment = ModelSegment();
+      segment.id = next_id;
+      segment.first_scan_id = record.scan_id;
+      segment.start_s = record.time_s;
+    }
+    segment.last_scan_id = record.scan_id;
+    segment.end_s = record.time_s;
+    ++segment.records;
+    const std::optional<int> cell = LearningCell(feature_model, record.scan, context.Next(record),
+                                                 {record.trans_mm_s, record.rot_deg_s});
+    if (cell) {
+      CellStats& stats = segment_cells[static_cast<size_t>(*cell)];
+      ContributionRange& range = segment_ranges[static_cast<size_t>(*cell)];
+      if (stats.translation_mm_s.n() == 0) {
+        segment_touched.push_back(*cell);
+        range.first_s = record.time_s;
+        range.first_scan_id = record.scan_id;
+      }
+      range.last_s = record.time_s;
+      range.last_scan_id = record.scan_id;
+      stats.translation_mm_s.Add(record.trans_mm_s);
+      stats.rotation_deg_s.Add(record.rot_deg_s);
+    } else {
+      ++segment.skipped_no_cell;
+      ++input.skipped_no_cell;
+    }
+    ++records;
+    if (progress && records % kLearnProgressEvery == 0) progress(*source);
+  }
+  flush();
+  input.path = source->Description();
+  input.bytes = source->Bytes();
+  input.records = records;  // = the sum over its segments
+  input.skipped_bad = source->bad_records_skipped();
+
+  std::vector<int> touched;
+  for (const CellContribution& c : added) touched.push_back(c.cell);
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  updated.contributions.insert(updated.contributions.end(), added.begin(), added.end());
+  std::sort(updated.contributions.begin(), updated.contributions.end(),
+            [](const CellContribution& a, const CellContribution& b) {
+              return std::tie(a.cell, a.session, a.segment) <
+                     std::tie(b.cell, b.session, b.segment);
+            });
+  RecomputeTotals(&updated, touched);
+  updated.next_session_id = input.session + 1;
+  updated.inputs.push_back(std::move(input));
+  *model = std::move(updated);
+  return model->inputs.back();
+}
+
+}  // namespace bayes_imitation
