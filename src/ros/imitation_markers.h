@@ -8,11 +8,11 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/drive_arbiter.h"
-#include "bayes_imitation/core/explain.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
 
 namespace bayes_imitation {

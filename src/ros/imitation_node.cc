@@ -3,8 +3,8 @@
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "src/ros/imitation_markers.h"
 
 namespace bayes_imitation {

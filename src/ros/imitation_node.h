@@ -12,7 +12,7 @@
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 
-#include "bayes_imitation/core/explain.h"
+#include "bayes_imitation/core/explain/explain.h"
 #include "bayes_imitation/core/runtime/log_recorder.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/ros/msg_conversion.h"

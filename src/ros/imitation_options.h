@@ -5,8 +5,8 @@
 
 #include <ros/node_handle.h>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
 
 namespace bayes_imitation {

@@ -7,7 +7,7 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 
-#include "bayes_imitation/core/scan_resampling.h"
+#include "bayes_imitation/core/features/scan_resampling.h"
 
 namespace bayes_imitation {
 namespace {

@@ -13,9 +13,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/paper_feature_model.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/learning/welford.h"
 #include "test/ros/imitation_test_util.h"
 
 namespace bayes_imitation {

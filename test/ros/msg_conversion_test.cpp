@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/feature_model.h"
+#include "bayes_imitation/core/features/feature_model.h"
 
 namespace bayes_imitation {
 namespace {

@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "bayes_imitation/core/runtime/session.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/hal/range_device.h"
 #include "bayes_imitation/hal/robot_base.h"
 

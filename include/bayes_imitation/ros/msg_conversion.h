@@ -13,9 +13,9 @@
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/scan.h"
-#include "bayes_imitation/core/step_context.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/core/features/step_context.h"
 
 // Every conversion between ROS messages (REP-103: metres, radians) and the
 // core's ARIA units (mm, deg), in one place as cartographer_ros keeps them.

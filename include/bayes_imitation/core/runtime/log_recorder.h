@@ -6,11 +6,11 @@
 #include <optional>
 #include <string>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/learner.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/runtime/session.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 namespace bayes_imitation {
 

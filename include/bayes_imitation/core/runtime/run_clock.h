@@ -3,8 +3,8 @@
 
 #include <optional>
 
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/step_context.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/features/step_context.h"
 
 namespace bayes_imitation {
 

@@ -4,13 +4,13 @@
 #include <memory>
 #include <optional>
 
-#include "bayes_imitation/core/drive_arbiter.h"
-#include "bayes_imitation/core/policy.h"
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/runtime/run_clock.h"
-#include "bayes_imitation/core/scan.h"
-#include "bayes_imitation/core/step_context.h"
-#include "bayes_imitation/core/velocity_limiter.h"
+#include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/runtime/velocity_limiter.h"
 
 namespace bayes_imitation {
 
