@@ -1,7 +1,7 @@
 # imitation_node: teleop learning, autonomous run with takeover, rviz markers.
+# The library holds the rviz view and the parameters; the node converts and forwards.
 add_library(bayes_imitation_imitation_node
   ${CMAKE_CURRENT_LIST_DIR}/imitation_markers.cc
-  ${CMAKE_CURRENT_LIST_DIR}/imitation_node.cc
   ${CMAKE_CURRENT_LIST_DIR}/imitation_options.cc
 )
 target_include_directories(bayes_imitation_imitation_node PUBLIC
@@ -10,7 +10,7 @@ target_link_libraries(bayes_imitation_imitation_node PUBLIC
   bayes_imitation_ros_conversion bayes_imitation_ros_params bayes_imitation_core ${catkin_LIBRARIES})
 add_dependencies(bayes_imitation_imitation_node ${catkin_EXPORTED_TARGETS})
 
-add_executable(imitation_node ${CMAKE_CURRENT_LIST_DIR}/imitation_node_main.cc)
+add_executable(imitation_node ${CMAKE_CURRENT_LIST_DIR}/imitation_node.cc)
 target_link_libraries(imitation_node bayes_imitation_imitation_node)
 install(TARGETS bayes_imitation_imitation_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
