@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "bayes_imitation/core/explain.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/provenance.h"
+#include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/provenance.h"
 #include "fuzz_util.h"
 
 using namespace bayes_imitation;

@@ -13,7 +13,7 @@
 #include "bayes_imitation/arcos/arcos_codec.h"
 #include "bayes_imitation/arcos/arcos_params.h"
 #include "bayes_imitation/arcos/robot_world.h"
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/serial/pseudo_terminal.h"
 
 namespace bayes_imitation {
