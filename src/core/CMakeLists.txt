@@ -28,6 +28,7 @@ add_library(bayes_imitation_core
   io/model_file.cc
   io/robot_params.cc
   io/scan_log.cc
+  yaml_guard.cc  # (from main; the YAML guard of worlds and robot files)
   # runtime/: the one runtime step: the session, its run clock, who drives,
   # velocity limits, the log recorder
   runtime/drive_arbiter.cc

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -183,6 +184,38 @@ TEST(SimulateToolTest, SecondsOutOfRangeAreRejectedNotReportedAsTimedOut) {
   EXPECT_NE(r.output.find("outcome: timed_out after 0.5 s"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("scans 6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("simulated 0.5 s"), std::string::npos) << r.output;
+}
+
+// Box2D aborted (exit 134) on these worlds (issue 15); the loader names the
+// obstacle and the rule instead. (1 or 2: the exit code of a bad input file
+// is being unified elsewhere.)
+TEST(SimulateToolTest, ShapesBox2DCannotHoldAreAClearErrorNotAnAbort) {
+  const std::string script = kSource + "/worlds/scripts/scenario1_demo.txt";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"thin_box", ":7: obstacles[0].box.size_mm: obstacle 'sliver' is 1 x 400 mm, Box2D needs sides of at least 10 mm"},
+      {"tiny_triangle", ":7: obstacles[0].polygon_mm: obstacle 'crumb': vertices 0 and 1 are 2 mm apart"},
+      {"collinear_sliver", ":7: obstacles[0].polygon_mm: obstacle 'needle': polygon must be convex with no "
+                           "near-collinear vertex"},
+      {"thin_wall", ":4: arena.wall_thickness_mm: must be in [10, 10000], got 1"}};
+  for (const auto& [world, expected] : cases) {
+    const Result r =
+        Simulate("--world " + kSource + "/test/sim/invalid_worlds/" + world + ".yaml --script " + script);
+    EXPECT_TRUE(r.status == 1 || r.status == 2) << world << ": exit " << r.status << "\n" << r.output;
+    EXPECT_NE(r.output.find(world + ".yaml" + expected), std::string::npos) << r.output;
+  }
+}
+
+// 1e12 trials wrapped into a negative int ("must not be negative").
+TEST(EvaluateToolTest, TrialCountBeyondAnIntIsAClearError) {
+  FILE* pipe = popen((std::string(EVALUATE_BIN) + " --world scenario1 --model x --trials 1e12 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(output.find("--trials: 1e12 is more than 1000000"), std::string::npos) << output;
 }
 
 }  // namespace
