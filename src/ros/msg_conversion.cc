@@ -124,6 +124,17 @@ nav_msgs::Odometry OdometryFromPose(const Pose2D& pose, const Velocities& veloci
   return msg;
 }
 
+geometry_msgs::TransformStamped TransformFromOdometry(const nav_msgs::Odometry& odom) {
+  geometry_msgs::TransformStamped t;
+  t.header = odom.header;
+  t.child_frame_id = odom.child_frame_id;
+  t.transform.translation.x = odom.pose.pose.position.x;
+  t.transform.translation.y = odom.pose.pose.position.y;
+  t.transform.translation.z = odom.pose.pose.position.z;
+  t.transform.rotation = odom.pose.pose.orientation;
+  return t;
+}
+
 geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros::Time& stamp,
                                                  const std::string& parent, const std::string& child) {
   geometry_msgs::TransformStamped t;

@@ -67,6 +67,8 @@ TEST(NodeParamsTest, EveryNodeExitsWithCodeTwoNamingTheBadParameter) {
       {SIM_NODE_PATH, {"__name:=bad_sim", "_seed:=-3"}, "/bad_sim/seed: -3 must be >= 0"},
       {SIM_NODE_PATH, {"__name:=bad_sim_rate", "_odom_rate:=fast"}, "/bad_sim_rate/odom_rate: expected a number"},
       {URG_DRIVER_NODE_PATH, {"__name:=bad_urg", "_serial_baud:=fast"}, "/bad_urg/serial_baud: expected an integer"},
+      {P3DX_BASE_NODE_PATH, {"__name:=bad_p3dx", "_baud:=fast"}, "/bad_p3dx/baud: expected an integer"},
+      {P3DX_BASE_NODE_PATH, {"__name:=bad_p3dx_period", "_diagnostics_period:=0"}, "/bad_p3dx_period/diagnostics_period: 0 must be > 0"},
       {IMITATION_NODE_PATH, {"__name:=bad_imitation", "_mode:=fly"}, "/bad_imitation/mode: 'fly' is not learn or run"},
       {IMITATION_NODE_PATH,
        {"__name:=bad_imitation_timeout", "_mode:=learn", "_scan_timeout:=0", "_log:=" + TempPath("bad.log")},

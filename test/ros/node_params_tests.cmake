@@ -7,5 +7,6 @@ target_compile_definitions(node_params_test PRIVATE
   CELL_NODE_PATH="$<TARGET_FILE:cell_node>"
   SIM_NODE_PATH="$<TARGET_FILE:sim_node>"
   IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>"
-  URG_DRIVER_NODE_PATH="$<TARGET_FILE:urg_driver_node>")
-add_dependencies(node_params_test cell_node sim_node imitation_node urg_driver_node)
+  URG_DRIVER_NODE_PATH="$<TARGET_FILE:urg_driver_node>"
+  P3DX_BASE_NODE_PATH="$<TARGET_FILE:p3dx_base_node>")
+add_dependencies(node_params_test cell_node sim_node imitation_node urg_driver_node p3dx_base_node)
