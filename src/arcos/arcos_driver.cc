@@ -361,6 +361,7 @@ std::string ArcosDriver::Serve(serial::SerialPort* port, bool* served) {
     std::lock_guard<std::mutex> lock(mutex_);
     status_.state = ArcosDriverState::kConnected;
     status_.commanded_vel_mm_s = status_.commanded_rot_vel_deg_s = 0.0;
+    status_.motors_enabled = false;  // until this connection's first SIP says otherwise
     ++status_.connects;
   }
 

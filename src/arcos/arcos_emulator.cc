@@ -302,11 +302,13 @@ void ArcosEmulator::SendSip(Clock::time_point) {
     sip.sonars.push_back({n, static_cast<uint16_t>(std::lround(sonar[n] / p.range_conv_factor))});
   }
   next_sonar_ %= std::max<int>(1, static_cast<int>(sonar.size()));
-  sip.has_io = true;
-  sip.battery_x10 = static_cast<uint16_t>(std::lround(options_.battery_v * 10.0));
-  sip.charge_state = 0;
-  sip.rot_vel_x10 = static_cast<int16_t>(std::lround(b.rot_vel_deg_s * 10.0));
-  sip.fault_flags = 0;
+  sip.has_io = options_.arcos_blocks;
+  if (sip.has_io) {
+    sip.battery_x10 = static_cast<uint16_t>(std::lround(options_.battery_v * 10.0));
+    sip.charge_state = 0;
+    sip.rot_vel_x10 = static_cast<int16_t>(std::lround(b.rot_vel_deg_s * 10.0));
+    sip.fault_flags = 0;
+  }
 
   std::string packet = EncodePacket(EncodeSip(sip));
   int garbage = 0;

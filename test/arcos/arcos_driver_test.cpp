@@ -160,13 +160,17 @@ TEST(ArcosDriver, UnplugReconnectsAndNoStaleCommandReachesTheMotors) {
   ASSERT_TRUE(WaitUntil([&] { return driver.Status().state != ArcosDriverState::kConnected; }));
   // The robot, still open, stops on its own watchdog while nobody talks to it.
   ASSERT_TRUE(WaitUntil([&] { return robot.emulator().Counters().watchdog_stops >= 1; }));
-  ASSERT_TRUE(WaitUntil([&] { return driver.Status().connects == 2 && driver.Status().sips > 0; }));
+  // Reconnected: a SIP came on the second connection.
+  ASSERT_TRUE(WaitUntil([&] {
+    const ArcosStatus st = driver.Status();
+    return st.connects == 2 && st.last_reconnect_s > 0;
+  }));
   const ArcosStatus s = driver.Status();
   EXPECT_GE(s.already_open, 1);  // it answered SYNC0 with SIPs: closed, synced again
   EXPECT_GE(s.io_errors + s.timeouts, 1);
   EXPECT_GT(s.last_reconnect_s, 2.0);
-  EXPECT_EQ(robot.emulator().Counters().opens, 2);
-  ASSERT_TRUE(WaitUntil([&] { return driver.Status().motors_enabled; }));  // enabled again
+  ASSERT_TRUE(WaitUntil([&] { return robot.emulator().Counters().opens == 2; }));
+  ASSERT_TRUE(WaitUntil([&] { return robot.emulator().Counters().motors_enabled; }));  // enabled again
   // For two seconds after the reconnect the motors aim at zero: the command
   // given before the unplug never comes back.
   const auto until = Clock::now() + std::chrono::seconds(2);
@@ -230,6 +234,37 @@ TEST(ArcosDriver, MotorsServiceAndOdometryReset) {
   driver.SetVelocities(0, 0);
   driver.ResetOdometry();
   ASSERT_TRUE(WaitUntil([&] { return std::abs(driver.GetPose().x_mm) < 30; }));
+}
+
+TEST(ArcosDriver, OlderFirmwareAndAllSonarsInOneSip) {
+  // A SIP without ARCOS's blocks (rotation from the wheel speeds and
+  // DiffConvFactor, battery from the 1-byte field) carrying all 16 sonars.
+  EmulatedRobot robot([](ArcosEmulatorOptions* o) {
+    o->arcos_blocks = false;
+    o->sonars_per_sip = 16;
+    o->battery_v = 11.9;
+  });
+  ArcosDriver driver(Options(robot), robot.params());
+  driver.Start();
+  ASSERT_TRUE(WaitUntil([&] { return driver.Status().motors_enabled; }));
+  EXPECT_EQ(driver.Status().sonar_mm.size(), 16u);
+  EXPECT_NEAR(driver.Status().battery_v, 11.9, 1e-9);
+  // 10 deg/s: wheels at -/+ round(0.174533 / 0.0056) = 31 mm/s, read back as
+  // 31 * 0.0056 rad/s = 9.947 deg/s.
+  ASSERT_TRUE(WaitUntil([&] {
+    driver.SetVelocities(0, 10);
+    return std::abs(driver.GetRotVel() - 31 * 0.0056 * 180 / 3.14159265358979323846) < 1e-6;
+  }));
+  driver.SetVelocities(0, 0);
+}
+
+TEST(ArcosDriver, RobotWithoutSonars) {
+  EmulatedRobot robot([](ArcosEmulatorOptions* o) { o->sonars_per_sip = 0; });
+  ArcosDriver driver(Options(robot), robot.params());
+  driver.Start();
+  ASSERT_TRUE(WaitUntil([&] { return driver.Status().sips >= 5; }));
+  EXPECT_TRUE(driver.Status().sonar_mm.empty());
+  EXPECT_EQ(driver.Status().malformed, 0);
 }
 
 TEST(ArcosDriver, NoRobotNoCrashAndRetries) {

@@ -27,6 +27,9 @@ struct ArcosEmulatorOptions {
   double sip_period_s = 0.1;   // ARCOS sends a SIP every 100 ms
   double watchdog_s = 2.0;     // no packet for this long while open: stop
   int sonars_per_sip = 8;      // readings per SIP, going round the ring
+  // The blocks ARCOS adds after the sonars (I/O, BATTERYX10, ROTVEL, ...);
+  // false: a SIP as older P2OS firmware sends it.
+  bool arcos_blocks = true;
   // Raw counters at boot, to try the wrap-around (a robot's counters start anywhere).
   uint16_t boot_x = 0, boot_y = 0;
   int16_t boot_th = 0;
