@@ -26,3 +26,13 @@ if(TARGET policy_loop_robot_test)
   target_compile_definitions(policy_loop_robot_test PRIVATE
     BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The arcos_emulator executable itself (arguments, stdin commands, clean-up).
+catkin_add_gtest(arcos_emulator_main_test ${PROJECT_SOURCE_DIR}/test/arcos/arcos_emulator_main_test.cpp)
+if(TARGET arcos_emulator_main_test)
+  target_link_libraries(arcos_emulator_main_test bayes_imitation_arcos_emulator GTest::gtest_main)
+  target_compile_definitions(arcos_emulator_main_test PRIVATE
+    ARCOS_EMULATOR_PATH="$<TARGET_FILE:arcos_emulator>"
+    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(arcos_emulator_main_test arcos_emulator)
+endif()

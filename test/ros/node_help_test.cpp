@@ -41,6 +41,7 @@ TEST(NodeHelpTest, CellNode) { ExpectUsage(CELL_NODE_PATH, "cell_description"); 
 TEST(NodeHelpTest, SimNode) { ExpectUsage(SIM_NODE_PATH, "_world:="); }
 TEST(NodeHelpTest, ImitationNode) { ExpectUsage(IMITATION_NODE_PATH, "_mode:=learn|run"); }
 TEST(NodeHelpTest, UrgDriverNode) { ExpectUsage(URG_DRIVER_NODE_PATH, "serial_port"); }
+TEST(NodeHelpTest, P3dxBaseNode) { ExpectUsage(P3DX_BASE_NODE_PATH, "cmd_vel_timeout"); }
 TEST(NodeHelpTest, TeleopKeyboard) {
   ExpectUsage(std::string("/usr/bin/python3 ") + TELEOP_KEYBOARD_PATH, "_key_timeout:=");
 }

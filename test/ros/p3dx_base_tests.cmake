@@ -16,3 +16,5 @@ add_dependencies(p3dx_base_rostest p3dx_base_node ${${PROJECT_NAME}_EXPORTED_TAR
 # robot.launch's whole stack against arcos_emulator's two devices in one world.
 add_rostest(${PROJECT_SOURCE_DIR}/test/ros/robot_emulated.test DEPENDENCIES arcos_emulator
   p3dx_base_node urg_driver_node imitation_node)
+add_rostest(${PROJECT_SOURCE_DIR}/test/ros/robot_emulated_run.test DEPENDENCIES arcos_emulator
+  p3dx_base_node urg_driver_node imitation_node)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""robot.launch against arcos_emulator's two devices in one world: teleoperate
-forward and check that the URG's front range shrinks by what odom says was
-driven (one robot seen by both devices), then that imitation_node recorded
-the drive with the measured velocity."""
+"""robot.launch against arcos_emulator's two devices in one world. Learn mode
+(~mode learn): teleoperate forward and check that the URG's front range
+shrinks by what odom says was driven (one robot seen by both devices), then
+that imitation_node recorded the drive with the measured velocity. Run mode
+(~mode run): the robot drives itself from a model on the emulated devices."""
 
 import math
 import os
@@ -57,6 +58,8 @@ class RobotEmulatedTest(unittest.TestCase):
             return front_range(self.scan), self.odom.pose.pose.position.x
 
     def test_drive_is_seen_by_both_devices_and_recorded(self):
+        if rospy.get_param('~mode', 'learn') != 'learn':
+            self.skipTest('run mode')
         self.assertTrue(self.wait(lambda: self.scan is not None and self.odom is not None, 40),
                         'no scan or odom from the emulated robot')
         range0, x0 = self.settled()
@@ -80,6 +83,26 @@ class RobotEmulatedTest(unittest.TestCase):
             speeds = [float(line.split()[1].rstrip(',')) for line in f if line.startswith('velocities:')]
         self.assertTrue(any(abs(v - 250) < 25 for v in speeds),
                         'no record at 250 mm/s in %s (%d records)' % (log, len(speeds)))
+
+    def test_runs_by_itself(self):
+        if rospy.get_param('~mode', 'learn') != 'run':
+            self.skipTest('learn mode')
+        commands = []
+        rospy.Subscriber('cmd_vel', Twist, lambda m: commands.append(m))
+        self.assertTrue(self.wait(lambda: self.scan is not None and self.odom is not None, 40),
+                        'no scan or odom from the emulated robot')
+        with self.lock:
+            start = self.odom.pose.pose.position
+        # imitation_node decides on every scan; the base follows.
+        self.assertTrue(self.wait(lambda: any(abs(c.linear.x) > 0.01 or abs(c.angular.z) > 0.01
+                                              for c in commands), 20),
+                        'imitation_node sent no moving command')
+
+        def moved():
+            p = self.odom.pose.pose.position
+            return math.hypot(p.x - start.x, p.y - start.y) > 0.05 or \
+                abs(self.odom.twist.twist.angular.z) > 0.02
+        self.assertTrue(self.wait(moved, 20), 'the emulated base did not move')
 
 
 if __name__ == '__main__':
