@@ -23,7 +23,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-UrgEmulator::UrgEmulator(UrgEmulatorOptions options) : options_(std::move(options)) {
+UrgEmulator::UrgEmulator(UrgEmulatorOptions options)
+    : options_(std::move(options)), pty_(options_.link_path) {
   if (!options_.scene_mm.empty() && options_.scene_mm.size() != kMaxStep + 1) {
     throw std::invalid_argument("UrgEmulator: scene_mm must hold kMaxStep + 1 ranges");
   }
@@ -84,65 +85,19 @@ std::string UrgEmulator::SlavePath() const {
 }
 
 bool UrgEmulator::OpenDevice(std::string* error) {
-  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
-  if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
-    *error = std::string("posix_openpt failed: ") + std::strerror(errno);
-    if (master >= 0) ::close(master);
-    return false;
-  }
-  char name[128];
-  if (::ptsname_r(master, name, sizeof(name)) != 0) {
-    *error = std::string("ptsname failed: ") + std::strerror(errno);
-    ::close(master);
-    return false;
-  }
-  const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (slave < 0) {
-    *error = std::string(name) + ": cannot open: " + std::strerror(errno);
-    ::close(master);
-    return false;
-  }
-  // Raw from the start: no echo or line editing before the driver configures it.
-  termios tio;
-  ::tcgetattr(slave, &tio);
-  ::cfmakeraw(&tio);
-  ::tcsetattr(slave, TCSANOW, &tio);
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  ::fcntl(master, F_SETFD, FD_CLOEXEC);
-  if (!options_.link_path.empty()) {
-    const std::string temp = options_.link_path + ".new";
-    ::unlink(temp.c_str());
-    if (::symlink(name, temp.c_str()) != 0 || ::rename(temp.c_str(), options_.link_path.c_str()) != 0) {
-      *error = options_.link_path + ": cannot create symlink: " + std::strerror(errno);
-      ::close(slave);
-      ::close(master);
-      return false;
-    }
-  }
+  if (!pty_.Open(error)) return false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    master_fd_ = master;
-    slave_fd_ = slave;
-    slave_path_ = name;
+    slave_path_ = pty_.slave_path();
   }
   ++devices_created_;
-  if (options_.on_device) options_.on_device(name);
+  if (options_.on_device) options_.on_device(pty_.slave_path());
   return true;
 }
 
 void UrgEmulator::CloseDevice() {
+  pty_.Close();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (master_fd_ < 0) return;
-  if (!options_.link_path.empty()) {
-    char target[256];
-    const ssize_t n = ::readlink(options_.link_path.c_str(), target, sizeof(target) - 1);
-    if (n > 0 && std::string(target, static_cast<size_t>(n)) == slave_path_) {
-      ::unlink(options_.link_path.c_str());
-    }
-  }
-  ::close(slave_fd_);
-  ::close(master_fd_);
-  master_fd_ = slave_fd_ = -1;
   slave_path_.clear();
 }
 
@@ -230,19 +185,7 @@ uint32_t UrgEmulator::TimestampMs(Clock::time_point now) const {
 
 void UrgEmulator::Send(const std::string& data) {
   // A real serial line drops bytes nobody reads; give a slow reader 200 ms.
-  const auto deadline = Clock::now() + std::chrono::milliseconds(200);
-  size_t done = 0;
-  while (done < data.size() && !stop_) {
-    const ssize_t n = ::write(master_fd_, data.data() + done, data.size() - done);
-    if (n > 0) {
-      done += static_cast<size_t>(n);
-      continue;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EINTR) return;
-    if (Clock::now() > deadline) return;
-    pollfd pfd{master_fd_, POLLOUT, 0};
-    ::poll(&pfd, 1, 20);
-  }
+  pty_.Write(data, 200);
 }
 
 void UrgEmulator::Reply(const std::string& echo, const std::string& status,
@@ -452,11 +395,11 @@ void UrgEmulator::Run() {
       const auto until = std::chrono::duration_cast<std::chrono::milliseconds>(next_scan_ - now);
       timeout_ms = static_cast<int>(std::clamp<long long>(until.count(), 0, 20));
     }
-    pollfd pfd{master_fd_, POLLIN, 0};
+    pollfd pfd{pty_.master_fd(), POLLIN, 0};
     const int ready = ::poll(&pfd, 1, timeout_ms);
     if (ready > 0 && (pfd.revents & POLLIN)) {
       char chunk[512];
-      const ssize_t n = ::read(master_fd_, chunk, sizeof(chunk));
+      const ssize_t n = ::read(pty_.master_fd(), chunk, sizeof(chunk));
       if (n > 0 && !silent) input_.append(chunk, static_cast<size_t>(n));
     }
     if (silent) {

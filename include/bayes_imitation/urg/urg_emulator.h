@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "bayes_imitation/serial/pseudo_terminal.h"
 #include "bayes_imitation/urg/scip_codec.h"
 
 namespace bayes_imitation {
@@ -99,8 +100,7 @@ class UrgEmulator {
   bool WaitFor(double seconds);  // false if stopped meanwhile
 
   const UrgEmulatorOptions options_;
-  int master_fd_ = -1;
-  int slave_fd_ = -1;  // held open so the master never sees a hang-up
+  serial::PseudoTerminal pty_;  // the device (shared with arcos_emulator)
   std::string slave_path_;
   mutable std::mutex mutex_;  // guards slave_path_ and the fault counters
   std::condition_variable wake_;
