@@ -12,7 +12,7 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/io/scan_log.h"
 
 #include "bayes_imitation/ros/msg_conversion.h"
 

@@ -18,11 +18,11 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/explain.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/scan_log.h"
-#include "bayes_imitation/core/welford.h"
+#include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/core/learning/welford.h"
 #include "core_test_util.h"
 
 #ifndef LEARN_EXE

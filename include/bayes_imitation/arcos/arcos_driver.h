@@ -15,8 +15,8 @@
 #include "bayes_imitation/arcos/arcos_codec.h"
 #include "bayes_imitation/arcos/arcos_params.h"
 #include "bayes_imitation/arcos/odometry.h"
-#include "bayes_imitation/core/pose.h"
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/hal/robot_base.h"
 
 namespace bayes_imitation {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bayes_imitation/arcos/arcos_params.h"
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/sim/laser.h"
 #include "bayes_imitation/sim/simulator.h"
 #include "bayes_imitation/sim/world.h"
