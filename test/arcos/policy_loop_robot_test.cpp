@@ -9,9 +9,10 @@
 
 #include "arcos_test_util.h"
 #include "bayes_imitation/arcos/arcos_driver.h"
-#include "bayes_imitation/core/cell_table.h"
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/policy.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/hal/policy_loop.h"
 #include "bayes_imitation/urg/urg_driver.h"
 #include "bayes_imitation/urg/urg_emulator.h"
@@ -22,14 +23,14 @@ namespace {
 
 // Every cell saw (300 mm/s, 10 deg/s) twice: zero variance, so every
 // decision is exactly that (as test/sim/policy_loop_test.cpp).
-Policy ConstantPolicy() {
+std::unique_ptr<Policy> ConstantPolicy() {
   std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel("paper");
   CellTable table(model->CellCount());
   for (int cell = 0; cell < model->CellCount(); ++cell) {
     table.Add(cell, 300, 10);
     table.Add(cell, 300, 10);
   }
-  return Policy(model, table, PolicyOptions());
+  return std::make_unique<Policy>(model, table, PolicyOptions());
 }
 
 TEST(PolicyLoopOnTheRobotPath, DrivesTheEmulatedP3dxFromUrgScans) {
@@ -61,15 +62,19 @@ TEST(PolicyLoopOnTheRobotPath, DrivesTheEmulatedP3dxFromUrgScans) {
   EXPECT_GT(ahead, 1700);
   EXPECT_LT(ahead, 2000);
 
-  Policy policy = ConstantPolicy();
-  PolicyLoop loop(&policy, &laser, &base);
+  Session session(ConstantPolicy(), SessionOptions());
+  PolicyLoop loop(&session, &laser, &base);
   const Pose2D start = robot.world().State().true_pose;
   int decisions = 0;
   ASSERT_TRUE(WaitUntil([&] {
-    if (const auto d = loop.Step()) {
+    if (const auto step = loop.Step()) {
       ++decisions;
-      EXPECT_EQ(d->trans_mm_s, 300);
-      EXPECT_EQ(d->rot_deg_s, 10);
+      EXPECT_TRUE(step->decision);
+      EXPECT_TRUE(step->command);
+      if (step->command) {
+        EXPECT_EQ(step->command->trans_mm_s, 300);
+        EXPECT_EQ(step->command->rot_deg_s, 10);
+      }
     }
     return std::abs(base.GetVel() - 300) < 1.0 && std::abs(base.GetRotVel() - 10) < 0.2;
   }));
