@@ -123,6 +123,23 @@ TEST(ArcosEmulator, OdometryCountersWrapAt15Bits) {
   client.Send(IntCommandPacket(cmd::kVel, 0));
 }
 
+TEST(ArcosEmulator, StallBitsOnABump) {
+  // The box's east wall is 2 m ahead of the robot: drive into it.
+  EmulatedRobot robot;
+  RawClient client(robot.link());
+  client.Handshake();
+  client.Send(IntCommandPacket(cmd::kEnable, 1));
+  StandardSip sip;
+  ASSERT_TRUE(WaitUntil([&] {
+    client.Send(IntCommandPacket(cmd::kVel, 600));
+    sip = client.NextSip();
+    return sip.left_stalled() && sip.right_stalled();
+  }, 30));
+  EXPECT_TRUE(robot.world().State().bumped);
+  EXPECT_GT(robot.world().State().true_pose.x_mm, 3500);  // at the wall, x = 4000 less half the robot
+  client.Send(IntCommandPacket(cmd::kVel, 0));
+}
+
 TEST(ArcosEmulator, FaultCommands) {
   EmulatedRobot robot;
   std::string message;
