@@ -6,13 +6,13 @@
 #   sanitized libraries (target sanitized_tests, run by ctest): scripts/test
 #   --sanitize. Every sanitizer report aborts, so a report fails the test.
 cmake_minimum_required(VERSION 3.16)
+# -O1 with line tables: what the sanitizers' documentation recommends, and
+# faster to compile than -O2 -g (CI builds all of it).
+set(CMAKE_CXX_FLAGS_INIT "-O1 -gline-tables-only")
 project(bayes_imitation_fuzz CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
 get_filename_component(REPO ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
 find_package(yaml-cpp REQUIRED)
