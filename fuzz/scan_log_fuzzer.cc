@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "fuzz_util.h"
 
 using namespace bayes_imitation;

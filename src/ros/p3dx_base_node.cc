@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "bayes_imitation/core/robot_params.h"
+#include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 
 namespace bayes_imitation {
@@ -191,10 +191,10 @@ void P3dxBaseNode::HandleCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
 void P3dxBaseNode::PublishSip(const arcos::ArcosStatus& s) {
   // Runs in the driver thread; Publisher::publish and sendTransform are thread-safe.
   const ros::Time stamp = ros::Time::now();
-  const nav_msgs::Odometry odom = OdometryFromPose(s.pose, s.vel_mm_s, s.rot_vel_deg_s, stamp,
+  const nav_msgs::Odometry odom = OdometryFromPose(s.pose, {s.vel_mm_s, s.rot_vel_deg_s}, stamp,
                                                    options_.odom_frame, options_.base_frame);
   odom_pub_.publish(odom);
-  if (options_.publish_tf) tf_.sendTransform(TransformFromOdometry(odom));
+  if (options_.publish_tf) tf_.sendTransform(TransformFromPose(s.pose, stamp, options_.odom_frame, options_.base_frame));
   std_msgs::Float64 battery;
   battery.data = s.battery_v;
   battery_pub_.publish(battery);

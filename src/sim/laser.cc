@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "bayes_imitation/core/scan_resampling.h"
+#include "bayes_imitation/core/features/scan_resampling.h"
 
 namespace bayes_imitation {
 namespace sim {

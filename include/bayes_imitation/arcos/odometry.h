@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "bayes_imitation/arcos/arcos_params.h"
-#include "bayes_imitation/core/pose.h"
+#include "bayes_imitation/core/features/pose.h"
 
 namespace bayes_imitation {
 namespace arcos {
