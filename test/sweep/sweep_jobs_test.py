@@ -91,7 +91,10 @@ class SweepJobsTest(unittest.TestCase):
         second = self.run_jobs(jobs, resume=True)
         self.assertTrue(all(r.ok for r in second.values()))
         self.assertTrue(second["one"].resumed)
-        self.assertEqual(self.runs(), ["one", "two", "two", "two", "three"])
+        # The first sweep runs one and two side by side (either may start first),
+        # two twice (the retry); the resumed sweep runs only two, then three.
+        self.assertEqual(sorted(self.runs()[:3]), ["one", "two", "two"])
+        self.assertEqual(self.runs()[3:], ["two", "three"])
         self.assertEqual(self.read("three.txt"), "2\n")
         # A finished job whose output has gone is run again.
         os.remove(os.path.join(self.work, "one.txt"))
