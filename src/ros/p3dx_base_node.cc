@@ -10,6 +10,7 @@
 
 #include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/ros/msg_conversion.h"
+#include "bayes_imitation/ros/node_params.h"
 
 namespace bayes_imitation {
 namespace {
@@ -30,51 +31,39 @@ diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
   return Entry(key, text.str());
 }
 
-// Reads ~name into `value` if set; false with a message if it has the wrong
-// type (as urg_driver_node reads its parameters).
-template <typename T>
-bool ReadParam(const ros::NodeHandle& pnh, const std::string& name, const char* type, T* value,
-               std::string* error) {
-  if (!pnh.hasParam(name)) return true;
-  if (pnh.getParam(name, *value)) return true;
-  *error = "parameter " + pnh.resolveName(name) + " must be " + type;
-  return false;
-}
-
 }  // namespace
 
-std::string ReadP3dxNodeOptions(const ros::NodeHandle& pnh, const std::string& default_robot_file,
-                                P3dxNodeOptions* options, arcos::ArcosParams* params) {
+P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh,
+                                    const std::string& default_robot_file,
+                                    arcos::ArcosParams* params) {
+  const ParamReader p(pnh);
   P3dxNodeOptions o;
-  o.robot_file = default_robot_file;
   arcos::ArcosDriverOptions& d = o.driver;
-  std::string error;
-  const bool read =
-      ReadParam(pnh, "port", "a string", &d.port, &error) &&
-      ReadParam(pnh, "baud", "an integer", &d.baud, &error) &&
-      ReadParam(pnh, "cmd_vel_timeout", "a number (s)", &d.command_timeout_s, &error) &&
-      ReadParam(pnh, "robot_file", "a string", &o.robot_file, &error) &&
-      ReadParam(pnh, "odom_frame", "a string", &o.odom_frame, &error) &&
-      ReadParam(pnh, "base_frame", "a string", &o.base_frame, &error) &&
-      ReadParam(pnh, "publish_tf", "a boolean", &o.publish_tf, &error) &&
-      ReadParam(pnh, "sip_timeout", "a number (s)", &d.sip_timeout_s, &error) &&
-      ReadParam(pnh, "reconnect_max", "a number (s)", &d.reconnect_max_s, &error) &&
-      ReadParam(pnh, "diagnostics_period", "a number (s)", &o.diagnostics_period_s, &error);
-  if (!read) return error;
-  if (o.robot_file.empty()) return "parameter " + pnh.resolveName("robot_file") + " is empty";
+  d.port = p.String("port", d.port);
+  d.baud = p.Int("baud", d.baud);
+  d.command_timeout_s = p.Number("cmd_vel_timeout", d.command_timeout_s, NumberRange::kPositive);
+  o.robot_file = p.String("robot_file", default_robot_file);
+  o.odom_frame = p.String("odom_frame", o.odom_frame);
+  o.base_frame = p.String("base_frame", o.base_frame);
+  o.publish_tf = p.Bool("publish_tf", o.publish_tf);
+  d.sip_timeout_s = p.Number("sip_timeout", d.sip_timeout_s, NumberRange::kPositive);
+  d.reconnect_max_s = p.Number("reconnect_max", d.reconnect_max_s, NumberRange::kPositive);
+  o.diagnostics_period_s =
+      p.Number("diagnostics_period", o.diagnostics_period_s, NumberRange::kPositive);
+  if (o.robot_file.empty()) p.Fail("robot_file", "is empty");
+  if (o.odom_frame.empty()) p.Fail("odom_frame", "is empty");
+  if (o.base_frame.empty()) p.Fail("base_frame", "is empty");
   try {
     d = arcos::WithRobotLimits(d, LoadRobotParams(o.robot_file));
     *params = arcos::LoadArcosParams(o.robot_file);
   } catch (const std::exception& e) {
-    return "parameter " + pnh.resolveName("robot_file") + ": " + e.what();
+    p.Fail("robot_file", e.what());
   }
   d.reconnect_max_s = std::max(d.reconnect_max_s, d.reconnect_initial_s);
-  error = arcos::ValidateOptions(d);
-  if (error.empty() && (o.odom_frame.empty() || o.base_frame.empty())) error = "frames must not be empty";
-  if (error.empty() && !(o.diagnostics_period_s > 0)) error = "diagnostics_period must be positive";
-  if (!error.empty()) return pnh.getNamespace() + ": " + error;
-  *options = o;
-  return "";
+  // The driver's own rules (baud rates, ...) name the parameter.
+  const std::string error = arcos::ValidateOptions(d);
+  if (!error.empty()) throw ParameterError(pnh.getNamespace() + ": " + error);
+  return o;
 }
 
 sensor_msgs::PointCloud ToSonarCloud(const arcos::ArcosStatus& status,

@@ -4,7 +4,7 @@ target_include_directories(bayes_imitation_p3dx_base_node PUBLIC
   ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS}
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 target_link_libraries(bayes_imitation_p3dx_base_node PUBLIC
-  bayes_imitation_arcos bayes_imitation_ros_conversion ${catkin_LIBRARIES})
+  bayes_imitation_arcos bayes_imitation_ros_conversion bayes_imitation_ros_params ${catkin_LIBRARIES})
 add_dependencies(bayes_imitation_p3dx_base_node ${catkin_EXPORTED_TARGETS}
   ${${PROJECT_NAME}_EXPORTED_TARGETS})
 

@@ -35,12 +35,13 @@ struct P3dxNodeOptions {
 
 // Reads ~port, ~baud, ~cmd_vel_timeout, ~robot_file, ~odom_frame,
 // ~base_frame, ~publish_tf, ~sip_timeout, ~reconnect_max,
-// ~diagnostics_period; the robot file's limits go to the driver.
-// `default_robot_file` is used when ~robot_file is not set. Returns "" or
-// what is invalid (naming the parameter or the file, line and key).
-std::string ReadP3dxNodeOptions(const ros::NodeHandle& private_nh,
-                                const std::string& default_robot_file, P3dxNodeOptions* options,
-                                arcos::ArcosParams* params);
+// ~diagnostics_period with the nodes' ParamReader; the robot file's limits
+// go to the driver and its arcos block to `params`. `default_robot_file` is
+// used when ~robot_file is not set. Throws ParameterError naming the
+// parameter (and the file, line and key of a bad robot file).
+P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& private_nh,
+                                    const std::string& default_robot_file,
+                                    arcos::ArcosParams* params);
 
 // The sonar readings as a point cloud in the base frame: each transducer's
 // echo point at its place on the ring (RosAria's sonar topic).

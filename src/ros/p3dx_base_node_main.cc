@@ -5,6 +5,7 @@
 #include <ros/package.h>
 #include <ros/ros.h>
 
+#include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
 #include "p3dx_base_node.h"
 
@@ -39,11 +40,11 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   bayes_imitation::P3dxNodeOptions options;
   bayes_imitation::arcos::ArcosParams params;
-  const std::string error =
-      bayes_imitation::ReadP3dxNodeOptions(pnh, DefaultRobotFile(), &options, &params);
-  if (!error.empty()) {
-    ROS_FATAL("p3dx_base_node: invalid parameter: %s", error.c_str());
-    return 1;
+  try {
+    options = bayes_imitation::ReadP3dxNodeOptions(pnh, DefaultRobotFile(), &params);
+  } catch (const bayes_imitation::ParameterError& e) {
+    ROS_FATAL("p3dx_base_node: %s", e.what());
+    return bayes_imitation::kBadParameterExit;
   }
   const auto& d = options.driver;
   ROS_INFO(
