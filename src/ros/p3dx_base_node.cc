@@ -33,23 +33,21 @@ diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
 
 }  // namespace
 
-P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh,
-                                    const std::string& default_robot_file,
+P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh, const std::string& default_robot_file,
                                     arcos::ArcosParams* params) {
   const ParamReader p(pnh);
   P3dxNodeOptions o;
   arcos::ArcosDriverOptions& d = o.driver;
   d.port = p.String("port", d.port);
   d.baud = p.Int("baud", d.baud);
-  d.command_timeout_s = p.Number("cmd_vel_timeout", d.command_timeout_s, NumberRange::kPositive);
+  d.command_timeout_s = p.Number("cmd_vel_timeout", d.command_timeout_s);
   o.robot_file = p.String("robot_file", default_robot_file);
   o.odom_frame = p.String("odom_frame", o.odom_frame);
   o.base_frame = p.String("base_frame", o.base_frame);
   o.publish_tf = p.Bool("publish_tf", o.publish_tf);
-  d.sip_timeout_s = p.Number("sip_timeout", d.sip_timeout_s, NumberRange::kPositive);
-  d.reconnect_max_s = p.Number("reconnect_max", d.reconnect_max_s, NumberRange::kPositive);
-  o.diagnostics_period_s =
-      p.Number("diagnostics_period", o.diagnostics_period_s, NumberRange::kPositive);
+  d.sip_timeout_s = p.Number("sip_timeout", d.sip_timeout_s);
+  d.reconnect_max_s = p.Number("reconnect_max", d.reconnect_max_s);
+  o.diagnostics_period_s = p.Number("diagnostics_period", o.diagnostics_period_s, NumberRange::kPositive);
   if (o.robot_file.empty()) p.Fail("robot_file", "is empty");
   if (o.odom_frame.empty()) p.Fail("odom_frame", "is empty");
   if (o.base_frame.empty()) p.Fail("base_frame", "is empty");
@@ -60,7 +58,7 @@ P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh,
     p.Fail("robot_file", e.what());
   }
   d.reconnect_max_s = std::max(d.reconnect_max_s, d.reconnect_initial_s);
-  // The driver's own rules (baud rates, ...) name the parameter.
+  // The driver's own rules (baud rates, timeouts) name the parameter.
   const std::string error = arcos::ValidateOptions(d);
   if (!error.empty()) throw ParameterError(pnh.getNamespace() + ": " + error);
   return o;
@@ -172,9 +170,8 @@ P3dxBaseNode::~P3dxBaseNode() {
 }
 
 void P3dxBaseNode::HandleCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
-  double trans_mm_s = 0.0, rot_deg_s = 0.0;
-  TwistToMmDeg(*msg, &trans_mm_s, &rot_deg_s);
-  driver_->SetVelocities(trans_mm_s, rot_deg_s);
+  const Velocities command = VelocitiesFromTwist(*msg);
+  driver_->SetVelocities(command.trans_mm_s, command.rot_deg_s);
 }
 
 void P3dxBaseNode::PublishSip(const arcos::ArcosStatus& s) {

@@ -57,6 +57,8 @@ nav_msgs::Odometry OdometryFromPose(const Pose2D& pose, const Velocities& veloci
                                     const ros::Time& stamp, const std::string& frame,
                                     const std::string& child_frame);
 
+// The tf transform odom -> base_link an Odometry message describes.
+geometry_msgs::TransformStamped TransformFromOdometry(const nav_msgs::Odometry& odom);
 // A tf transform parent -> child from a pose (mm, deg).
 geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros::Time& stamp,
                                                  const std::string& parent, const std::string& child);
