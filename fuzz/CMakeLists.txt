@@ -100,7 +100,7 @@ if(SANITIZED_TESTS)
   endfunction()
   foreach(unit cell_table conflict explain learn_from_source learner model_file paper_feature_model policy
           provenance scan_log scan_resampling welford extended_models phase_feature_model policy_extensions
-          side_weighted_feature_model drive_arbiter velocity_limiter)
+          side_weighted_feature_model drive_arbiter velocity_limiter session)
     sanitized_test(core_${unit}_test core/${unit}_test.cpp fuzz_core)
   endforeach()
   foreach(unit diff_drive laser policy_loop robot_params simulator velocity_script world)
