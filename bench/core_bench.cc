@@ -1,7 +1,7 @@
 // core_bench: the core's speed targets (issue 3).
 //   BM_Features        scan -> cell (paper model)         target >= 10 M scans/s
 //   BM_PolicyStep      scan -> cell -> sampled velocities target <= 200 ns
-//   BM_ParseAndLearn   100 MB scan log -> CellTable       target >= 200 k records/s
+//   BM_ParseAndLearn   100 MB scan log -> model (learn)     target >= 200 k records/s
 // The log is generated into /tmp when the program starts and deleted at exit.
 #include <unistd.h>
 
@@ -111,10 +111,12 @@ void BM_ParseAndLearn(benchmark::State& state) {
   auto model = std::make_shared<PaperFeatureModel>();
   int64_t records = 0;
   for (auto _ : state) {
+    // The path `learn` takes: one teaching session with provenance.
     ScanLogReader reader(LogPath());
-    Learner learner(model);
-    const ModelInput input = LearnFromSource(&reader, &learner);
-    benchmark::DoNotOptimize(learner.table().SeenCells());
+    Model learned(model);
+    learned.has_provenance = true;
+    const ModelInput& input = LearnSession(&reader, &learned);
+    benchmark::DoNotOptimize(learned.table.SeenCells());
     records += input.records;
   }
   state.SetItemsProcessed(records);

@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   const pid_t master = Spawn({"rosmaster", "--core", "-p", std::to_string(port)});
 
   // r[60] = 800 mm: cones 2 (a, beams 54..79) then 0 (b), D = 6: cell 150 + A(2, 0) = 160.
-  bayes_imitation::Model model;
+  bayes_imitation::Model model = bayes_imitation::Model::Named("paper");
   using bayes_imitation::Welford;
   model.table.Mutable(160).translation_mm_s = Welford::FromMoments(100, 300, 2.5e5);
   model.table.Mutable(160).rotation_deg_s = Welford::FromMoments(100, 10, 1e4);

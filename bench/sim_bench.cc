@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"

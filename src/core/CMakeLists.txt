@@ -1,12 +1,14 @@
 # bayes_imitation_core: features, CPT, policy, logs, model files, one folder per
 # concern (src/core/X/ beside include/bayes_imitation/core/X/).
 # C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
-add_library(bayes_imitation_core
+# SHARED, never static: the feature models register themselves from static
+# initialisers, which a static archive would drop with the unreferenced objects.
+add_library(bayes_imitation_core SHARED
   # features/: scan -> cell: the feature models and their registry
-  features/cell_tracker.cc
+  features/feature_model.cc
+  features/feature_model_registry.cc
   features/cones_feature_model.cc
   features/config_feature_model.cc
-  features/feature_model_factory.cc
   features/memory_feature_model.cc
   features/mixture_feature_model.cc
   features/paper_feature_model.cc
@@ -17,6 +19,7 @@ add_library(bayes_imitation_core
   learning/cell_table.cc
   learning/learn_from_source.cc
   learning/learner.cc
+  learning/model.cc
   learning/provenance.cc
   learning/welford.cc
   # inference/: the policy: a decision from a scan and a model

@@ -200,8 +200,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
 
 std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model& model,
                                        const EvaluationOptions& options) {
-  std::shared_ptr<const FeatureModelInterface> features = CreateFeatureModel(model.feature_model);
-  if (!features) throw std::invalid_argument("unknown feature model '" + model.feature_model + "'");
+  const std::shared_ptr<const FeatureModelInterface>& features = model.shared_features();
   if (options.trials < 0) throw std::invalid_argument("trials must not be negative");
   const Route route = RouteForWorld(world);
   const ClearanceMap clearance(world);

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/experiments/clearance.h"
@@ -27,8 +27,7 @@ class Session {
         options_(options),
         route_(RouteForWorld(world)),
         clearance_(world),
-        features_(CreateFeatureModel(options.feature_model)) {
-    if (!features_) throw std::invalid_argument("unknown feature model '" + options.feature_model + "'");
+        features_(CreateFeatureModel(options.feature_model)) {  // throws for an unknown name
     learner_ = std::make_unique<Learner>(features_);
     if (!options.log_path.empty()) log_ = std::make_unique<ScanLogWriter>(options.log_path);
     for (size_t i = 1; i < options.budgets_min.size(); ++i) {
@@ -187,9 +186,7 @@ class Session {
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;
     const size_t next = snapshots_.size();
     if (next < options_.budgets_min.size() && stats_.operator_s >= options_.budgets_min[next] * 60.0 - 1e-9) {
-      TeachingSnapshot snapshot;
-      snapshot.budget_min = options_.budgets_min[next];
-      snapshot.model.feature_model = features_->Name();
+      TeachingSnapshot snapshot{options_.budgets_min[next], Model(features_), {}};
       snapshot.model.table = learner_->table();
       ModelInput input;
       input.path = options_.log_path.empty() ? "scripted operator (not logged)" : options_.log_path;

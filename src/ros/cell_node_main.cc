@@ -12,7 +12,7 @@
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_usage.h"
 
@@ -33,11 +33,11 @@ int main(int argc, char** argv) {
   ros::NodeHandle private_node("~");
 
   const std::string model_name = private_node.param<std::string>("feature_model", "paper");
-  const std::unique_ptr<bayes_imitation::FeatureModelInterface> model =
-      bayes_imitation::CreateFeatureModel(model_name);
-  if (!model) {
-    ROS_FATAL("cell_node: unknown ~feature_model '%s' (known: %s)", model_name.c_str(),
-              bayes_imitation::KnownFeatureModelNames().c_str());
+  std::shared_ptr<const bayes_imitation::FeatureModelInterface> model;
+  try {
+    model = bayes_imitation::CreateFeatureModel(model_name);
+  } catch (const bayes_imitation::UnknownFeatureModelError& e) {
+    ROS_FATAL("cell_node: ~feature_model: %s", e.what());
     return 1;
   }
   ROS_INFO("cell_node: feature_model=%s (%d cells)", model_name.c_str(), model->CellCount());

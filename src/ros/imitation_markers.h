@@ -9,6 +9,7 @@
 
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/runtime/drive_arbiter.h"
+#include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 
@@ -23,8 +24,9 @@ struct ImitationMarkerInput {
   // frame the text follows the robot; in the world's frame it stays put.
   std::string text_frame = "base_link";
   double text_x_m = 0.0, text_y_m = 0.0, text_z_m = 0.8;
-  // The paper model's cone minima and chosen cones; nullopt: the scan has no cell.
-  std::optional<PaperFeatureModel::Features> features;
+  // The cone minima and chosen cones of a model with a cone view
+  // (FeatureModelInterface::ConeView()); nullopt: none, or the scan has no cell.
+  std::optional<ConeFeatures> features;
   // The cell the text describes and its description (any feature model).
   std::optional<int> cell;
   std::string cell_description;

@@ -10,6 +10,7 @@
 #include <tf2/utils.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/ros/msg_conversion.h"
@@ -40,29 +41,24 @@ ImitationNode::ImitationNode(const ImitationOptions& options, ros::NodeHandle no
   const bool run = options_.mode == ImitationMode::kRun;
   if (run) {
     Model model = LoadModel(options_.model_path);  // throws ModelFileError naming file and line
-    std::shared_ptr<FeatureModelInterface> feature_model = CreateFeatureModel(model.feature_model);
-    if (!feature_model) {
-      throw std::runtime_error(options_.model_path + ": feature_model: unknown model '" +
-                               model.feature_model + "'");
-    }
-    feature_model_ = feature_model;
+    feature_model_ = model.shared_features();
     policy_ = std::make_unique<Policy>(feature_model_, model.table, options_.policy);
     explainer_ = std::make_unique<DecisionExplainer>(model);
     const std::string sessions =
         model.has_provenance ? std::to_string(model.inputs.size()) + " teaching session(s)"
                              : "no provenance (explanations say 'unknown')";
     ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen, %s", options_.model_path.c_str(),
-             model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount(),
+             model.feature_model_name().c_str(), model.table.SeenCells(), model.table.CellCount(),
              sessions.c_str());
     if (feature_model_->NeedsOdometry()) {
       ROS_INFO("Feature model %s bins the odometry pose: it needs nav_msgs/Odometry on '%s'",
-               model.feature_model.c_str(), node_handle_.resolveName("odom").c_str());
+               model.feature_model_name().c_str(), node_handle_.resolveName("odom").c_str());
     }
   } else {
     feature_model_ = CreateFeatureModel(options_.feature_model);  // checked by the options
     live_learner_ = std::make_unique<Learner>(feature_model_);
   }
-  paper_model_ = dynamic_cast<const PaperFeatureModel*>(feature_model_.get());
+  cone_view_ = feature_model_->ConeView();
   std::error_code no_file;
   const uintmax_t existing_bytes = std::filesystem::file_size(options_.log_path, no_file);
   if (!no_file && existing_bytes > 0 && !options_.overwrite_log) {
@@ -258,7 +254,7 @@ void ImitationNode::PublishMarkers(const Scan& scan, const sensor_msgs::LaserSca
   input.text_x_m = options_.text_x_m;
   input.text_y_m = options_.text_y_m;
   input.text_z_m = options_.text_z_m;
-  if (paper_model_) input.features = paper_model_->Compute(scan);
+  if (cone_view_) input.features = cone_view_->ConesOf(scan);
   if (decision) {
     input.cell = decision->scan_cell;
   } else {
@@ -291,11 +287,9 @@ bool ImitationNode::LearnOnExit() {
     // Learn from the log as written (integer XY pairs), exactly as the learn
     // tool would from the same file: one teaching session, with provenance.
     ScanLogReader reader(options_.log_path);
-    Model model;
-    model.feature_model = feature_model_->Name();
-    model.table = CellTable(feature_model_->CellCount());
+    Model model(feature_model_);
     model.has_provenance = true;
-    const ModelInput input = LearnSession(&reader, *feature_model_, &model);
+    const ModelInput input = LearnSession(&reader, &model);
     SaveModel(options_.model_path, model);
     ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen",
              options_.model_path.c_str(), static_cast<long long>(input.records),

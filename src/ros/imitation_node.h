@@ -16,7 +16,7 @@
 #include "bayes_imitation/core/explain/explain.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/learning/learner.h"
-#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/runtime/velocity_limiter.h"
@@ -73,7 +73,7 @@ class ImitationNode {
   const ImitationOptions options_;
   ros::NodeHandle node_handle_;
   std::shared_ptr<const FeatureModelInterface> feature_model_;
-  const PaperFeatureModel* paper_model_ = nullptr;  // for the cones; null for other models
+  const ConeViewInterface* cone_view_ = nullptr;    // the rviz cones; null for other models
   std::unique_ptr<Policy> policy_;                  // run mode only
   std::unique_ptr<DecisionExplainer> explainer_;    // run mode only
   std::unique_ptr<Learner> live_learner_;           // learn mode: statistics shown in rviz

@@ -7,6 +7,7 @@
 
 #include <ros/package.h>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/io/robot_params.h"
 
 namespace bayes_imitation {
@@ -109,9 +110,10 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   options.learn_on_exit = ReadBool(nh, "learn_on_exit", false);
   options.model_path = ReadString(nh, "model", "");
   options.feature_model = ReadString(nh, "feature_model", kDefaultFeatureModel);
-  if (!CreateFeatureModel(options.feature_model)) {
+  if (!FeatureModelRegistry::Instance().Find(options.feature_model)) {
     throw ImitationOptionsError("parameter " + nh.resolveName("feature_model") + ": unknown model '" +
-                                options.feature_model + "' (known: " + KnownFeatureModelNames() + ")");
+                                options.feature_model + "' (known: " +
+                                FeatureModelRegistry::Instance().NamesText() + ")");
   }
   if (options.model_path.empty() && (!learn || options.learn_on_exit)) {
     throw ImitationOptionsError("parameter " + nh.resolveName("model") + ": required " +

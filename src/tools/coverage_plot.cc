@@ -70,15 +70,14 @@ std::string PlotCoverageScript() {
 #endif
 }
 
-std::string CoverageCsv(const LoadedModel& loaded) {
-  const Model& model = loaded.model;
+std::string CoverageCsv(const Model& model) {
   std::ostringstream csv;
   csv << "cell,distance,angle,n,trans_sd,rot_sd,conflict,teachers\n";
   for (int c = 0; c < model.table.CellCount(); ++c) {
     const CellStats& s = model.table.At(c);
     const CellConflict conflict = ConflictOf(model, c);
-    csv << c << "," << PaperDistanceOf(*loaded.feature_model, c) << ","
-        << PaperAngleOf(*loaded.feature_model, c) << "," << s.translation_mm_s.n() << ","
+    csv << c << "," << PaperDistanceOf(model.features(), c) << ","
+        << PaperAngleOf(model.features(), c) << "," << s.translation_mm_s.n() << ","
         << FormatNumber(std::sqrt(s.translation_mm_s.Variance())) << ","
         << FormatNumber(std::sqrt(s.rotation_deg_s.Variance())) << ","
         << FormatNumber(conflict.score) << "," << conflict.teachers << "\n";
@@ -90,15 +89,15 @@ std::string CoverageCsv(const LoadedModel& loaded) {
 // the paper model: each paper cell the merge of its fine cells, and each
 // teacher's contributions merged per paper cell, so conflicts are per paper
 // cell too.
-LoadedModel PaperView(const LoadedModel& loaded) {
-  const FeatureModelInterface& fine = *loaded.feature_model;
-  LoadedModel view;
-  view.feature_model = fine.Coarse();
-  view.model = loaded.model;
-  view.model.feature_model = view.feature_model->Name();
-  view.model.table = CoarseTable(fine, loaded.model.table);
+Model PaperView(const Model& loaded) {
+  const FeatureModelInterface& fine = loaded.features();
+  Model view(fine.Coarse());
+  view.inputs = loaded.inputs;
+  view.has_provenance = loaded.has_provenance;
+  view.next_session_id = loaded.next_session_id;
+  view.table = CoarseTable(fine, loaded.table);
   std::map<std::tuple<int, int, int>, CellContribution> merged;
-  for (const CellContribution& c : loaded.model.contributions) {
+  for (const CellContribution& c : loaded.contributions) {
     const int cell = fine.CoarseCell(c.cell);
     CellContribution& into = merged[{cell, c.session, c.segment}];
     if (into.stats.translation_mm_s.n() == 0) {
@@ -115,19 +114,18 @@ LoadedModel PaperView(const LoadedModel& loaded) {
       into.range->last_scan_id = std::max(into.range->last_scan_id, c.range->last_scan_id);
     }
   }
-  view.model.contributions.clear();
-  for (auto& entry : merged) view.model.contributions.push_back(std::move(entry.second));
+  for (auto& entry : merged) view.contributions.push_back(std::move(entry.second));
   return view;
 }
 
-void PlotCoverage(const LoadedModel& given, const std::string& out_png) {
-  const bool refines_paper = given.feature_model->Coarse() &&
-                             dynamic_cast<const PaperFeatureModel*>(given.feature_model->Coarse().get());
-  if (!dynamic_cast<const PaperFeatureModel*>(given.feature_model.get()) && !refines_paper) {
+void PlotCoverage(const Model& given, const std::string& out_png) {
+  // The grid is the cone view's (the paper model's Distance x Angle).
+  const bool refines_paper = given.features().Coarse() && given.features().Coarse()->ConeView();
+  if (!given.features().ConeView() && !refines_paper) {
     throw std::runtime_error("--plot draws the 6 x 30 cells of the paper model or of a model that refines it; "
-                             "this model is '" + given.model.feature_model + "'");
+                             "this model is '" + given.feature_model_name() + "'");
   }
-  const LoadedModel loaded = refines_paper ? PaperView(given) : given;
+  const Model loaded = refines_paper ? PaperView(given) : given;
   const std::string script = PlotCoverageScript();
   if (!IsFile(script)) {
     throw std::runtime_error("plot script not found: " + script +

@@ -15,13 +15,13 @@ std::string PlotCoverageScript();
 
 // The per-cell numbers the heatmaps show, one CSV row per cell:
 // cell,distance,angle,n,trans_sd,rot_sd,conflict,teachers.
-std::string CoverageCsv(const LoadedModel& loaded);
+std::string CoverageCsv(const Model& loaded);
 
 // Writes the CSV to a temporary file and runs
 // /usr/bin/python3 plot_coverage CSV OUT (matplotlib from Debian). Throws
 // std::runtime_error when the model is not of the paper model (6 x 30
 // cells), the script is missing or fails, or OUT was not written.
-void PlotCoverage(const LoadedModel& loaded, const std::string& out_png);
+void PlotCoverage(const Model& loaded, const std::string& out_png);
 
 }  // namespace tools
 }  // namespace bayes_imitation

@@ -177,7 +177,7 @@ int Main(const ParsedArgs& args) {
         ++off[*r.first_off_route_cell];
       }
     }
-    const auto features = FeatureModelByName(model.feature_model);
+    const auto& features = model.shared_features();
     std::ofstream csv(*path);
     if (!csv) throw std::runtime_error(*path + ": cannot write");
     csv << "cell,description,samples,trans_mean_mm_s,trans_sd_mm_s,rot_mean_deg_s,rot_sd_deg_s,"

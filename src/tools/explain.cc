@@ -108,8 +108,7 @@ int Explain(const ParsedArgs& args) {
   const std::optional<std::string> scan_text = args.Value("--scan");
   if (cell_text && (log || scan_text)) throw UsageError("give --cell C or --log LOG --scan K");
   if (log.has_value() != scan_text.has_value()) throw UsageError("--log and --scan go together");
-  const LoadedModel loaded = LoadModelFile(path);
-  const Model& model = loaded.model;
+  const Model model = LoadModel(path);
   if (!cell_text && !log) {
     ListSessions(path, model);
     return 0;
@@ -140,41 +139,41 @@ int Explain(const ParsedArgs& args) {
     }
     if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
     // The cell this record was learned into (for a mixture: its component).
-    const std::optional<int> scan_cell = LearningCell(*loaded.feature_model, record.scan, context,
+    const std::optional<int> scan_cell = LearningCell(model.features(), record.scan, context,
                                                       {record.trans_mm_s, record.rot_deg_s});
     std::cout << "scan " << scan_id << " of " << *log << " at "
               << FormatClock(record.time_s)
               << ": velocities " << record.trans_mm_s << " mm/s, " << record.rot_deg_s
               << " deg/s\n";
     if (!scan_cell) {
-      std::cout << (loaded.feature_model->NeedsOdometry() && !context.odometry
+      std::cout << (model.features().NeedsOdometry() && !context.odometry
                         ? "  no cell (the model needs odometry): the policy stops\n"
                         : "  no cell (fewer than half of the readings valid): the policy stops\n");
       return 0;
     }
     cell = *scan_cell;
   }
-  std::cout << ExplainCell(model, *loaded.feature_model, cell);
+  std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
-  if (loaded.feature_model->Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
+  if (model.features().Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
     // Back-off: the robot draws from the merge of the coarse cell's fine cells.
-    const int coarse_cell = loaded.feature_model->CoarseCell(cell);
-    const CellStats& c = CoarseTable(*loaded.feature_model, model.table).At(coarse_cell);
+    const int coarse_cell = model.features().CoarseCell(cell);
+    const CellStats& c = CoarseTable(model.features(), model.table).At(coarse_cell);
     std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
                 "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
                 defaults.backoff_min_samples, coarse_cell,
-                loaded.feature_model->Coarse()->DescribeCell(coarse_cell).c_str(),
+                model.features().Coarse()->DescribeCell(coarse_cell).c_str(),
                 static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
                 std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
                 std::sqrt(c.rotation_deg_s.Variance()));
   } else if (model.table.At(cell).translation_mm_s.n() == 0) {
     // What the robot does there instead: the nearest seen cell's Gaussians.
-    const Policy policy(loaded.feature_model, model.table, PolicyOptions());
+    const Policy policy(model.shared_features(), model.table, PolicyOptions());
     if (const std::optional<int> used = policy.CellUsedFor(cell)) {
       std::cout << "with the nearest-cell fallback (the default of imitation_node and simulate) "
                    "the robot drives as in cell "
                 << *used << ":\n"
-                << ExplainCell(model, *loaded.feature_model, *used);
+                << ExplainCell(model, model.features(), *used);
       cell = *used;
     }
   }

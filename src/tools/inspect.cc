@@ -51,13 +51,13 @@ const ToolSpec kSpec{
     1,
     "MODEL"};
 
-void PrintCsv(const LoadedModel& loaded) {
-  const CellTable& table = loaded.model.table;
+void PrintCsv(const Model& loaded) {
+  const CellTable& table = loaded.table;
   std::cout << "cell,distance,angle,n,trans_mean,trans_var,rot_mean,rot_var\n";
   for (int c = 0; c < table.CellCount(); ++c) {
     const CellStats& s = table.At(c);
-    std::cout << c << "," << PaperDistanceOf(*loaded.feature_model, c) << ","
-              << PaperAngleOf(*loaded.feature_model, c) << "," << s.translation_mm_s.n() << ","
+    std::cout << c << "," << PaperDistanceOf(loaded.features(), c) << ","
+              << PaperAngleOf(loaded.features(), c) << "," << s.translation_mm_s.n() << ","
               << FormatNumber(s.translation_mm_s.mean()) << ","
               << FormatNumber(s.translation_mm_s.Variance()) << ","
               << FormatNumber(s.rotation_deg_s.mean()) << ","
@@ -65,10 +65,10 @@ void PrintCsv(const LoadedModel& loaded) {
   }
 }
 
-void PrintTable(const std::string& path, const LoadedModel& loaded) {
-  const Model& model = loaded.model;
+void PrintTable(const std::string& path, const Model& loaded) {
+  const Model& model = loaded;
   std::cout << "model:         " << path << "\n"
-            << "feature model: " << model.feature_model << " (" << model.table.CellCount()
+            << "feature model: " << model.feature_model_name() << " (" << model.table.CellCount()
             << " cells)\n"
             << "provenance:    "
             << (model.has_provenance
@@ -94,7 +94,7 @@ void PrintTable(const std::string& path, const LoadedModel& loaded) {
     const CellStats& s = model.table.At(c);
     if (s.translation_mm_s.n() == 0) continue;
     std::printf("%5d  %-26s %8lld %12.3f %10.3f %12.3f %10.3f\n", c,
-                loaded.feature_model->DescribeCell(c).c_str(),
+                loaded.features().DescribeCell(c).c_str(),
                 static_cast<long long>(s.translation_mm_s.n()), s.translation_mm_s.mean(),
                 std::sqrt(s.translation_mm_s.Variance()), s.rotation_deg_s.mean(),
                 std::sqrt(s.rotation_deg_s.Variance()));
@@ -109,8 +109,8 @@ std::string IdOf(const Model& model, int session, int segment) {
   return TeacherId(model, teacher);
 }
 
-void PrintConflicts(const LoadedModel& loaded, size_t top) {
-  const Model& model = loaded.model;
+void PrintConflicts(const Model& loaded, size_t top) {
+  const Model& model = loaded;
   if (!model.has_provenance) {
     std::cout << "conflicts: unknown, the model has no provenance (format version 1)\n";
     return;
@@ -134,14 +134,14 @@ void PrintConflicts(const LoadedModel& loaded, size_t top) {
   for (size_t i = 0; i < all.size() && i < top; ++i) {
     const CellConflict& c = all[i];
     std::printf("cell %d  %s  score %.3f (translation %.3f, rotation %.3f), %d teachers",
-                c.cell, loaded.feature_model->DescribeCell(c.cell).c_str(), c.score,
+                c.cell, loaded.features().DescribeCell(c.cell).c_str(), c.score,
                 c.translation_score, c.rotation_score, c.teachers);
     std::fflush(stdout);
     if (c.has_odd_one_out) {
       std::cout << ", odd one out: session " << IdOf(model, c.odd_session, c.odd_segment);
     }
     std::cout << "\n";
-    const std::string text = ExplainCell(model, *loaded.feature_model, c.cell);
+    const std::string text = ExplainCell(model, loaded.features(), c.cell);
     // The teacher lines of ExplainCell, without its header lines.
     std::istringstream lines(text);
     std::string line;
@@ -162,7 +162,7 @@ int Inspect(const ParsedArgs& args) {
     }
     top = static_cast<size_t>(value);
   }
-  const LoadedModel loaded = LoadModelFile(path);
+  const Model loaded = LoadModel(path);
   if (const std::optional<std::string> plot = args.Value("--plot")) {
     PlotCoverage(loaded, *plot);
     std::cout << "inspect: wrote " << *plot << "\n";

@@ -21,9 +21,12 @@ namespace {
 constexpr uint64_t kBigInputBytes = 16ull << 20;  // progress lines above 16 MiB
 constexpr int kMaxBadMessages = 10;               // bad records listed by name
 
-const ToolSpec kSpec{
+// A function, not a constant: the model names come from the registry.
+ToolSpec Spec() {
+  return {
     "learn",
     "Usage: learn LOG... -o MODEL [--feature-model NAME] [--skip-bad-records]\n"
+    "       learn --list-models            (the feature models, one a line)\n"
     "       learn [LOG...] --bag FILE [--scan-topic scan] [--vel-topic odom] -o MODEL\n"
     "       learn --add LOG... -o MODEL     (teach more: add sessions to MODEL)\n"
     "\n"
@@ -43,10 +46,11 @@ const ToolSpec kSpec{
     "  --add                    MODEL exists: keep its sessions and add the\n"
     "                           inputs as new ones (a model without provenance\n"
     "                           keeps its samples as session 0)\n"
-    "  --feature-model NAME     feature model of docs/models.md: paper, side,\n"
-    "                           cones, memory, config, mixture or phase\n"
-    "                           (default: config, the best measured; with\n"
-    "                           --add the model's own)\n"
+    "  --feature-model NAME     feature model of docs/models.md (default: " +
+        std::string(kDefaultFeatureModel) + ", the best\n"
+    "                           measured; with --add the model's own):\n" +
+        FeatureModelChoices(27) +
+    "  --list-models            print each feature model: name, then its help\n"
     "  --segment-gap S          seconds without a record that start a new\n"
     "                           segment (default 1)\n"
     "  --skip-bad-records       drop malformed records (counted and reported)\n"
@@ -61,10 +65,11 @@ const ToolSpec kSpec{
     "\n"
     "Exit status: 0 on success, 1 on a bad input, 2 on a wrong command line.\n",
     {"-o", "--feature-model", "--bag", "--scan-topic", "--vel-topic", "--segment-gap"},
-    {"--skip-bad-records", "--add"},
+    {"--skip-bad-records", "--add", "--list-models"},
     0,  // checked in Learn(): other sources (a rosbag) may replace the logs
     static_cast<size_t>(-1),
     "LOG"};
+}
 
 // On a big input, one line on stderr each time another tenth is read.
 class ProgressPrinter {
@@ -122,27 +127,31 @@ double SegmentGap(const ParsedArgs& args) {
 }
 
 int Learn(const ParsedArgs& args) {
+  if (args.Has("--list-models")) {
+    if (!args.positional.empty() || args.values.size() > 0 || args.flags.size() > 1) {
+      throw UsageError("--list-models takes no other argument");
+    }
+    PrintFeatureModels(std::cout);
+    return 0;
+  }
   const std::optional<std::string> output = args.Value("-o");
   if (!HasInputs(args)) throw UsageError("missing LOG");
   if (!output) throw UsageError("missing -o MODEL");
   SegmentOptions segment_options;
   segment_options.gap_s = SegmentGap(args);
-  Model model;
+  // The model and its feature model, built once: from MODEL or by name
+  // (an alias such as "side" is stored under the model's own name).
+  Model model = args.Has("--add") ? LoadModel(*output)
+                                  : Model(FeatureModelByName(args.ValueOr("--feature-model", kDefaultFeatureModel)));
   if (args.Has("--add")) {
-    model = LoadModelFile(*output).model;
     const std::optional<std::string> name = args.Value("--feature-model");
-    if (name && *name != model.feature_model) {
+    if (name && !SameFeatureModel(*FeatureModelByName(*name), model.features())) {
       throw UsageError("--feature-model " + *name + ", but " + *output + " uses '" +
-                       model.feature_model + "'");
+                       model.feature_model_name() + "'");
     }
   } else {
-    // The canonical name ("side" is stored as "side_weighted").
-    model.feature_model = FeatureModelByName(args.ValueOr("--feature-model", kDefaultFeatureModel))->Name();
-    model.table = CellTable(FeatureModelByName(model.feature_model)->CellCount());
     model.has_provenance = true;
   }
-  const std::shared_ptr<const FeatureModelInterface> feature_model =
-      FeatureModelByName(model.feature_model);
   const bool had_legacy_samples = !model.has_provenance && model.table.SeenCells() > 0;
   const std::vector<std::unique_ptr<RecordSourceInterface>> sources = OpenSources(args);
 
@@ -159,7 +168,7 @@ int Learn(const ParsedArgs& args) {
       }
     }
     const ModelInput& input =
-        LearnSession(source.get(), *feature_model, &model, segment_options, std::ref(progress));
+        LearnSession(source.get(), &model, segment_options, std::ref(progress));
     const std::vector<std::string>& messages = source->bad_record_messages();
     for (size_t i = 0; i < messages.size() && i < static_cast<size_t>(kMaxBadMessages); ++i) {
       std::cerr << "learn: skipped bad record: " << messages[i] << "\n";
@@ -200,5 +209,5 @@ int Learn(const ParsedArgs& args) {
 
 int main(int argc, char** argv) {
   using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Learn);
+  return RunTool(Spec(), argc, argv, Learn);
 }

@@ -34,31 +34,31 @@ const ToolSpec kSpec{
 int Merge(const ParsedArgs& args) {
   const std::optional<std::string> output = args.Value("-o");
   if (!output) throw UsageError("missing -o MODEL");
-  LoadedModel merged = LoadModelFile(args.positional[0]);
+  Model merged = LoadModel(args.positional[0]);
   bool provenance_note_pending = true;
   for (size_t i = 1; i < args.positional.size(); ++i) {
     const std::string& path = args.positional[i];
-    const LoadedModel next = LoadModelFile(path);
-    if (next.model.feature_model != merged.model.feature_model) {
-      throw std::runtime_error(path + ": feature model '" + next.model.feature_model +
-                               "' differs from '" + merged.model.feature_model + "' of " +
+    const Model next = LoadModel(path);
+    if (next.feature_model_name() != merged.feature_model_name()) {
+      throw std::runtime_error(path + ": feature model '" + next.feature_model_name() +
+                               "' differs from '" + merged.feature_model_name() + "' of " +
                                args.positional[0] + "; only models of one feature model merge");
     }
-    const bool had_provenance = merged.model.has_provenance && next.model.has_provenance;
-    const int offset = MergeModelInto(&merged.model, next.model);
+    const bool had_provenance = merged.has_provenance && next.has_provenance;
+    const int offset = MergeModelInto(&merged, next);
     if (had_provenance && offset > 0) {
       std::cout << "merge: sessions of " << path << " renumbered +" << offset << "\n";
     }
-    if (!merged.model.has_provenance && provenance_note_pending) {
-      std::cerr << "merge: note: " << (next.model.has_provenance ? args.positional[0] : path)
+    if (!merged.has_provenance && provenance_note_pending) {
+      std::cerr << "merge: note: " << (next.has_provenance ? args.positional[0] : path)
                 << " has no provenance, so the merged model has none (explain and unlearn "
                    "need it; learn --add keeps it)\n";
       provenance_note_pending = false;
     }
   }
-  SaveModel(*output, merged.model);
+  SaveModel(*output, merged);
   std::cout << "merge: wrote " << *output << " from " << args.positional.size() << " model(s), "
-            << merged.model.table.SeenCells() << " of " << merged.model.table.CellCount()
+            << merged.table.SeenCells() << " of " << merged.table.CellCount()
             << " cells seen\n";
   return 0;
 }

@@ -178,8 +178,7 @@ int Run(const Options& options) {
     script = sim::VelocityScript::Load(options.script);
   } else {
     Model model = LoadModel(options.model);
-    std::shared_ptr<const FeatureModelInterface> features = CreateFeatureModel(model.feature_model);
-    if (!features) throw UsageError(options.model + ": unknown feature model '" + model.feature_model + "'");
+    const std::shared_ptr<const FeatureModelInterface> features = model.shared_features();
     PolicyOptions policy_options;
     // The robot file is the one source of the limits.
     policy_options.max_trans_mm_s = world.robot.max_trans_mm_s;

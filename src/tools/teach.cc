@@ -43,9 +43,10 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
-  --feature-model NAME   feature model of docs/models.md: paper, side, cones, memory,
-                         config, mixture or phase (default: config, the best measured)
-  --backoff N            models with a coarse model: in the autonomous runs a cell
+  --feature-model NAME   feature model of docs/models.md (default: config, the best measured):
+)";
+// Then the registered models (FeatureModelChoices), then:
+constexpr char kUsageTail[] = R"(  --backoff N            models with a coarse model: in the autonomous runs a cell
                          with fewer than N samples draws from its coarse cell (default 1:
                          only unseen cells)
   --quiet                no progress lines
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
   using namespace bayes_imitation::tools;
   ToolSpec spec;
   spec.name = "teach";
-  spec.usage = kUsage;
+  spec.usage = std::string(kUsage) + FeatureModelChoices(25) + kUsageTail;
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
                         "--lost-off-route", "--lost-touch", "--feature-model", "--backoff"};

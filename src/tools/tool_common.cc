@@ -4,7 +4,8 @@
 #include <exception>
 #include <iostream>
 
-#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/features/cone_view.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 
 namespace bayes_imitation {
 namespace tools {
@@ -93,27 +94,53 @@ int RunTool(const ToolSpec& spec, int argc, char** argv,
 }
 
 std::shared_ptr<const FeatureModelInterface> FeatureModelByName(const std::string& name) {
-  std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel(name);
-  if (!model) throw UsageError("unknown feature model '" + name + "' (known: " +
-                               KnownFeatureModelNames() + ")");
-  return model;
+  try {
+    return CreateFeatureModel(name);
+  } catch (const UnknownFeatureModelError& e) {
+    throw UsageError(e.what());
+  }
 }
 
-LoadedModel LoadModelFile(const std::string& path) {
-  LoadedModel loaded{LoadModel(path), nullptr};
-  // LoadModel validated the name, so the factory knows it.
-  loaded.feature_model = CreateFeatureModel(loaded.model.feature_model);
-  return loaded;
+namespace {
+
+// A model's help line and what its interface says about it, so the lines
+// need no upkeep: "...; needs odometry; backs off to paper".
+std::string HelpLine(const FeatureModelRegistration& r) {
+  const std::shared_ptr<const FeatureModelInterface> model = r.create();
+  std::string line = r.help;
+  if (model->NeedsOdometry()) line += "; needs odometry";
+  if (model->Coarse()) line += "; backs off to " + model->Coarse()->Name();
+  return line;
+}
+
+}  // namespace
+
+std::string FeatureModelChoices(int indent) {
+  std::string text;
+  for (const FeatureModelRegistration* r : FeatureModelRegistry::Instance().All()) {
+    text += std::string(static_cast<size_t>(indent), ' ') + r->name;
+    for (const std::string& alias : r->aliases) text += " (alias " + alias + ")";
+    text += ": " + HelpLine(*r) + "\n";
+  }
+  return text;
+}
+
+void PrintFeatureModels(std::ostream& out) {
+  for (const FeatureModelRegistration* r : FeatureModelRegistry::Instance().All()) {
+    out << r->name << "  " << HelpLine(*r) << "\n";
+  }
 }
 
 int PaperDistanceOf(const FeatureModelInterface& model, std::optional<int> cell) {
-  if (!cell || !dynamic_cast<const PaperFeatureModel*>(&model)) return -1;
-  return *cell / PaperFeatureModel::kAngles + 1;
+  const ConeViewInterface* cones = model.ConeView();
+  if (!cell || !cones) return -1;
+  return cones->DistanceOfCell(*cell);
 }
 
 int PaperAngleOf(const FeatureModelInterface& model, std::optional<int> cell) {
-  if (!cell || !dynamic_cast<const PaperFeatureModel*>(&model)) return -1;
-  return *cell % PaperFeatureModel::kAngles;
+  const ConeViewInterface* cones = model.ConeView();
+  if (!cell || !cones) return -1;
+  return cones->AngleOfCell(*cell);
 }
 
 std::string FormatNumber(double value) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -56,19 +57,18 @@ ParsedArgs ParseArgs(const ToolSpec& spec, int argc, char** argv);
 int RunTool(const ToolSpec& spec, int argc, char** argv,
             const std::function<int(const ParsedArgs&)>& body);
 
-// The feature model of that name; throws UsageError listing the known names.
+// The registered feature model of that name or alias; throws UsageError
+// listing the registered names.
 std::shared_ptr<const FeatureModelInterface> FeatureModelByName(const std::string& name);
 
-// Loads and validates a model file and builds its feature model. Errors
-// (ModelFileError) name the file, line and field.
-struct LoadedModel {
-  Model model;
-  std::shared_ptr<const FeatureModelInterface> feature_model;
-};
-LoadedModel LoadModelFile(const std::string& path);
+// For --help texts: the registered models, one a line ("name: help"), each
+// line indented by `indent` spaces and ending in a newline.
+std::string FeatureModelChoices(int indent);
+// learn --list-models: one registered model a line, its name then its help.
+void PrintFeatureModels(std::ostream& out);
 
-// Distance and Angle of a cell of the `paper` model; -1 for other models or
-// no cell.
+// Distance and Angle of a cell of a model with the paper's cone grid
+// (FeatureModelInterface::ConeView()); -1 for other models or no cell.
 int PaperDistanceOf(const FeatureModelInterface& model, std::optional<int> cell);
 int PaperAngleOf(const FeatureModelInterface& model, std::optional<int> cell);
 

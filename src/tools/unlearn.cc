@@ -44,8 +44,8 @@ const ToolSpec kSpec{
 
 // Without provenance: learn the log alone and remove it with Unmerge.
 // Returns what was removed, for the summary printed once NEW is written.
-std::string UnlearnLog(const std::string& path, LoadedModel* loaded, const std::string& log) {
-  Model& model = loaded->model;
+std::string UnlearnLog(const std::string& path, Model* loaded, const std::string& log) {
+  Model& model = *loaded;
   if (model.has_provenance) {
     throw UsageError(path + " has provenance: use --session ID (see `explain " + path + "`)");
   }
@@ -56,10 +56,8 @@ std::string UnlearnLog(const std::string& path, LoadedModel* loaded, const std::
                              " (see `inspect " + path + "`); give the path as it was learned");
   }
   ScanLogReader reader(log);
-  Model part;
-  part.feature_model = model.feature_model;
-  part.table = CellTable(model.table.CellCount());
-  const ModelInput input = LearnSession(&reader, *loaded->feature_model, &part);
+  Model part(model.shared_features());
+  const ModelInput input = LearnSession(&reader, &part);
   if (input.records != it->records) {
     throw std::runtime_error(log + " has " + std::to_string(input.records) + " records, but " +
                              path + " learned " + std::to_string(it->records) +
@@ -82,11 +80,10 @@ int Unlearn(const ParsedArgs& args) {
   const std::optional<std::string> log = args.Value("--log");
   if (!output) throw UsageError("missing -o NEW");
   if (session.has_value() == log.has_value()) throw UsageError("give one of --session ID, --log LOG");
-  LoadedModel loaded = LoadModelFile(path);
-  Model& model = loaded.model;
+  Model model = LoadModel(path);
   std::ostringstream summary;
   if (log) {
-    summary << UnlearnLog(path, &loaded, *log);
+    summary << UnlearnLog(path, &model, *log);
   } else {
     ContributionId id;
     try {

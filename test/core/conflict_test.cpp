@@ -19,7 +19,7 @@ using testing_util::VectorSource;
 
 // One session per list of rotations, all in cell 75 at 300 mm/s.
 Model SessionsInCell75(const std::vector<std::vector<double>>& rotations) {
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = true;
   const PaperFeatureModel paper;
   const Scan front = FarScan({{80, 250}});
@@ -29,7 +29,7 @@ Model SessionsInCell75(const std::vector<std::vector<double>>& rotations) {
       records.push_back(MakeRecord(static_cast<int64_t>(i), 0.1 * i, front, 300, rotations[s][i]));
     }
     VectorSource source("s" + std::to_string(s + 1) + ".log", records);
-    LearnSession(&source, paper, &model);
+    LearnSession(&source, &model);
   }
   return model;
 }
@@ -70,7 +70,7 @@ TEST(ConflictTest, OneTeacherHasNoConflict) {
   const Model model = SessionsInCell75({{30, -30, 30, -30}});
   EXPECT_EQ(ConflictOf(model, 75).score, 0.0);  // one session's own spread is noise, not conflict
   EXPECT_EQ(ConflictOf(model, 75).teachers, 1);
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   EXPECT_EQ(ConflictOf(old, 75).teachers, 0);
 }
@@ -82,7 +82,7 @@ TEST(ConflictTest, WorstFirstAndLimited) {
   const PaperFeatureModel paper;
   for (double w : {10.0, -10.0}) {
     VectorSource source("far.log", {MakeRecord(1, 0.0, FarScan(), 300, w)});
-    LearnSession(&source, paper, &model);
+    LearnSession(&source, &model);
   }
   const std::vector<CellConflict> worst = WorstConflicts(model, 0.5, 10);
   ASSERT_EQ(worst.size(), 2u);

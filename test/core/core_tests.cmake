@@ -3,6 +3,7 @@ foreach(unit
     cell_table
     conflict
     explain
+    feature_model_registry
     learn_from_source
     learner
     model_file

@@ -88,6 +88,34 @@ TEST_F(ToolsTest, HelpExitsZero) {
   }
 }
 
+// learn --list-models: one model a line, its name and its help line, in the
+// order of docs/models.md's table; learn --help lists the same names.
+TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
+  const ToolRun run = Exec(LEARN_EXE, "--list-models");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::istringstream lines(run.out);
+  std::vector<std::string> names;
+  for (std::string line; std::getline(lines, line);) {
+    const size_t space = line.find("  ");
+    ASSERT_NE(space, std::string::npos) << line;
+    EXPECT_GT(line.size(), space + 10) << "no help line: " << line;
+    names.push_back(line.substr(0, space));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
+                                             "phase"}));
+  // docs/models.md: memory, config, mixture and phase back off to paper; config needs odometry.
+  std::istringstream again(run.out);
+  for (std::string line; std::getline(again, line);) {
+    const std::string name = line.substr(0, line.find("  "));
+    const bool refines = name == "memory" || name == "config" || name == "mixture" || name == "phase";
+    EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
+    EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config") << line;
+  }
+  const std::string help = Exec(LEARN_EXE, "--help").out;
+  for (const std::string& name : names) EXPECT_NE(help.find("  " + name), std::string::npos) << name;
+  EXPECT_EQ(Exec(LEARN_EXE, "--list-models x.log").status, 2);
+}
+
 TEST_F(ToolsTest, UsageErrorsExitTwo) {
   ToolRun run = Exec(LEARN_EXE, "");
   EXPECT_EQ(run.status, 2);
@@ -97,7 +125,8 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   EXPECT_NE(run.err.find("missing -o MODEL"), std::string::npos) << run.err;
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted, cones, memory, config, mixture, phase)"),
+  EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted (alias side), cones, memory, "
+                         "config, mixture, phase)"),
             std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);
@@ -555,7 +584,7 @@ TEST_F(ToolsTest, OldModelsWithoutProvenance) {
     ScanLogRecord r;
     while (reader.Next(&r)) learner.Add(r.scan, r.trans_mm_s, r.rot_deg_s);
   }
-  Model old;
+  Model old = Model::Named("paper");
   old.table = learner.table();
   old.inputs.push_back(testing_util::Input(a, 1, 700, 0, 0));
   old.inputs.push_back(testing_util::Input(b, 1, 500, 0, 0));

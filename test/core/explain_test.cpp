@@ -29,14 +29,14 @@ Model CraftedModel() {
   }
   const std::vector<ScanLogRecord> fix = {MakeRecord(1, 0.0, front, 100, -10),
                                           MakeRecord(2, 1.0, front, 100, -10)};
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = true;
   const PaperFeatureModel paper;
   VectorSource a("drive.log", drive), b("fix.log", fix);
   SegmentOptions gap;
   gap.gap_s = 30.0;  // the 25 s step inside segment 2 is not a new segment
-  LearnSession(&a, paper, &model, gap);
-  LearnSession(&b, paper, &model, gap);
+  LearnSession(&a, &model, gap);
+  LearnSession(&b, &model, gap);
   return model;
 }
 
@@ -71,7 +71,7 @@ TEST(ExplainTest, OneLineSummaryForRviz) {
   const std::vector<std::string> all = TaughtBySummaries(model);
   ASSERT_EQ(all.size(), 180u);
   EXPECT_EQ(all[75], TaughtBySummary(model, 75));
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   EXPECT_EQ(TaughtBySummary(old, 75), "taught by: unknown (model without provenance)");
 }
@@ -95,7 +95,7 @@ TEST(ExplainTest, ExplainCellListsStatisticsAndTeachers) {
   EXPECT_NE(text.find("00:00-00:01  scans 1..2  fix.log", second), std::string::npos) << text;
 
   EXPECT_NE(ExplainCell(model, paper, 3).find("not taught"), std::string::npos);
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   EXPECT_NE(ExplainCell(old, paper, 75).find("no provenance"), std::string::npos);
 }
@@ -124,7 +124,7 @@ TEST(ExplainTest, DecisionExplanations) {
   EXPECT_EQ(explainer.TaughtBy(180), "");
   EXPECT_EQ(explainer.TaughtBy(-1), "");
 
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   d.source = PolicyDecision::Source::kCell;
   d.scan_cell = d.used_cell = 75;
@@ -140,12 +140,12 @@ TEST(ExplainTest, TimeRangeIsWhenTheSegmentWasInTheCell) {
   for (int i = 0; i < 100; ++i) {
     drive.push_back(MakeRecord(i + 1, i, i >= 40 && i < 50 ? front : far, 300, 0));
   }
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = true;
   VectorSource source("drive.log", drive);
   SegmentOptions gap;
   gap.gap_s = 2.0;
-  LearnSession(&source, PaperFeatureModel(), &model, gap);
+  LearnSession(&source, &model, gap);
   ASSERT_EQ(model.inputs[0].segments.size(), 1u);
   EXPECT_EQ(TaughtBySummary(model, 75), "taught by session 1 at 00:40-00:49 (100%)");
   EXPECT_EQ(TaughtBySummary(model, 150), "taught by session 1 at 00:00-01:39 (100%)");

@@ -1,4 +1,5 @@
 // Model file: bit-exact round trip, atomic write, validation messages.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/io/model_file.h"
 
 #include <cmath>
@@ -25,7 +26,7 @@ using testing_util::WriteText;
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 Model SampleModel() {
-  Model model;
+  Model model = Model::Named("paper");
   std::mt19937_64 rng(7);
   std::normal_distribution<double> v(300.0, 120.0), w(0.0, 30.0);
   for (int i = 0; i < 5000; ++i) {
@@ -78,7 +79,7 @@ TEST_F(ModelFileTest, RoundTripIsBitExact) {
   const std::string path = dir_.File("model.yaml");
   SaveModel(path, model);
   const Model loaded = LoadModel(path);
-  EXPECT_EQ(loaded.feature_model, "paper");
+  EXPECT_EQ(loaded.feature_model_name(), "paper");
   ASSERT_EQ(loaded.table.CellCount(), 180);
   for (int c = 0; c < 180; ++c) {
     const CellStats& a = model.table.At(c);
@@ -119,9 +120,7 @@ TEST_F(ModelFileTest, FileIsHumanReadable) {
 // Models of more than 1024 cells (config: 23040) are written as version 3,
 // with the seen cells only; loading gives the same table back.
 TEST_F(ModelFileTest, LargeModelsListOnlyTheirSeenCells) {
-  Model model;
-  model.feature_model = "config";
-  model.table = CellTable(ConfigFeatureModel::kCells);
+  Model model = Model::Named("config");
   model.table.Add(7, 100.0, 1.0);
   model.table.Add(7, 300.0, -1.0);
   model.table.Add(19216, 0.1, 0.2);
@@ -153,9 +152,7 @@ TEST_F(ModelFileTest, LargeModelsListOnlyTheirSeenCells) {
 }
 
 TEST_F(ModelFileTest, Version3CellsMustAscendWithinTheModel) {
-  Model model;
-  model.feature_model = "config";
-  model.table = CellTable(ConfigFeatureModel::kCells);
+  Model model = Model::Named("config");
   model.table.Add(7, 100.0, 1.0);
   model.table.Add(9, 100.0, 1.0);
   const std::string path = dir_.File("config.yaml");
@@ -189,11 +186,11 @@ TEST_F(ModelFileTest, WriteIsAtomic) {
   EXPECT_EQ(files, 1);
   // A failed save leaves the old file alone.
   EXPECT_THROW(SaveModel(dir_.File("no/such/dir/model.yaml"), SampleModel()), ModelFileError);
-  Model wrong;
+  Model wrong = Model::Named("paper");
   wrong.table = CellTable(7);
   EXPECT_THROW(SaveModel(path, wrong), ModelFileError);
-  wrong.feature_model = "nope";
-  EXPECT_THROW(SaveModel(path, wrong), ModelFileError);
+  // A model of an unknown feature model cannot even be built, so never saved.
+  EXPECT_THROW(Model::Named("nope"), UnknownFeatureModelError);
   EXPECT_NO_THROW(LoadModel(path));
 }
 
@@ -277,12 +274,12 @@ Model ProvenanceModel() {
     a.push_back(MakeRecord(i, 0.1 * i + (i >= 200 ? 50.0 : 0.0), scans[rng() % 3], v(rng), w(rng)));
   }
   for (int i = 0; i < 100; ++i) b.push_back(MakeRecord(i, 0.1 / 3 * i, scans[rng() % 3], v(rng), w(rng)));
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = true;
   const PaperFeatureModel paper;
   testing_util::VectorSource sa("/data/a b.log", a), sb("true", b);
-  LearnSession(&sa, paper, &model);
-  LearnSession(&sb, paper, &model);
+  LearnSession(&sa, &model);
+  LearnSession(&sb, &model);
   return model;
 }
 
@@ -462,7 +459,7 @@ TEST_F(ModelFileTest, RealVersion1FileLoadsAndTakesNewSessions) {
       "new.log", {testing_util::MakeRecord(1, 0.0, testing_util::FarScan(), 100.0, 5.0),
                   testing_util::MakeRecord(2, 0.1, testing_util::FarScan({{80, 250}}), 50.0, -5.0)});
   const PaperFeatureModel paper;
-  EXPECT_EQ(LearnSession(&session, paper, &model).session, 1);
+  EXPECT_EQ(LearnSession(&session, &model).session, 1);
   EXPECT_TRUE(model.has_provenance);
   EXPECT_EQ(model.inputs[0].session, 0);  // the old inputs
   const std::string path = dir_.File("upgraded.yaml");

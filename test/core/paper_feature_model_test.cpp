@@ -1,4 +1,5 @@
 // The spec's worked examples and every edge case of shared/spec/features.md.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 
 #include <algorithm>
@@ -59,7 +60,7 @@ TEST(PaperFeatureModelTest, NameAndCellCount) {
   const auto created = CreateFeatureModel("paper");
   ASSERT_NE(created, nullptr);
   EXPECT_EQ(created->CellCount(), 180);
-  EXPECT_EQ(CreateFeatureModel("nope"), nullptr);
+  EXPECT_THROW(CreateFeatureModel("nope"), UnknownFeatureModelError);
 }
 
 // Cones of 27, 27, 26, 27, 27, 27 beams: first and last beams by hand from

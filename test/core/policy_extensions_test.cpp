@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/learning/learner.h"

@@ -54,10 +54,10 @@ class ProvenanceTest : public ::testing::Test {
  protected:
   void Learn(Model* model, const std::string& name, const std::vector<ScanLogRecord>& records) {
     VectorSource source(name, records);
-    LearnSession(&source, paper_, model);
+    LearnSession(&source, model);
   }
   Model NewModel() {
-    Model model;
+    Model model = Model::Named("paper");
     model.has_provenance = true;
     return model;
   }
@@ -243,7 +243,7 @@ TEST_F(ProvenanceTest, OldModelBecomesSessionZero) {
   for (const ScanLogRecord& r : RandomSession(500, 9)) {
     learner.Add(r.scan, r.trans_mm_s, r.rot_deg_s);
   }
-  Model old;
+  Model old = Model::Named("paper");
   old.table = learner.table();
   old.inputs.push_back(testing_util::Input("old.log", 10, 500, 0, 0));
   Model model = old;
@@ -277,7 +277,7 @@ TEST_F(ProvenanceTest, RemovingWhatIsNotThereThrows) {
         << e.what();
   }
   EXPECT_THROW(RemoveContribution(&model, {1, 5}), std::invalid_argument);
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   EXPECT_THROW(RemoveContribution(&old, {1, 0}), std::invalid_argument);
   EXPECT_EQ(model.table.At(kCells[0]).translation_mm_s.n() +
@@ -294,7 +294,7 @@ TEST_F(ProvenanceTest, NonFiniteVelocityLeavesTheModelUnchanged) {
   auto bad = RandomSession(20, 13);
   bad[7].rot_deg_s = std::nan("");
   VectorSource source("bad.log", bad);
-  EXPECT_THROW(LearnSession(&source, paper_, &model), std::invalid_argument);
+  EXPECT_THROW(LearnSession(&source, &model), std::invalid_argument);
   EXPECT_EQ(model.inputs.size(), 1u);
   EXPECT_EQ(model.contributions.size(), before.contributions.size());
 }
@@ -316,7 +316,7 @@ TEST_F(ProvenanceTest, MergeRenumbersSessions) {
     EXPECT_TRUE(SameWelford(merged.table.At(cell).rotation_deg_s, a.table.At(cell).rotation_deg_s));
   }
   // With a model without provenance the result has none.
-  Model old;
+  Model old = Model::Named("paper");
   old.table.Add(75, 1.0, 2.0);
   EXPECT_EQ(MergeModelInto(&merged, old), 0);
   EXPECT_FALSE(merged.has_provenance);

@@ -1,4 +1,5 @@
 // The worked examples of docs/side_weighted_model.md and its edge cases.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/features/side_weighted_feature_model.h"
 
 #include <cmath>

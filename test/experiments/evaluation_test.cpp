@@ -1,3 +1,4 @@
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/experiments/evaluation.h"
 
 #include <algorithm>
@@ -128,7 +129,7 @@ TEST(EvaluationTest, OperatorAloneReachesEveryGoalAndLapsStraight) {
   for (const std::string name : {"scenario1", "scenario2", "scenario3"}) {
     SCOPED_TRACE(name);
     const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
-    Model model;  // names the cells only
+    Model model = Model::Named("paper");  // names the cells only
     model.table = CellTable(180);
     EvaluationOptions options;
     options.trials = 6;

@@ -231,7 +231,7 @@ TEST_F(ImitationLearnTest, LearnsTheFeatureModelItIsGiven) {
   node_->Signal(SIGINT);
   ASSERT_EQ(node_->WaitForExit(20.0), 0) << node_->Output();
   const Model model = LoadModel(model_path_);
-  EXPECT_EQ(model.feature_model, "mixture");
+  EXPECT_EQ(model.feature_model_name(), "mixture");
   EXPECT_EQ(model.table.CellCount(), 540);
   EXPECT_EQ(model.table.SeenCells(), 2);
   EXPECT_EQ(model.table.At(3 * 150 + 2).translation_mm_s.n(), 30);

@@ -45,7 +45,7 @@ constexpr double kFarRotMean = 20.0, kFarRotSd = 10.0;
 constexpr double kNearTrans = -100.0, kNearRot = 30.0;
 
 std::string WriteKnownModel() {
-  Model model;
+  Model model = Model::Named("paper");
   const int64_t n = 200;
   model.table.Mutable(150).translation_mm_s =
       Welford::FromMoments(n, kFarTransMean, n * kFarTransSd * kFarTransSd);
@@ -82,14 +82,14 @@ std::string WriteTaughtModel() {
     writer.Write(record(1, 0.0, front, kNearTrans, kNearRot));
     writer.Write(record(2, 1.0, front, kNearTrans, kNearRot));
   }
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = true;
   const PaperFeatureModel paper;
   SegmentOptions options;
   options.gap_s = 30.0;  // learn --segment-gap 30: only the pause splits
   for (const std::string& log : {teach, fix}) {
     ScanLogReader reader(log);
-    LearnSession(&reader, paper, &model, options);
+    LearnSession(&reader, &model, options);
   }
   const std::string path = TempPath("taught.model");
   SaveModel(path, model);
@@ -204,9 +204,7 @@ TEST_F(ImitationRunTest, EveryScanGetsASampleOfItsCellsGaussians) {
 // (3.5 m, 0.5 m), 10 samples each without spread; the node drives by the
 // odometry it receives on `odom`.
 TEST_F(ImitationRunTest, AConfigModelDrivesByTheOdometry) {
-  Model model;
-  model.feature_model = "config";
-  model.table = CellTable(ConfigFeatureModel::kCells);
+  Model model = Model::Named("config");
   // pose bin 16 xb + 4 yb + hb: x 1500 -> xb 1, y 500 -> yb 0, east -> 0: 16; x 3500 -> 48.
   model.table.Mutable(128 * 150 + 16).translation_mm_s = Welford::FromMoments(10, 200.0, 0.0);
   model.table.Mutable(128 * 150 + 16).rotation_deg_s = Welford::FromMoments(10, 0.0, 0.0);

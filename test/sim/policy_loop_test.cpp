@@ -1,3 +1,4 @@
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/hal/policy_loop.h"
 
 #include <memory>

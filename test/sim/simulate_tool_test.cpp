@@ -110,7 +110,7 @@ TEST(SimulateToolTest, DrivesFromAModelThroughThePolicy) {
   // Every cell: 300 mm/s straight on. In the box the robot starts 1850 mm
   // from the east wall: 1 s of ramp (150 mm), then 1700 mm at 300 mm/s,
   // so it hits the wall at about 6.67 s.
-  Model model;
+  Model model = Model::Named("paper");
   for (int cell = 0; cell < model.table.CellCount(); ++cell) {
     model.table.Add(cell, 300, 0);
     model.table.Add(cell, 300, 0);

@@ -52,7 +52,7 @@ struct TeachingStats {
 // The model at one teaching budget.
 struct TeachingSnapshot {
   double budget_min = 0.0;
-  Model model;
+  Model model;  // of the session's feature model
   TeachingStats stats;
 };
 

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
+
 namespace bayes_imitation {
 
 std::optional<int> ConesFeatureModel::Cell(const Scan& scan) const {
@@ -25,5 +27,8 @@ std::string ConesFeatureModel::DescribeCell(int cell) const {
   out << " (<500/500-1000/>=1000 mm)";
   return out.str();
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(ConesFeatureModel, "cones", 2,
+                                       "each of the paper's six cones' minimum in 3 levels = 729 cells")
 
 }  // namespace bayes_imitation

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
+
 namespace bayes_imitation {
 namespace {
 
@@ -66,5 +68,8 @@ std::string ConfigFeatureModel::DescribeCell(int cell) const {
       << RangeText(yb, kYBins - 1) << " mm, heading " << kHeadingNames[hb * 8 / kHeadings];
   return out.str();
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(ConfigFeatureModel, "config", 4,
+                                       "the paper's cell x a coarse odometry pose = 23040 cells")
 
 }  // namespace bayes_imitation

@@ -1,5 +1,7 @@
 #include "bayes_imitation/core/features/memory_feature_model.h"
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
+
 namespace bayes_imitation {
 
 const char* MemoryFeatureModel::RotationBinName(int bin) {
@@ -25,5 +27,8 @@ std::string MemoryFeatureModel::DescribeCell(int cell) const {
   if (cell < 0 || cell >= kCells) return "invalid cell " + std::to_string(cell);
   return paper_->DescribeCell(CoarseCell(cell)) + " | previous: " + RotationBinName(cell % kRotationBins);
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(MemoryFeatureModel, "memory", 3,
+                                       "the paper's cell x the previous action's turn (3 bins) = 540 cells")
 
 }  // namespace bayes_imitation

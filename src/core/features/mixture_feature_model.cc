@@ -1,5 +1,7 @@
 #include "bayes_imitation/core/features/mixture_feature_model.h"
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
+
 namespace bayes_imitation {
 
 std::optional<int> MixtureFeatureModel::Cell(const Scan& scan) const {
@@ -13,5 +15,8 @@ std::string MixtureFeatureModel::DescribeCell(int cell) const {
   return paper_->DescribeCell(CoarseCell(cell)) + " | component " +
          MemoryFeatureModel::RotationBinName(cell % kComponents);
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(MixtureFeatureModel, "mixture", 5,
+                                       "the paper's cell with a mixture of up to 3 Gaussians = 540 cells")
 
 }  // namespace bayes_imitation

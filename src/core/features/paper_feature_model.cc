@@ -1,9 +1,14 @@
 #include "bayes_imitation/core/features/paper_feature_model.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <tuple>
+
+#include "bayes_imitation/core/features/feature_model_registry.h"
 
 namespace bayes_imitation {
 
@@ -129,5 +134,44 @@ std::string PaperFeatureModel::DescribeCell(int cell) const {
   out << "D=" << distance << " A=" << angle << " (cones " << a << "," << b << ")";
   return out.str();
 }
+
+std::vector<FeatureModelParameter> PaperFeatureModel::Parameters() const {
+  return {{"beams", kScanBeams},
+          {"first_beam_deg", kFirstBeamDeg},
+          {"beam_step_deg", kBeamStepDeg},
+          {"min_valid_range_mm", kMinValidRangeMm},
+          {"max_range_mm", kMaxRangeMm},
+          {"cones", kCones},
+          {"distances", kDistances},
+          {"angles", kAngles},
+          {"distance_clip_mm", kDistanceClipMm}};
+}
+
+namespace {
+
+// The documented order key of candidate `other` for `cell` (policy.h).
+std::tuple<int, int, int, int, int> NearestKey(int cell, int other) {
+  int a = 0, b = 0, a2 = 0, b2 = 0;
+  PaperFeatureModel::ConesOfAngle(cell % PaperFeatureModel::kAngles, &a, &b);
+  PaperFeatureModel::ConesOfAngle(other % PaperFeatureModel::kAngles, &a2, &b2);
+  const int d = cell / PaperFeatureModel::kAngles + 1;
+  const int d2 = other / PaperFeatureModel::kAngles + 1;
+  return {std::abs(a2 - a), std::abs(b2 - b), std::abs(d2 - d), d2, other};
+}
+
+}  // namespace
+
+std::vector<int> PaperFeatureModel::NearestCellOrder(int cell) const {
+  std::vector<int> order;
+  order.reserve(kCells - 1);
+  for (int c = 0; c < kCells; ++c) {
+    if (c != cell) order.push_back(c);
+  }
+  std::sort(order.begin(), order.end(), [cell](int x, int y) { return NearestKey(cell, x) < NearestKey(cell, y); });
+  return order;
+}
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(PaperFeatureModel, "paper", 0,
+                                       "the paper's network: 6 Distances x 30 cone-pair Angles = 180 cells")
 
 }  // namespace bayes_imitation

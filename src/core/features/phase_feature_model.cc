@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 
 namespace bayes_imitation {
 
@@ -123,5 +124,8 @@ std::string PhaseTracker::Describe() const {
   out << "phase " << phase_ << " (p " << std::fixed << std::setprecision(2) << belief_[phase_] << ")";
   return out.str();
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(PhaseFeatureModel, "phase", 6,
+                                       "the paper's cell x a hidden 4 s route phase filtered at run time = 5400 cells")
 
 }  // namespace bayes_imitation

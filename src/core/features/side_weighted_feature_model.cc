@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bayes_imitation/core/features/reading.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 
 namespace bayes_imitation {
 namespace {
@@ -71,5 +72,8 @@ std::string SideWeightedFeatureModel::DescribeCell(int cell) const {
       << " mm) LO=" << kOrientation[lo] << " FD=" << kFront[fd] << " RD=" << (rd == 0 ? "near" : "far");
   return out.str();
 }
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(SideWeightedFeatureModel, "side_weighted", 1,
+                                       "wall following (paper, Section 3.3): the sides weighted over the front, 144 cells", "side")
 
 }  // namespace bayes_imitation

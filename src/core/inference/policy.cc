@@ -7,8 +7,6 @@
 #include <tuple>
 #include <utility>
 
-#include "bayes_imitation/core/features/paper_feature_model.h"
-
 namespace bayes_imitation {
 namespace {
 
@@ -25,20 +23,6 @@ const FeatureModelInterface& CheckedModel(
   return *model;
 }
 
-bool IsPaperModel(const FeatureModelInterface& model) {
-  return model.Name() == "paper" && model.CellCount() == PaperFeatureModel::kCells;
-}
-
-// The documented order key of candidate `other` for the paper's `cell`.
-std::tuple<int, int, int, int, int> PaperKey(int cell, int other) {
-  int a = 0, b = 0, a2 = 0, b2 = 0;
-  PaperFeatureModel::ConesOfAngle(cell % PaperFeatureModel::kAngles, &a, &b);
-  PaperFeatureModel::ConesOfAngle(other % PaperFeatureModel::kAngles, &a2, &b2);
-  const int d = cell / PaperFeatureModel::kAngles + 1;
-  const int d2 = other / PaperFeatureModel::kAngles + 1;
-  return {std::abs(a2 - a), std::abs(b2 - b), std::abs(d2 - d), d2, other};
-}
-
 }  // namespace
 
 std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) {
@@ -47,20 +31,7 @@ std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) 
     throw std::out_of_range("cell " + std::to_string(cell) + " outside 0.." +
                             std::to_string(count - 1));
   }
-  std::vector<int> order;
-  order.reserve(static_cast<size_t>(count > 0 ? count - 1 : 0));
-  for (int c = 0; c < count; ++c) {
-    if (c != cell) order.push_back(c);
-  }
-  if (IsPaperModel(model)) {
-    std::sort(order.begin(), order.end(),
-              [cell](int x, int y) { return PaperKey(cell, x) < PaperKey(cell, y); });
-  } else {
-    std::sort(order.begin(), order.end(), [cell](int x, int y) {
-      return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
-    });
-  }
-  return order;
+  return model.NearestCellOrder(cell);
 }
 
 namespace {

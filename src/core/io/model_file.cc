@@ -17,7 +17,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/learning/provenance.h"
 #include "bayes_imitation/core/features/scan.h"
 
@@ -26,22 +26,6 @@ namespace {
 
 constexpr const char* kTranslationUnit = "mm/s";
 constexpr const char* kRotationUnit = "deg/s";
-
-// The fixed parameters of a feature model, written so a reader of the file
-// knows what the cells mean, and checked on load so a model learned with
-// other constants is refused. Unknown models have none.
-std::vector<std::pair<std::string, double>> FeatureModelParameters(const std::string& name) {
-  if (name != "paper") return {};
-  return {{"beams", kScanBeams},
-          {"first_beam_deg", kFirstBeamDeg},
-          {"beam_step_deg", kBeamStepDeg},
-          {"min_valid_range_mm", kMinValidRangeMm},
-          {"max_range_mm", kMaxRangeMm},
-          {"cones", PaperFeatureModel::kCones},
-          {"distances", PaperFeatureModel::kDistances},
-          {"angles", PaperFeatureModel::kAngles},
-          {"distance_clip_mm", PaperFeatureModel::kDistanceClipMm}};
-}
 
 std::string FormatError(const std::string& file, int64_t line, const std::string& field,
                         const std::string& message) {
@@ -65,10 +49,10 @@ std::string EmitModel(const Model& model) {
   out << YAML::Key << "format_version" << YAML::Value
       << (sparse ? kModelFormatVersion : kDenseModelFormatVersion);
   out << YAML::Key << "feature_model" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << model.feature_model;
+  out << YAML::Key << "name" << YAML::Value << model.feature_model_name();
   out << YAML::Key << "cell_count" << YAML::Value << model.table.CellCount();
   out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
-  for (const auto& [name, value] : FeatureModelParameters(model.feature_model)) {
+  for (const auto& [name, value] : model.features().Parameters()) {
     out << YAML::Key << name << YAML::Value << value;
   }
   out << YAML::EndMap << YAML::EndMap;
@@ -188,25 +172,25 @@ class ModelReader {
     } else {
       CheckKeys(root, "", {"format_version", "feature_model", "units", "inputs", "cells"});
     }
-    Model model;
     const YAML::Node feature = Require(root, "feature_model", "");
     ExpectMap(feature, "feature_model");
     CheckKeys(feature, "feature_model.", {"name", "cell_count", "parameters"});
     const YAML::Node name_node = Require(feature, "name", "feature_model.");
-    model.feature_model = String(name_node, "feature_model.name");
-    const std::unique_ptr<FeatureModelInterface> feature_model =
-        CreateFeatureModel(model.feature_model);
-    if (!feature_model) {
-      Fail(name_node, "feature_model.name", "unknown feature model '" + model.feature_model + "'");
+    const std::string name = String(name_node, "feature_model.name");
+    // A registered name or alias (files of older builds may hold "side").
+    const FeatureModelRegistration* registration = FeatureModelRegistry::Instance().Find(name);
+    if (!registration) {
+      Fail(name_node, "feature_model.name", UnknownFeatureModelError(name).what());
     }
+    Model model(registration->create());
     const YAML::Node count_node = Require(feature, "cell_count", "feature_model.");
     const int64_t cell_count = Int(count_node, "feature_model.cell_count");
-    if (cell_count != feature_model->CellCount()) {
+    if (cell_count != model.features().CellCount()) {
       Fail(count_node, "feature_model.cell_count",
-           std::to_string(cell_count) + " cells, but feature model '" + model.feature_model +
-               "' has " + std::to_string(feature_model->CellCount()));
+           std::to_string(cell_count) + " cells, but feature model '" + name + "' has " +
+               std::to_string(model.features().CellCount()));
     }
-    ReadParameters(Require(feature, "parameters", "feature_model."), model.feature_model);
+    ReadParameters(Require(feature, "parameters", "feature_model."), model.features());
 
     const YAML::Node units = Require(root, "units", "");
     ExpectMap(units, "units");
@@ -311,19 +295,21 @@ class ModelReader {
     return value;
   }
 
-  void ReadParameters(const YAML::Node& node, const std::string& model_name) const {
+  // The model's own parameters, each given with the model's value.
+  void ReadParameters(const YAML::Node& node, const FeatureModelInterface& features) const {
     const std::string field = "feature_model.parameters";
-    if (!node.IsMap() && !(node.IsNull() && FeatureModelParameters(model_name).empty())) {
+    const std::vector<FeatureModelParameter> parameters = features.Parameters();
+    if (!node.IsMap() && !(node.IsNull() && parameters.empty())) {
       Fail(node, field, "expected a map");
     }
     std::set<std::string> known;
-    for (const auto& [name, expected] : FeatureModelParameters(model_name)) {
+    for (const auto& [name, expected] : parameters) {
       known.insert(name);
       const YAML::Node value_node = Require(node, name, field + ".");
       const double value = Double(value_node, field + "." + name);
       if (value != expected) {
         std::ostringstream message;
-        message << value << ", but this build's '" << model_name << "' model uses " << expected;
+        message << value << ", but this build's '" << features.Name() << "' model uses " << expected;
         Fail(value_node, field + "." + name, message.str());
       }
     }
@@ -533,17 +519,11 @@ ModelFileError::ModelFileError(const std::string& file, int64_t line, const std:
       field_(field) {}
 
 void SaveModel(const std::string& path, const Model& model) {
-  const std::unique_ptr<FeatureModelInterface> feature_model =
-      CreateFeatureModel(model.feature_model);
-  if (!feature_model) {
-    throw ModelFileError(path, 0, "feature_model.name",
-                         "unknown feature model '" + model.feature_model + "'");
-  }
-  if (feature_model->CellCount() != model.table.CellCount()) {
+  if (model.features().CellCount() != model.table.CellCount()) {
     throw ModelFileError(path, 0, "feature_model.cell_count",
                          "table has " + std::to_string(model.table.CellCount()) +
-                             " cells, feature model '" + model.feature_model + "' has " +
-                             std::to_string(feature_model->CellCount()));
+                             " cells, feature model '" + model.feature_model_name() + "' has " +
+                             std::to_string(model.features().CellCount()));
   }
   const std::string problem = CheckProvenance(model);
   if (!problem.empty()) throw ModelFileError(path, 0, "contributions", problem);

@@ -47,9 +47,9 @@ ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
   return input;
 }
 
-const ModelInput& LearnSession(RecordSourceInterface* source,
-                               const FeatureModelInterface& feature_model, Model* model,
+const ModelInput& LearnSession(RecordSourceInterface* source, Model* model,
                                const SegmentOptions& options, const LearnProgress& progress) {
+  const FeatureModelInterface& feature_model = model->features();
   if (feature_model.CellCount() != model->table.CellCount()) {
     throw std::invalid_argument("feature model '" + feature_model.Name() + "' has " +
                                 std::to_string(feature_model.CellCount()) +

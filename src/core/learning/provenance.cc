@@ -195,11 +195,11 @@ Removal RemoveContribution(Model* model, const ContributionId& id) {
 }
 
 int MergeModelInto(Model* model, const Model& other) {
-  if (other.feature_model != model->feature_model ||
+  if (!SameFeatureModel(other.features(), model->features()) ||
       other.table.CellCount() != model->table.CellCount()) {
-    throw std::invalid_argument("feature model '" + other.feature_model + "' (" +
+    throw std::invalid_argument("feature model '" + other.feature_model_name() + "' (" +
                                 std::to_string(other.table.CellCount()) + " cells) differs from '" +
-                                model->feature_model + "' (" +
+                                model->feature_model_name() + "' (" +
                                 std::to_string(model->table.CellCount()) + " cells)");
   }
   if (!model->has_provenance || !other.has_provenance) {

@@ -4,6 +4,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/features/step_context.h"
@@ -12,9 +14,20 @@ namespace bayes_imitation {
 
 class CellTable;
 class CellTrackerInterface;
+class ConeViewInterface;
+
+// A fixed constant that defines a model's cells (e.g. the paper's 6 cones).
+// The model file writes a model's parameters under feature_model.parameters
+// and refuses a file whose values differ from the model's.
+struct FeatureModelParameter {
+  std::string name;
+  double value = 0.0;
+};
 
 // Maps a scan to one discrete cell of the CPT. The learner and the policy only
 // see this interface, so models with other cell counts plug in unchanged.
+// Every model registers itself (name, aliases, help, factory) in its own file
+// with BAYES_IMITATION_REGISTER_FEATURE_MODEL (feature_model_registry.h).
 class FeatureModelInterface {
  public:
   virtual ~FeatureModelInterface() = default;
@@ -65,6 +78,19 @@ class FeatureModelInterface {
   // Models with a hidden state (phase) return one that filters it using the
   // learned `table` (which must outlive the tracker).
   virtual std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const;
+
+  // The constants the model file writes and checks on load. Default: none.
+  virtual std::vector<FeatureModelParameter> Parameters() const { return {}; }
+
+  // Candidate cells for the policy's `nearest` fallback of `cell`, nearest
+  // first, without `cell` itself (0 <= cell < CellCount()). Default: cells
+  // by |cell' - cell|, ties to the smaller index. The paper model orders by
+  // its cones and distances (see NearestCellOrder in policy.h).
+  virtual std::vector<int> NearestCellOrder(int cell) const;
+
+  // Optional hooks of a model made of the paper's six cones (rviz cones,
+  // the Distance x Angle grid of inspect): nullptr for other models.
+  virtual const ConeViewInterface* ConeView() const { return nullptr; }
 };
 
 // The per-run inference state of a model: one call per scan, in order.
@@ -78,17 +104,13 @@ class CellTrackerInterface {
   virtual std::string Describe() const { return ""; }
 };
 
+// Whether two instances are the same model: same registered name, cell
+// count and parameters (their cells mean the same).
+bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b);
+
 // The model `learn`, `teach` and learn.launch use unless told otherwise: the
 // one that measured best over the three scenarios (docs/results/models.md).
 inline constexpr const char* kDefaultFeatureModel = "config";
-
-// Creates a feature model by name (see KnownFeatureModelNames(); "side" is
-// accepted for "side_weighted"); returns nullptr for an unknown name.
-std::unique_ptr<FeatureModelInterface> CreateFeatureModel(const std::string& name);
-
-// The names CreateFeatureModel knows, comma separated, for error messages
-// and --help texts that list the choices.
-std::string KnownFeatureModelNames();
 
 }  // namespace bayes_imitation
 

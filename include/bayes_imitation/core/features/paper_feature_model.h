@@ -4,7 +4,9 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/features/scan.h"
 
@@ -12,28 +14,29 @@ namespace bayes_imitation {
 
 // The paper's Distance x Angle model, exactly as shared/spec/features.md:
 // 6 distances x 30 ordered cone pairs = 180 cells.
-class PaperFeatureModel : public FeatureModelInterface {
+class PaperFeatureModel : public FeatureModelInterface, public ConeViewInterface {
  public:
-  static constexpr int kCones = 6;
+  static constexpr int kCones = kConeCount;
   static constexpr int kDistances = 6;
   static constexpr int kAngles = 30;
   static constexpr int kCells = kDistances * kAngles;
   static constexpr double kDistanceClipMm = 600.0;
 
   // Everything the model derives from one scan, for tools and rviz.
-  struct Features {
-    std::array<double, kCones> cone_min_mm{};  // m[k], 3995 for a cone with no valid reading
-    int distance = 0;                          // D, 1..6
-    int first_cone = 0;                        // a
-    int second_cone = 0;                       // b
-    int angle = 0;                             // A, 0..29
-    int cell = 0;                              // 30 * (D - 1) + A
-  };
+  using Features = ConeFeatures;
 
   std::string Name() const override { return "paper"; }
   int CellCount() const override { return kCells; }
   std::optional<int> Cell(const Scan& scan) const override;
   std::string DescribeCell(int cell) const override;
+  // The constants of the cells (beams, ranges, cones, distances, angles).
+  std::vector<FeatureModelParameter> Parameters() const override;
+  // The documented order of policy.h's NearestCellOrder.
+  std::vector<int> NearestCellOrder(int cell) const override;
+  const ConeViewInterface* ConeView() const override { return this; }
+  std::optional<ConeFeatures> ConesOf(const Scan& scan) const override { return Compute(scan); }
+  int DistanceOfCell(int cell) const override { return cell / kAngles + 1; }
+  int AngleOfCell(int cell) const override { return cell % kAngles; }
 
   // All intermediate values; nullopt when fewer than half the readings are valid.
   std::optional<Features> Compute(const Scan& scan) const;

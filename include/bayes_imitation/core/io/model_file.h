@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bayes_imitation/core/learning/cell_table.h"
-#include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/learning/model.h"
 
 namespace bayes_imitation {
 
@@ -22,68 +21,6 @@ constexpr int kModelFormatVersion = 3;
 constexpr int kDenseModelFormatVersion = 2;
 constexpr int kOldestModelFormatVersion = 1;
 constexpr int kDenseCellLimit = 1024;
-
-// A run of consecutive records of one teaching session (see
-// learn_from_source.h for where a segment starts): one operator takeover in
-// run mode, or the stretch between two pauses of a teaching drive.
-struct ModelSegment {
-  int id = 0;                   // 1, 2, ... within its session
-  int64_t records = 0;          // good records in the segment
-  int64_t skipped_no_cell = 0;  // of which had no cell
-  int64_t first_scan_id = 0;    // scanIId: of its first and last record
-  int64_t last_scan_id = 0;
-  double start_s = 0.0;         // time: of its first and last record, s
-  double end_s = 0.0;
-};
-
-// Provenance of one input of a learned model. With provenance an input is
-// one teaching session.
-struct ModelInput {
-  std::string path;             // as given to the learn tool
-  uint64_t bytes = 0;           // file size
-  int64_t records = 0;          // good records read
-  int64_t skipped_no_cell = 0;  // records whose scan had no cell
-  int64_t skipped_bad = 0;      // malformed records skipped (--skip-bad-records)
-  // Session id (1, 2, ...; unique in the model, never reused after an
-  // unlearn). 0: learned before provenance; such inputs share one
-  // contribution of segment 0 and have no segments.
-  int session = 0;
-  std::vector<ModelSegment> segments;  // in time order; empty without provenance
-};
-
-// When within its segment a contribution was taught: the first and last
-// record of the segment that fell into the cell.
-struct ContributionRange {
-  double first_s = 0.0, last_s = 0.0;  // their time:, s since the start of the log
-  int64_t first_scan_id = 0, last_scan_id = 0;  // their scanIId:
-};
-
-// What one segment of one session taught one cell: its own accumulators.
-struct CellContribution {
-  int cell = 0;
-  int session = 0;  // ModelInput::session
-  int segment = 0;  // ModelSegment::id; 0 for session 0
-  CellStats stats;
-  // Unknown for session 0 (learned before provenance).
-  std::optional<ContributionRange> range;
-};
-
-// A learned CPT with the name of its feature model and where it came from.
-struct Model {
-  std::string feature_model = "paper";
-  CellTable table{PaperFeatureModel::kCells};
-  std::vector<ModelInput> inputs;
-  // With provenance, every sample of `table` is in exactly one contribution
-  // and each cell's total is the merge of its contributions in the order
-  // below (provenance.h keeps it so). Without (version 1 files, models built
-  // by hand) `contributions` is empty and unused.
-  bool has_provenance = false;
-  std::vector<CellContribution> contributions;  // sorted by cell, session, segment
-  // With provenance: the id the next session gets. Ids are never reused, so
-  // after an unlearn "session 3" still means the removed one in notes and
-  // screenshots. 0: not recorded, derived from the sessions (NextSessionId).
-  int next_session_id = 0;
-};
 
 // A model file that cannot be written, read or is invalid. what() is
 // "FILE:LINE: FIELD: message" (LINE is 1-based, 0 when not about a line).

@@ -58,8 +58,8 @@ class LogContext {
 // Non-finite velocities throw std::invalid_argument naming the source and
 // scan id; exceptions of the source propagate; either way `model` is
 // unchanged. Returns the new input (the last of model->inputs).
-const ModelInput& LearnSession(RecordSourceInterface* source,
-                               const FeatureModelInterface& feature_model, Model* model,
+// The cells are those of the model's own feature model.
+const ModelInput& LearnSession(RecordSourceInterface* source, Model* model,
                                const SegmentOptions& options = {},
                                const LearnProgress& progress = {});
 

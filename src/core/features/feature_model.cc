@@ -1,0 +1,58 @@
+// The defaults of FeatureModelInterface: a stateless tracker, the nearest
+// cells by index.
+#include "bayes_imitation/core/features/feature_model.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <utility>
+
+#include "bayes_imitation/core/learning/cell_table.h"
+
+namespace bayes_imitation {
+namespace {
+
+// The tracker of a model without hidden state: each step's cell is
+// Cell(scan, context).
+class StatelessTracker : public CellTrackerInterface {
+ public:
+  explicit StatelessTracker(const FeatureModelInterface& model) : model_(model) {}
+
+  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
+    return model_.Cell(scan, context);
+  }
+
+ private:
+  const FeatureModelInterface& model_;
+};
+
+}  // namespace
+
+std::unique_ptr<CellTrackerInterface> FeatureModelInterface::NewTracker(const CellTable& table) const {
+  (void)table;
+  return std::make_unique<StatelessTracker>(*this);
+}
+
+std::vector<int> FeatureModelInterface::NearestCellOrder(int cell) const {
+  std::vector<int> order;
+  const int count = CellCount();
+  order.reserve(static_cast<size_t>(count > 0 ? count - 1 : 0));
+  for (int c = 0; c < count; ++c) {
+    if (c != cell) order.push_back(c);
+  }
+  std::sort(order.begin(), order.end(), [cell](int x, int y) {
+    return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
+  });
+  return order;
+}
+
+bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b) {
+  if (a.Name() != b.Name() || a.CellCount() != b.CellCount()) return false;
+  const std::vector<FeatureModelParameter> pa = a.Parameters(), pb = b.Parameters();
+  if (pa.size() != pb.size()) return false;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    if (pa[i].name != pb[i].name || pa[i].value != pb[i].value) return false;
+  }
+  return true;
+}
+
+}  // namespace bayes_imitation
