@@ -27,10 +27,11 @@ add_library(bayes_imitation_core SHARED
   # explain/: why a decision was taken, where teachers disagree
   explain/conflict.cc
   explain/explain.cc
-  # io/: model files, scan logs, robot files
+  # io/: model files, scan logs, robot files, the strict YAML reading
   io/model_file.cc
   io/robot_params.cc
   io/scan_log.cc
+  io/yaml_guard.cc
   # runtime/: run-time control: who drives, velocity limits
   runtime/drive_arbiter.cc
   runtime/velocity_limiter.cc

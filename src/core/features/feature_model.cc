@@ -2,7 +2,6 @@
 // cells by index.
 #include "bayes_imitation/core/features/feature_model.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <utility>
 
@@ -32,17 +31,8 @@ std::unique_ptr<CellTrackerInterface> FeatureModelInterface::NewTracker(const Ce
   return std::make_unique<StatelessTracker>(*this);
 }
 
-std::vector<int> FeatureModelInterface::NearestCellOrder(int cell) const {
-  std::vector<int> order;
-  const int count = CellCount();
-  order.reserve(static_cast<size_t>(count > 0 ? count - 1 : 0));
-  for (int c = 0; c < count; ++c) {
-    if (c != cell) order.push_back(c);
-  }
-  std::sort(order.begin(), order.end(), [cell](int x, int y) {
-    return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
-  });
-  return order;
+bool FeatureModelInterface::NearerCell(int cell, int x, int y) const {
+  return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
 }
 
 bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b) {

@@ -31,27 +31,41 @@ std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) 
     throw std::out_of_range("cell " + std::to_string(cell) + " outside 0.." +
                             std::to_string(count - 1));
   }
-  return model.NearestCellOrder(cell);
+  std::vector<int> order;
+  order.reserve(static_cast<size_t>(count > 0 ? count - 1 : 0));
+  for (int c = 0; c < count; ++c) {
+    if (c != cell) order.push_back(c);
+  }
+  std::sort(order.begin(), order.end(), [&model, cell](int x, int y) { return model.NearerCell(cell, x, y); });
+  return order;
 }
 
 namespace {
 
 // For each cell of `table`: itself when seen, else the first seen cell of
 // NearestCellOrder (fallback nearest), else -1 (stop).
+// NearestCellOrder is a strict total order, so its first seen cell is the
+// seen cell that comes first: a minimum over the seen cells instead of a sort
+// of all cells per unseen cell (those sorts were half the CPU time of an
+// evaluation, whose every trial builds a Policy; same result by construction).
 std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellTable& table,
                                  FallbackMode fallback) {
   std::vector<int> used(static_cast<size_t>(table.CellCount()), -1);
+  std::vector<int> seen;
   for (int c = 0; c < table.CellCount(); ++c) {
     if (table.At(c).translation_mm_s.n() > 0) {
       used[c] = c;
-    } else if (fallback == FallbackMode::kNearest) {
-      for (int candidate : NearestCellOrder(model, c)) {
-        if (table.At(candidate).translation_mm_s.n() > 0) {
-          used[c] = candidate;
-          break;
-        }
-      }
+      seen.push_back(c);
     }
+  }
+  if (fallback != FallbackMode::kNearest || seen.empty()) return used;
+  for (int c = 0; c < table.CellCount(); ++c) {
+    if (used[c] >= 0) continue;
+    int best = seen.front();
+    for (int candidate : seen) {
+      if (model.NearerCell(c, candidate, best)) best = candidate;
+    }
+    used[c] = best;
   }
   return used;
 }

@@ -82,11 +82,11 @@ class FeatureModelInterface {
   // The constants the model file writes and checks on load. Default: none.
   virtual std::vector<FeatureModelParameter> Parameters() const { return {}; }
 
-  // Candidate cells for the policy's `nearest` fallback of `cell`, nearest
-  // first, without `cell` itself (0 <= cell < CellCount()). Default: cells
-  // by |cell' - cell|, ties to the smaller index. The paper model orders by
-  // its cones and distances (see NearestCellOrder in policy.h).
-  virtual std::vector<int> NearestCellOrder(int cell) const;
+  // The order of the policy's `nearest` fallback (NearestCellOrder in
+  // policy.h): whether candidate x comes before candidate y for the unseen
+  // `cell`. A strict total order. Default: by |x - cell|, ties to the smaller
+  // index. The paper model orders by its cones and distances.
+  virtual bool NearerCell(int cell, int x, int y) const;
 
   // Optional hooks of a model made of the paper's six cones (rviz cones,
   // the Distance x Angle grid of inspect): nullptr for other models.

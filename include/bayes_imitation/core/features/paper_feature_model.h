@@ -32,7 +32,7 @@ class PaperFeatureModel : public FeatureModelInterface, public ConeViewInterface
   // The constants of the cells (beams, ranges, cones, distances, angles).
   std::vector<FeatureModelParameter> Parameters() const override;
   // The documented order of policy.h's NearestCellOrder.
-  std::vector<int> NearestCellOrder(int cell) const override;
+  bool NearerCell(int cell, int x, int y) const override;
   const ConeViewInterface* ConeView() const override { return this; }
   std::optional<ConeFeatures> ConesOf(const Scan& scan) const override { return Compute(scan); }
   int DistanceOfCell(int cell) const override { return cell / kAngles + 1; }
