@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bayes_imitation/core/explain/explain.h"
@@ -18,7 +19,7 @@ using namespace bayes_imitation;
 namespace {
 
 void SaveAndReload(const std::string& path, const Model& model, const char* what) {
-  Model reloaded;
+  Model reloaded(model.shared_features());
   try {
     SaveModel(path, model);
     reloaded = LoadModel(path);
@@ -37,14 +38,14 @@ void SaveAndReload(const std::string& path, const Model& model, const char* what
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = fuzz::WriteInput("in.model", data, size);
   static const std::string out = path + ".out";
-  Model model;
+  std::optional<Model> loaded;
   try {
-    model = LoadModel(path);
+    loaded = LoadModel(path);
   } catch (const ModelFileError&) {
     return 0;
   }
-  const std::unique_ptr<FeatureModelInterface> feature_model = CreateFeatureModel(model.feature_model);
-  if (!feature_model) fuzz::Broken("loaded a model of an unknown feature model");
+  Model& model = *loaded;
+  const FeatureModelInterface* feature_model = &model.features();
   SaveAndReload(out, model, "loaded model");
   for (int c = 0; c < model.table.CellCount(); ++c) {
     if (model.table.At(c).translation_mm_s.n() == 0) continue;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "bayes_imitation/core/yaml_guard.h"
+#include "bayes_imitation/core/io/yaml_guard.h"
 
 namespace bayes_imitation {
 namespace sim {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/learning/cell_table.h"
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/runtime/run_clock.h"
 #include "core_test_util.h"
 

@@ -144,7 +144,7 @@ TEST_F(ToolSafetyTest, WriteFailureIsReportedWithThePath) {
 // SIGTERM or SIGINT at any moment of a save leaves the old model or the new
 // one, and no temporary file (the issue saw one left 30 times of 30).
 TEST_F(ToolSafetyTest, SignalDuringSaveLeavesNoTemporary) {
-  Model model;
+  Model model = Model::Named("paper");
   model.has_provenance = false;
   for (int c = 0; c < model.table.CellCount(); ++c) {
     for (int i = 0; i < 5; ++i) {
@@ -241,7 +241,7 @@ TEST_F(ToolSafetyTest, SkippingBadRecordsOfPureGarbageIsAnError) {
 // A model whose moments would not load is never written.
 TEST(ModelWriterTest, RefusesToWriteWhatTheLoaderRejects) {
   TempDir dir;
-  Model model;
+  Model model = Model::Named("paper");
   model.table.Mutable(3).translation_mm_s = Welford::FromMoments(2, 1e200, 0.0);
   model.table.Mutable(3).rotation_deg_s = Welford::FromMoments(2, 0.0, 0.0);
   try {

@@ -28,9 +28,7 @@ using testing::WaitFor;
 constexpr double kRotDegS = 20.0;  // every cell: turn on the spot, never bump
 
 std::string WriteTurningModel() {
-  Model model;
-  model.feature_model = "paper";
-  model.table = CellTable(PaperFeatureModel::kCells);
+  Model model = Model::Named("paper");
   for (int cell = 0; cell < PaperFeatureModel::kCells; ++cell) {
     model.table.Mutable(cell).translation_mm_s = Welford::FromMoments(10, 0.0, 0.0);
     model.table.Mutable(cell).rotation_deg_s = Welford::FromMoments(10, kRotDegS, 0.0);

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 
 namespace bayes_imitation {
 namespace {
@@ -54,7 +54,7 @@ TEST(MsgConversionTest, ASensorWithAShortRangeMaxSeesNothingBeyondIt) {
   // The spec's example r[80] = 250 mm, all else 3995: cell 75 (D 3, cones 3 and 0).
   // A laser whose range_max is 0.2 m did not see that obstacle: the scan is
   // all far, as with no obstacle at all.
-  const std::unique_ptr<FeatureModelInterface> paper = CreateFeatureModel("paper");
+  const std::shared_ptr<const FeatureModelInterface> paper = CreateFeatureModel("paper");
   sensor_msgs::LaserScan msg = PaperGeometryScan(0.02f, 3.995f, 3.995f);
   msg.ranges[80] = 0.25f;
   EXPECT_EQ(paper->Cell(ScanFromLaserScan(msg)), 75);

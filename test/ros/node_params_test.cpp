@@ -63,7 +63,7 @@ struct BadParameter {
 
 TEST(NodeParamsTest, EveryNodeExitsWithCodeTwoNamingTheBadParameter) {
   const std::vector<BadParameter> cases = {
-      {CELL_NODE_PATH, {"__name:=bad_cell", "_feature_model:=fancy"}, "/bad_cell/feature_model: unknown model"},
+      {CELL_NODE_PATH, {"__name:=bad_cell", "_feature_model:=fancy"}, "/bad_cell/feature_model: unknown feature model 'fancy'"},
       {SIM_NODE_PATH, {"__name:=bad_sim", "_seed:=-3"}, "/bad_sim/seed: -3 must be >= 0"},
       {SIM_NODE_PATH, {"__name:=bad_sim_rate", "_odom_rate:=fast"}, "/bad_sim_rate/odom_rate: expected a number"},
       {URG_DRIVER_NODE_PATH, {"__name:=bad_urg", "_serial_baud:=fast"}, "/bad_urg/serial_baud: expected an integer"},

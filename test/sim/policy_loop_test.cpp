@@ -1,3 +1,4 @@
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/hal/policy_loop.h"
 
 #include <memory>
@@ -6,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/learning/cell_table.h"
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/sim/simulator.h"

@@ -7,8 +7,6 @@
 #include <tuple>
 #include <utility>
 
-#include "bayes_imitation/core/features/paper_feature_model.h"
-
 namespace bayes_imitation {
 namespace {
 
@@ -25,27 +23,6 @@ const FeatureModelInterface& CheckedModel(
   return *model;
 }
 
-bool IsPaperModel(const FeatureModelInterface& model) {
-  return model.Name() == "paper" && model.CellCount() == PaperFeatureModel::kCells;
-}
-
-// The documented order key of candidate `other` for the paper's `cell`.
-std::tuple<int, int, int, int, int> PaperKey(int cell, int other) {
-  int a = 0, b = 0, a2 = 0, b2 = 0;
-  PaperFeatureModel::ConesOfAngle(cell % PaperFeatureModel::kAngles, &a, &b);
-  PaperFeatureModel::ConesOfAngle(other % PaperFeatureModel::kAngles, &a2, &b2);
-  const int d = cell / PaperFeatureModel::kAngles + 1;
-  const int d2 = other / PaperFeatureModel::kAngles + 1;
-  return {std::abs(a2 - a), std::abs(b2 - b), std::abs(d2 - d), d2, other};
-}
-
-// Whether candidate x comes before candidate y in NearestCellOrder(model, cell).
-// Both keys end with the candidate itself, so this is a strict total order.
-bool NearerCandidate(bool paper, int cell, int x, int y) {
-  if (paper) return PaperKey(cell, x) < PaperKey(cell, y);
-  return std::make_pair(std::abs(x - cell), x) < std::make_pair(std::abs(y - cell), y);
-}
-
 }  // namespace
 
 std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) {
@@ -59,8 +36,7 @@ std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell) 
   for (int c = 0; c < count; ++c) {
     if (c != cell) order.push_back(c);
   }
-  const bool paper = IsPaperModel(model);
-  std::sort(order.begin(), order.end(), [cell, paper](int x, int y) { return NearerCandidate(paper, cell, x, y); });
+  std::sort(order.begin(), order.end(), [&model, cell](int x, int y) { return model.NearerCell(cell, x, y); });
   return order;
 }
 
@@ -83,12 +59,11 @@ std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellT
     }
   }
   if (fallback != FallbackMode::kNearest || seen.empty()) return used;
-  const bool paper = IsPaperModel(model);
   for (int c = 0; c < table.CellCount(); ++c) {
     if (used[c] >= 0) continue;
     int best = seen.front();
     for (int candidate : seen) {
-      if (NearerCandidate(paper, c, candidate, best)) best = candidate;
+      if (model.NearerCell(c, candidate, best)) best = candidate;
     }
     used[c] = best;
   }

@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "bayes_imitation/core/yaml_guard.h"
+#include "bayes_imitation/core/io/yaml_guard.h"
 
 namespace bayes_imitation {
 namespace {

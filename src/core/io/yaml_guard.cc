@@ -1,4 +1,4 @@
-#include "bayes_imitation/core/yaml_guard.h"
+#include "bayes_imitation/core/io/yaml_guard.h"
 
 #include <sys/stat.h>
 
