@@ -180,7 +180,7 @@ void P3dxBaseNode::PublishSip(const arcos::ArcosStatus& s) {
   const nav_msgs::Odometry odom = OdometryFromPose(s.pose, {s.vel_mm_s, s.rot_vel_deg_s}, stamp,
                                                    options_.odom_frame, options_.base_frame);
   odom_pub_.publish(odom);
-  if (options_.publish_tf) tf_.sendTransform(TransformFromOdometry(odom));
+  if (options_.publish_tf) tf_.sendTransform(TransformFromPose(s.pose, stamp, options_.odom_frame, options_.base_frame));
   std_msgs::Float64 battery;
   battery.data = s.battery_v;
   battery_pub_.publish(battery);

@@ -24,7 +24,8 @@ TEST(P3dxBaseConversions, OdometryInRep103Units) {
   EXPECT_NEAR(o.pose.pose.orientation.w, std::sqrt(0.5), 1e-12);
   EXPECT_DOUBLE_EQ(o.twist.twist.linear.x, 0.25);
   EXPECT_NEAR(o.twist.twist.angular.z, -30 * M_PI / 180, 1e-12);
-  const geometry_msgs::TransformStamped t = TransformFromOdometry(o);
+  const geometry_msgs::TransformStamped t =
+      TransformFromPose(Pose2D{1234, -500, 90}, ros::Time(5, 0), "odom", "base_link");
   EXPECT_EQ(t.header.frame_id, "odom");
   EXPECT_EQ(t.child_frame_id, "base_link");
   EXPECT_DOUBLE_EQ(t.transform.translation.x, 1.234);
