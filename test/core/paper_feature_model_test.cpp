@@ -1,4 +1,4 @@
-// The spec's worked examples and every edge case of shared/spec/features.md.
+// The worked examples and every edge case of the paper model (docs/models.md, "paper").
 #include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 

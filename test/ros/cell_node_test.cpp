@@ -1,5 +1,5 @@
 // Publishes LaserScans with the spec's worked examples and checks the cell
-// that the real cell_node publishes (expected cells from shared/spec/features.md).
+// that the real cell_node publishes (expected cells from docs/models.md, "paper").
 #include <atomic>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // Codec tests: expected values come from the SCIP 2.0 specification's
-// examples and from real URG-04LX reply lines (shared/reference/urg-scip2.md).
+// examples and from real URG-04LX reply lines (the SCIP 2.0 specification; docs/urg.md).
 
 #include "bayes_imitation/urg/scip_codec.h"
 

@@ -3,7 +3,7 @@
 
 // SCIP 2.0 codec: pure functions (no I/O) for checksums, the 6-bit character
 // encoding, replies, parameter lines and scan data of Hokuyo URG lasers
-// (shared/reference/urg-scip2.md). Unit-testable without a serial port.
+// (docs/urg.md and the SCIP 2.0 specification). Unit-testable without a serial port.
 
 #include <cstdint>
 #include <map>

@@ -50,7 +50,7 @@ void EmitWelford(YAML::Emitter* out, const char* key, const Welford& w) {
 std::string EmitModel(const Model& model) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);  // "%.17g": a load gives back the same bits
-  out << YAML::Comment("bayes_imitation model: the learned CPT (shared/spec/features.md)");
+  out << YAML::Comment("bayes_imitation model: the learned CPT (docs/models.md)");
   out << YAML::BeginMap;
   const bool sparse = model.table.CellCount() > kDenseCellLimit;
   out << YAML::Key << "format_version" << YAML::Value

@@ -12,7 +12,7 @@
 
 namespace bayes_imitation {
 
-// The paper's Distance x Angle model, exactly as shared/spec/features.md:
+// The paper's Distance x Angle model, exactly as docs/models.md ("paper"):
 // 6 distances x 30 ordered cone pairs = 180 cells.
 class PaperFeatureModel : public FeatureModelInterface, public ConeViewInterface {
  public:

@@ -6,7 +6,7 @@
 
 namespace bayes_imitation {
 
-// The paper's URG geometry (shared/spec/features.md): 161 one-degree beams,
+// The paper's URG geometry (docs/models.md, "paper"): 161 one-degree beams,
 // beam i at (-80 + i) degrees, x forward, y left, counter-clockwise positive.
 constexpr int kScanBeams = 161;
 constexpr double kFirstBeamDeg = -80.0;

@@ -14,7 +14,7 @@
 
 namespace bayes_imitation {
 
-// One record of an ARIA-style scan log (shared/spec/features.md, "Scan log
+// One record of an ARIA-style scan log (docs/models.md, "Scan log
 // format"): the scan and the operator's velocities at that moment.
 struct ScanLogRecord {
   int64_t scan_id = 0;      // scanIId:
