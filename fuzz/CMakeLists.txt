@@ -43,7 +43,9 @@ list(FILTER ARCOS_SOURCES EXCLUDE REGEX "(arcos_emulator_main|arcos_emulator|rob
 file(GLOB_RECURSE ARCOS_EMULATOR_SOURCES CONFIGURE_DEPENDS ${REPO}/src/arcos/arcos_emulator.cc
      ${REPO}/src/arcos/robot_world.cc)
 
-add_library(fuzz_core STATIC ${CORE_SOURCES})
+# SHARED as in the package: the feature models register themselves from static
+# initialisers, which a static archive would drop with unreferenced objects.
+add_library(fuzz_core SHARED ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${REPO}/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -98,7 +100,7 @@ if(SANITIZED_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     add_dependencies(sanitized_tests ${name})
   endfunction()
-  foreach(unit cell_table conflict explain learn_from_source learner model_file paper_feature_model policy
+  foreach(unit cell_table conflict explain feature_model_registry learn_from_source learner model_file paper_feature_model policy
           provenance scan_log scan_resampling welford extended_models phase_feature_model policy_extensions
           side_weighted_feature_model drive_arbiter velocity_limiter session)
     sanitized_test(core_${unit}_test core/${unit}_test.cpp fuzz_core)

@@ -12,7 +12,7 @@
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
@@ -34,14 +34,14 @@ int main(int argc, char** argv) {
   ros::NodeHandle private_node("~");
 
   std::string model_name;
-  std::unique_ptr<bayes_imitation::FeatureModelInterface> model;
+  std::shared_ptr<const bayes_imitation::FeatureModelInterface> model;
   try {
     const bayes_imitation::ParamReader params(private_node);
     model_name = params.String("feature_model", "paper");
-    model = bayes_imitation::CreateFeatureModel(model_name);
-    if (!model) {
-      params.Fail("feature_model", "unknown model '" + model_name + "' (known: " +
-                                       bayes_imitation::KnownFeatureModelNames() + ")");
+    try {
+      model = bayes_imitation::CreateFeatureModel(model_name);
+    } catch (const bayes_imitation::UnknownFeatureModelError& e) {
+      params.Fail("feature_model", e.what());
     }
   } catch (const bayes_imitation::ParameterError& e) {
     ROS_FATAL("cell_node: %s", e.what());

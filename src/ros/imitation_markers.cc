@@ -100,7 +100,7 @@ ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view) {
   input.text_x_m = view.text_x_m;
   input.text_y_m = view.text_y_m;
   input.text_z_m = view.text_z_m;
-  if (const auto* paper = dynamic_cast<const PaperFeatureModel*>(&view.model)) input.features = paper->Compute(view.scan);
+  if (const ConeViewInterface* cones = view.model.ConeView()) input.features = cones->ConesOf(view.scan);
   const std::optional<PolicyDecision>& decision = view.step.decision;
   input.cell = decision ? decision->scan_cell : view.model.Cell(view.scan, view.step.context);
   if (input.cell) input.cell_description = view.model.DescribeCell(*input.cell);

@@ -20,6 +20,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "bayes_imitation/core/explain/explain.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
@@ -42,12 +43,11 @@ class ImitationNode {
     std::unique_ptr<Policy> policy;
     if (run) {
       const Model model = LoadModel(options_.model_path);  // throws naming file and line
-      feature_model_ = CreateFeatureModel(model.feature_model);
-      if (!feature_model_) throw std::runtime_error(options_.model_path + ": unknown model " + model.feature_model);
+      feature_model_ = model.shared_features();
       policy = std::make_unique<Policy>(feature_model_, model.table, options_.policy);
       explainer_ = std::make_unique<DecisionExplainer>(model);
       ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen, %s", options_.model_path.c_str(),
-               model.feature_model.c_str(), model.table.SeenCells(), model.table.CellCount(),
+               model.feature_model_name().c_str(), model.table.SeenCells(), model.table.CellCount(),
                model.has_provenance ? (std::to_string(model.inputs.size()) + " teaching session(s)").c_str()
                                     : "no provenance (explanations say 'unknown')");
     } else {
@@ -84,11 +84,9 @@ class ImitationNode {
     try {
       if (recorder_->records() == 0) throw std::runtime_error("no scan was recorded in " + options_.log_path);
       ScanLogReader reader(options_.log_path);
-      Model model;
-      model.feature_model = feature_model_->Name();
-      model.table = CellTable(feature_model_->CellCount());
+      Model model(feature_model_);
       model.has_provenance = true;
-      const ModelInput input = LearnSession(&reader, *feature_model_, &model);
+      const ModelInput input = LearnSession(&reader, &model);
       SaveModel(options_.model_path, model);
       ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen", options_.model_path.c_str(),
                static_cast<long long>(input.records), static_cast<long long>(input.skipped_no_cell),

@@ -7,6 +7,7 @@
 
 #include <ros/package.h>
 
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/ros/node_params.h"
 
@@ -48,8 +49,9 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   o.learn_on_exit = p.Bool("learn_on_exit", false);
   o.model_path = p.String("model", "");
   o.feature_model = p.String("feature_model", kDefaultFeatureModel);
-  if (!CreateFeatureModel(o.feature_model)) {
-    p.Fail("feature_model", "unknown model '" + o.feature_model + "' (known: " + KnownFeatureModelNames() + ")");
+  if (!FeatureModelRegistry::Instance().Find(o.feature_model)) {
+    p.Fail("feature_model",
+           "unknown model '" + o.feature_model + "' (known: " + FeatureModelRegistry::Instance().NamesText() + ")");
   }
   if (o.model_path.empty() && (!learn || o.learn_on_exit)) {
     p.Fail("model", learn ? "required with learn_on_exit" : "required in run mode");

@@ -147,14 +147,14 @@ int Run(const ParsedArgs& args) {
   if (!script_path.empty()) {
     script = sim::VelocityScript::Load(script_path);
   } else {
-    const tools::LoadedModel loaded = tools::LoadModelFile(model_path);
+    const Model model = LoadModel(model_path);  // its own feature model, built once
     PolicyOptions policy_options;
     // The robot file is the one source of the limits.
     policy_options.max_trans_mm_s = world.robot.max_trans_mm_s;
     policy_options.max_rot_deg_s = world.robot.max_rot_deg_s;
     policy_options.fallback = fallback;
     policy_options.seed = seed;
-    policy = std::make_unique<Policy>(loaded.feature_model, loaded.model.table, policy_options);
+    policy = std::make_unique<Policy>(model.shared_features(), model.table, policy_options);
   }
   const bool driven_by_model = policy != nullptr;
   std::unique_ptr<SimLogRecorder> log;

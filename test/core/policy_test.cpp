@@ -1,4 +1,5 @@
 // Policy: sampling from the cell's Gaussians, clamping, stops, fallback order.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/inference/policy.h"
 
 #include <algorithm>

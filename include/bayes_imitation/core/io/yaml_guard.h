@@ -1,5 +1,5 @@
-#ifndef BAYES_IMITATION_CORE_YAML_GUARD_H_
-#define BAYES_IMITATION_CORE_YAML_GUARD_H_
+#ifndef BAYES_IMITATION_CORE_IO_YAML_GUARD_H_
+#define BAYES_IMITATION_CORE_IO_YAML_GUARD_H_
 
 #include <cstddef>
 #include <cstdint>
@@ -39,4 +39,4 @@ void CheckYamlText(const std::string& text, size_t max_nodes);
 
 }  // namespace bayes_imitation
 
-#endif  // BAYES_IMITATION_CORE_YAML_GUARD_H_
+#endif  // BAYES_IMITATION_CORE_IO_YAML_GUARD_H_
