@@ -32,8 +32,12 @@ add_library(bayes_imitation_core SHARED
   io/robot_params.cc
   io/scan_log.cc
   io/yaml_guard.cc
-  # runtime/: run-time control: who drives, velocity limits
+  # runtime/: the one runtime step: the session, its run clock, who drives,
+  # velocity limits, the log recorder
   runtime/drive_arbiter.cc
+  runtime/log_recorder.cc
+  runtime/run_clock.cc
+  runtime/session.cc
   runtime/velocity_limiter.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
