@@ -8,6 +8,7 @@
 
 #include <geometry_msgs/Point.h>
 
+#include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "arcos_test_util.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/arcos/arcos_driver.h"
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"

@@ -1,6 +1,7 @@
 // The one runtime step (core/runtime): the run clock (RunClock), and the
 // Session's takeover, pause, limits, watchdog and recording. Expected values
 // by hand from the options.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/runtime/session.h"
 
 #include <memory>

@@ -1,5 +1,6 @@
 // ros/msg_conversion: every ROS <-> core conversion. Expected values by hand
 // from REP-103 units (m, rad <-> mm, deg) and REP-117's range rules.
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 
 #include <cmath>
