@@ -6,13 +6,13 @@
 #   sanitized libraries (target sanitized_tests, run by ctest): scripts/test
 #   --sanitize. Every sanitizer report aborts, so a report fails the test.
 cmake_minimum_required(VERSION 3.16)
+# -O1 with line tables: what the sanitizers' documentation recommends, and
+# faster to compile than -O2 -g (CI builds all of it).
+set(CMAKE_CXX_FLAGS_INIT "-O1 -gline-tables-only")
 project(bayes_imitation_fuzz CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
 get_filename_component(REPO ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
 find_package(yaml-cpp REQUIRED)
@@ -43,7 +43,9 @@ list(FILTER ARCOS_SOURCES EXCLUDE REGEX "(arcos_emulator_main|arcos_emulator|rob
 file(GLOB_RECURSE ARCOS_EMULATOR_SOURCES CONFIGURE_DEPENDS ${REPO}/src/arcos/arcos_emulator.cc
      ${REPO}/src/arcos/robot_world.cc)
 
-add_library(fuzz_core STATIC ${CORE_SOURCES})
+# SHARED as in the package: the feature models register themselves from static
+# initialisers, which a static archive would drop with unreferenced objects.
+add_library(fuzz_core SHARED ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${REPO}/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -98,9 +100,9 @@ if(SANITIZED_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     add_dependencies(sanitized_tests ${name})
   endfunction()
-  foreach(unit cell_table conflict explain learn_from_source learner model_file paper_feature_model policy
+  foreach(unit cell_table conflict explain feature_model_registry learn_from_source learner model_file paper_feature_model policy
           provenance scan_log scan_resampling welford extended_models phase_feature_model policy_extensions
-          side_weighted_feature_model drive_arbiter velocity_limiter)
+          side_weighted_feature_model drive_arbiter velocity_limiter session)
     sanitized_test(core_${unit}_test core/${unit}_test.cpp fuzz_core)
   endforeach()
   foreach(unit diff_drive laser policy_loop robot_params simulator velocity_script world)

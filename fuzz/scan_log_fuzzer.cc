@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/learn_from_source.h"
-#include "bayes_imitation/core/model_file.h"
-#include "bayes_imitation/core/scan_log.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/learning/learn_from_source.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
 #include "fuzz_util.h"
 
 using namespace bayes_imitation;
@@ -17,7 +17,6 @@ using namespace bayes_imitation;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string log = fuzz::WriteInput("scan.log", data, size);
   static const std::string model_path = log + ".model";
-  static const std::unique_ptr<FeatureModelInterface> feature_model = CreateFeatureModel("config");
   bool strict_ok = false;
   for (const bool skip : {false, true}) {
     // Skipping gives the same records when nothing was bad: run it only
@@ -27,13 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.skip_bad_records = skip;
     // config: a sparse model file (only the seen cells): cheaper to save and
     // load than paper's 180 dense cells under ASan.
-    Model model;
-    model.feature_model = "config";
-    model.table = CellTable(CreateFeatureModel("config")->CellCount());
+    Model model = Model::Named("config");
     model.has_provenance = true;
     try {
       ScanLogReader reader(log, options);
-      LearnSession(&reader, *feature_model, &model, SegmentOptions(), {});
+      LearnSession(&reader, &model, SegmentOptions(), {});
     } catch (const std::exception&) {
       continue;  // a clear error is a fine answer to a bad log
     }

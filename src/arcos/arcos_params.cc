@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "bayes_imitation/core/yaml_guard.h"
+#include "bayes_imitation/core/io/yaml_guard.h"
 
 namespace bayes_imitation {
 namespace arcos {
@@ -43,7 +43,7 @@ ArcosParams LoadArcosParams(const std::string& file) {
   YAML::Node root;
   try {
     // The robot file, read as robot_params reads it: no duplicate key, no
-    // alias, no directory (core/yaml_guard.h).
+    // alias, no directory (core/io/yaml_guard.h).
     const std::string text = ReadBoundedFile(file, kMaxConfigFileBytes);
     CheckYamlText(text, kMaxConfigNodes);
     root = YAML::Load(text);

@@ -1,5 +1,6 @@
-// The spec's worked examples and every edge case of shared/spec/features.md.
-#include "bayes_imitation/core/paper_feature_model.h"
+// The worked examples and every edge case of the paper model (docs/models.md, "paper").
+#include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/reading.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/reading.h"
 #include "core_test_util.h"
 
 namespace bayes_imitation {
@@ -59,7 +60,7 @@ TEST(PaperFeatureModelTest, NameAndCellCount) {
   const auto created = CreateFeatureModel("paper");
   ASSERT_NE(created, nullptr);
   EXPECT_EQ(created->CellCount(), 180);
-  EXPECT_EQ(CreateFeatureModel("nope"), nullptr);
+  EXPECT_THROW(CreateFeatureModel("nope"), UnknownFeatureModelError);
 }
 
 // Cones of 27, 27, 26, 27, 27, 27 beams: first and last beams by hand from

@@ -1,5 +1,6 @@
 // The worked examples of docs/side_weighted_model.md and its edge cases.
-#include "bayes_imitation/core/side_weighted_feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/side_weighted_feature_model.h"
 
 #include <cmath>
 #include <limits>
@@ -9,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bayes_imitation/core/feature_model.h"
-#include "bayes_imitation/core/scan.h"
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/scan.h"
 
 namespace bayes_imitation {
 namespace {
