@@ -9,7 +9,7 @@
 
 #include "arcos_test_util.h"
 #include "bayes_imitation/arcos/arcos_driver.h"
-#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/runtime/session.h"
