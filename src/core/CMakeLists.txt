@@ -28,6 +28,7 @@ add_library(bayes_imitation_core SHARED
   explain/conflict.cc
   explain/explain.cc
   # io/: model files, scan logs, robot files, the strict YAML reading
+  io/file_line_error.cc
   io/model_file.cc
   io/robot_params.cc
   io/scan_log.cc

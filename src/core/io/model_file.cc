@@ -34,11 +34,6 @@ namespace {
 constexpr const char* kTranslationUnit = "mm/s";
 constexpr const char* kRotationUnit = "deg/s";
 
-std::string FormatError(const std::string& file, int64_t line, const std::string& field,
-                        const std::string& message) {
-  return file + ":" + std::to_string(line) + ": " + field + ": " + message;
-}
-
 void EmitWelford(YAML::Emitter* out, const char* key, const Welford& w) {
   *out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
   *out << YAML::Key << "n" << YAML::Value << static_cast<long long>(w.n());
@@ -610,13 +605,6 @@ class ModelReader {
 };
 
 }  // namespace
-
-ModelFileError::ModelFileError(const std::string& file, int64_t line, const std::string& field,
-                               const std::string& message)
-    : std::runtime_error(FormatError(file, line, field, message)),
-      file_(file),
-      line_(line),
-      field_(field) {}
 
 void SaveModel(const std::string& path, const Model& model) {
   if (model.features().CellCount() != model.table.CellCount()) {

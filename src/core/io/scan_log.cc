@@ -152,11 +152,6 @@ void ParseScan(std::string_view value, int64_t line, Scan* scan) {
   }
 }
 
-std::string FormatError(const std::string& file, int64_t line, const std::string& field,
-                        const std::string& message) {
-  return file + ":" + std::to_string(line) + ": " + field + ": " + message;
-}
-
 }  // namespace
 
 std::string VelocityProblem(double trans_mm_s, double rot_deg_s) {
@@ -174,13 +169,6 @@ std::string VelocityProblem(double trans_mm_s, double rot_deg_s) {
   }
   return "";
 }
-
-ScanLogError::ScanLogError(const std::string& file, int64_t line, const std::string& field,
-                           const std::string& message)
-    : std::runtime_error(FormatError(file, line, field, message)),
-      file_(file),
-      line_(line),
-      field_(field) {}
 
 ScanLogReader::ScanLogReader(const std::string& path, ScanLogReaderOptions options)
     : path_(path), options_(options), line_buffer_(kMaxLineBytes) {
@@ -259,7 +247,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         if (!options_.skip_bad_records) {
           throw ScanLogError(path_, error.line, error.field, error.message);
         }
-        SkipBadRecord(FormatError(path_, error.line, error.field, error.message));
+        SkipBadRecord(FormatFileLineError(path_, error.line, error.field, error.message));
         continue;
       }
       if (key == kScanId) {
@@ -270,7 +258,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         if (!options_.skip_bad_records) {
           throw ScanLogError(path_, error.line, error.field, error.message);
         }
-        SkipBadRecord(FormatError(path_, error.line, error.field, error.message));
+        SkipBadRecord(FormatFileLineError(path_, error.line, error.field, error.message));
       }
       // locationTypes: and unknown keys are skipped.
     }
@@ -285,7 +273,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
         message += " (the file does not end with a newline: truncated?)";
       }
       if (!options_.skip_bad_records) throw ScanLogError(path_, error.line, error.field, message);
-      SkipBadRecord(FormatError(path_, error.line, error.field, message));
+      SkipBadRecord(FormatFileLineError(path_, error.line, error.field, message));
       // Resynchronise at the next scanIId: line.
       while (!have_pending_line_ && ReadLine()) {
         std::string_view key, value;

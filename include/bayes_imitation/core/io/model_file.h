@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/core/io/file_line_error.h"
 #include "bayes_imitation/core/learning/model.h"
 
 namespace bayes_imitation {
@@ -35,18 +36,9 @@ constexpr size_t kMaxModelNodes = 2000000;
 
 // A model file that cannot be written, read or is invalid. what() is
 // "FILE:LINE: FIELD: message" (LINE is 1-based, 0 when not about a line).
-class ModelFileError : public std::runtime_error {
+class ModelFileError : public FileLineError {
  public:
-  ModelFileError(const std::string& file, int64_t line, const std::string& field,
-                 const std::string& message);
-  const std::string& file() const { return file_; }
-  int64_t line() const { return line_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_;
-  int64_t line_;
-  std::string field_;
+  using FileLineError::FileLineError;
 };
 
 // Writes `model` as human-readable YAML: format_version, feature_model (name,

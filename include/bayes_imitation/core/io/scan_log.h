@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/core/io/file_line_error.h"
 #include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/learning/record_source.h"
 #include "bayes_imitation/core/features/scan.h"
@@ -38,18 +39,9 @@ constexpr double kMaxRecordRotationDegS = 3600.0;     // 10 turns/s
 std::string VelocityProblem(double trans_mm_s, double rot_deg_s);
 
 // A malformed log. what() is "FILE:LINE: FIELD: message" (LINE is 1-based).
-class ScanLogError : public std::runtime_error {
+class ScanLogError : public FileLineError {
  public:
-  ScanLogError(const std::string& file, int64_t line, const std::string& field,
-               const std::string& message);
-  const std::string& file() const { return file_; }
-  int64_t line() const { return line_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_;
-  int64_t line_;
-  std::string field_;
+  using FileLineError::FileLineError;
 };
 
 struct ScanLogReaderOptions {

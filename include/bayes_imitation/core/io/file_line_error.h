@@ -1,0 +1,33 @@
+#ifndef BAYES_IMITATION_CORE_IO_FILE_LINE_ERROR_H_
+#define BAYES_IMITATION_CORE_IO_FILE_LINE_ERROR_H_
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace bayes_imitation {
+
+// "FILE:LINE: FIELD: message", the shape of every input error of the core.
+std::string FormatFileLineError(const std::string& file, int64_t line, const std::string& field,
+                                const std::string& message);
+
+// An input file that cannot be read, written or is invalid, with where: the
+// file, the line (1-based, 0 when not about a line) and the field. The model
+// file and scan log errors derive from it, so one catch handles both.
+class FileLineError : public std::runtime_error {
+ public:
+  FileLineError(const std::string& file, int64_t line, const std::string& field,
+                const std::string& message);
+  const std::string& file() const { return file_; }
+  int64_t line() const { return line_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_;
+  int64_t line_;
+  std::string field_;
+};
+
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_CORE_IO_FILE_LINE_ERROR_H_
