@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "bayes_imitation/core/features/place_estimate.h"
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/features/step_context.h"
 
@@ -102,6 +103,9 @@ class CellTrackerInterface {
   virtual std::optional<int> Update(const Scan& scan, const StepContext& context) = 0;
   // A short state description for rviz and logs ("" when stateless).
   virtual std::string Describe() const { return ""; }
+  // A localising model's belief about the robot's place after the last
+  // Update; nullopt for models that do not localise.
+  virtual std::optional<PlaceEstimate> Place() const { return std::nullopt; }
 };
 
 // Whether two instances are the same model: same registered name, cell

@@ -79,6 +79,8 @@ class Policy {
   PolicyDecision Decide(const Scan& scan, const StepContext& context = StepContext());
   // The tracker's state, e.g. "phase 7 (p 0.62)"; "" for stateless models.
   std::string TrackerState() const { return tracker_->Describe(); }
+  // The tracker's belief about the robot's place (localising models only).
+  std::optional<PlaceEstimate> Place() const { return tracker_->Place(); }
 
   const FeatureModelInterface& model() const { return *model_; }
   const CellTable& table() const { return table_; }
