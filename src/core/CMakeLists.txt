@@ -18,6 +18,7 @@ add_library(bayes_imitation_core SHARED
   # learning/: the CPT (Welford accumulators per cell), learning and provenance
   learning/cell_table.cc
   learning/learn_from_source.cc
+  learning/session_learner.cc
   learning/learner.cc
   learning/model.cc
   learning/provenance.cc

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "bayes_imitation/core/features/feature_model_registry.h"
-#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/learning/session_learner.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/experiments/clearance.h"
@@ -28,8 +28,11 @@ class TeachingSession {
         options_(options),
         route_(RouteForWorld(world)),
         clearance_(world),
-        features_(CreateFeatureModel(options.feature_model)) {  // throws for an unknown name
-    learner_ = std::make_unique<Learner>(features_);
+        features_(CreateFeatureModel(options.feature_model)),  // throws for an unknown name
+        // One teaching session; its autonomous runs drive from the live
+        // table, so the totals take the samples in record order.
+        learner_(Model(features_), options.log_path.empty() ? "scripted operator (not logged)" : options.log_path,
+                 SessionTotals::kRecordOrder) {
     if (!options.log_path.empty()) log_ = std::make_unique<ScanLogWriter>(options.log_path);
     for (size_t i = 1; i < options.budgets_min.size(); ++i) {
       if (!(options.budgets_min[i] > options.budgets_min[i - 1])) {
@@ -82,7 +85,7 @@ class TeachingSession {
       policy_options.fallback = options_.fallback;
       policy_options.backoff_min_samples = options_.backoff_min_samples;
       policy_options.seed = MixSeed(options_.seed, 1000003 + episode);
-      policy = std::make_unique<Policy>(features_, learner_->table(), policy_options);
+      policy = std::make_unique<Policy>(features_, learner_.table(), policy_options);
       ++stats_.autonomous_runs;
     } else {
       ++stats_.demonstrations;
@@ -189,18 +192,12 @@ class TeachingSession {
       record.scan.time_s = record.time_s;
       log_->Write(record);
     }
-    if (!learner_->Add(record.scan, step.context, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
+    if (!learner_.Add(record, step.context)) ++stats_.skipped_no_cell;
     ++stats_.operator_samples;
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;
     const size_t next = snapshots_.size();
     if (next < options_.budgets_min.size() && stats_.operator_s >= options_.budgets_min[next] * 60.0 - 1e-9) {
-      TeachingSnapshot snapshot{options_.budgets_min[next], Model(features_), {}};
-      snapshot.model.table = learner_->table();
-      ModelInput input;
-      input.path = options_.log_path.empty() ? "scripted operator (not logged)" : options_.log_path;
-      input.records = stats_.operator_samples;
-      input.skipped_no_cell = stats_.skipped_no_cell;
-      snapshot.model.inputs.push_back(input);
+      TeachingSnapshot snapshot{options_.budgets_min[next], learner_.Snapshot(), {}};
       snapshot.stats = stats_;
       snapshots_.push_back(std::move(snapshot));
     }
@@ -211,7 +208,7 @@ class TeachingSession {
   const Route route_;
   const ClearanceMap clearance_;
   std::shared_ptr<const FeatureModelInterface> features_;
-  std::unique_ptr<Learner> learner_;
+  SessionLearner learner_;
   std::unique_ptr<ScanLogWriter> log_;
   std::vector<TeachingSnapshot> snapshots_;
   TeachingStats stats_;

@@ -337,18 +337,18 @@ TEST(LogContextTest, RunsStartAtTheFirstRecordAGapOrTimeGoingBack) {
   EXPECT_DOUBLE_EQ(c.run_time_s, 0.0);
 }
 
-TEST(LogContextTest, LearnFromSourceLearnsWithTheRebuiltContext) {
+TEST(LogContextTest, LearnSessionLearnsWithTheRebuiltContext) {
   // ContextModel: cell 0 for a run's first record, 1 after, 2 from 10 s on.
   std::vector<ScanLogRecord> records = {MakeRecord(1, 0.0, KeyScan(0), 100.0, 0.0),
                                         MakeRecord(2, 0.5, KeyScan(0), 100.0, 0.0),
                                         MakeRecord(3, 10.2, KeyScan(0), 100.0, 0.0),  // gap: new run
                                         MakeRecord(4, 10.7, KeyScan(0), 100.0, 0.0)};
   testing_util::VectorSource source("mem", records);
-  Learner learner(std::make_shared<ContextModel>());
-  LearnFromSource(&source, &learner);
-  EXPECT_EQ(learner.table().At(0).translation_mm_s.n(), 2);
-  EXPECT_EQ(learner.table().At(1).translation_mm_s.n(), 2);
-  EXPECT_EQ(learner.table().At(2).translation_mm_s.n(), 0);
+  Model model(std::make_shared<ContextModel>());
+  LearnSession(&source, &model);
+  EXPECT_EQ(model.table.At(0).translation_mm_s.n(), 2);
+  EXPECT_EQ(model.table.At(1).translation_mm_s.n(), 2);
+  EXPECT_EQ(model.table.At(2).translation_mm_s.n(), 0);
 }
 
 // For every model that refines the paper's, merging its fine cells per paper

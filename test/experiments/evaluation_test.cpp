@@ -11,7 +11,8 @@
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
-#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/provenance.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 
@@ -171,15 +172,15 @@ TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
   options.feature_model = "paper";
   options.log_path = testing::TempDir() + "/teaching_log_test.log";
   const Model taught = RunTeaching(world, options).back().model;
-  Learner learner(std::shared_ptr<const FeatureModelInterface>(CreateFeatureModel("paper")));
+  Model learned(CreateFeatureModel("paper"));
   ScanLogReader reader(options.log_path);
-  const ModelInput input = LearnFromSource(&reader, &learner);
+  const ModelInput input = LearnSession(&reader, &learned);
   std::remove(options.log_path.c_str());
   EXPECT_EQ(input.records, 900);  // 90 s of operator-driven scans at 10 Hz
   int64_t total = 0, moved = 0;
   for (int cell = 0; cell < taught.table.CellCount(); ++cell) {
     const CellStats& a = taught.table.At(cell);
-    const CellStats& b = learner.table().At(cell);
+    const CellStats& b = learned.table.At(cell);
     total += a.translation_mm_s.n();
     moved += std::abs(a.translation_mm_s.n() - b.translation_mm_s.n());
     if (a.translation_mm_s.n() >= 50) {
@@ -188,6 +189,60 @@ TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
   }
   EXPECT_EQ(total, 900);
   EXPECT_LE(moved, 2 * 45);  // each moved scan counts twice; at most 5 % of the scans move
+}
+
+// teach learns on the path of `learn` (SessionLearner): its models carry
+// the provenance of one session whose segments are the operator's stretches
+// (each demonstration and each takeover), and unlearning it empties them.
+TEST(EvaluationTest, TaughtModelsCarryTheirSessionsProvenance) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {0.5, 1.5};
+  options.seed = 5;
+  options.feature_model = "paper";
+  const std::vector<TeachingSnapshot> snapshots = RunTeaching(world, options);
+  ASSERT_EQ(snapshots.size(), 2u);
+  for (const TeachingSnapshot& snapshot : snapshots) {
+    SCOPED_TRACE(snapshot.budget_min);
+    const Model& model = snapshot.model;
+    EXPECT_TRUE(model.has_provenance);
+    EXPECT_EQ(CheckProvenance(model), "");
+    ASSERT_EQ(model.inputs.size(), 1u);
+    const ModelInput& input = model.inputs[0];
+    EXPECT_EQ(input.session, 1);
+    EXPECT_EQ(model.next_session_id, 2);
+    EXPECT_EQ(input.path, "scripted operator (not logged)");
+    // 10 Hz of operator-driven scans for the budget.
+    EXPECT_EQ(input.records, static_cast<int64_t>(snapshot.budget_min * 600 + 0.5));
+    EXPECT_EQ(input.records, snapshot.stats.operator_samples);
+    EXPECT_EQ(input.skipped_no_cell, snapshot.stats.skipped_no_cell);
+    int stretches = snapshot.stats.demonstrations;
+    for (const auto& [reason, count] : snapshot.stats.takeovers) stretches += count;
+    EXPECT_EQ(static_cast<int>(input.segments.size()), stretches);
+    // The file keeps the record-order totals and the contributions as they are.
+    const std::string path = testing::TempDir() + "/taught_provenance_test.yaml";
+    SaveModel(path, model);
+    const Model reloaded = LoadModel(path);
+    std::remove(path.c_str());
+    EXPECT_EQ(reloaded.contributions.size(), model.contributions.size());
+    for (int cell = 0; cell < model.table.CellCount(); ++cell) {
+      EXPECT_EQ(reloaded.table.At(cell).translation_mm_s.mean(), model.table.At(cell).translation_mm_s.mean());
+      EXPECT_EQ(reloaded.table.At(cell).rotation_deg_s.m2(), model.table.At(cell).rotation_deg_s.m2());
+    }
+    Model unlearned = model;
+    const Removal removal = RemoveContribution(&unlearned, {1, 0});
+    EXPECT_EQ(removal.records, input.records);
+    EXPECT_EQ(unlearned.table.SeenCells(), 0);
+  }
+  // The earlier budget is a prefix of the later one: its segments too, but the last
+  // (still open at the snapshot).
+  const std::vector<ModelSegment>& early = snapshots[0].model.inputs[0].segments;
+  const std::vector<ModelSegment>& late = snapshots[1].model.inputs[0].segments;
+  ASSERT_LE(early.size(), late.size());
+  for (size_t i = 0; i + 1 < early.size(); ++i) {
+    EXPECT_EQ(early[i].records, late[i].records);
+    EXPECT_EQ(early[i].last_scan_id, late[i].last_scan_id);
+  }
 }
 
 }  // namespace

@@ -5,9 +5,9 @@
 #include <functional>
 
 #include "bayes_imitation/core/features/feature_model.h"
-#include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/learning/record_source.h"
+#include "bayes_imitation/core/learning/session_learner.h"
 #include "bayes_imitation/core/runtime/run_clock.h"
 
 namespace bayes_imitation {
@@ -15,20 +15,6 @@ namespace bayes_imitation {
 // Called every kLearnProgressEvery records with the source being read.
 using LearnProgress = std::function<void(const RecordSourceInterface& source)>;
 constexpr int64_t kLearnProgressEvery = 1024;
-
-// Feeds every record of `source` to `learner` and returns the input's
-// provenance for the model file (path, bytes, records, skipped counts).
-// Exceptions of the source (bad records when not skipping) propagate.
-ModelInput LearnFromSource(RecordSourceInterface* source, Learner* learner,
-                           const LearnProgress& progress = {});
-
-// Where the segments of a session start (a segment is also a run for the
-// step context: see LogContext).
-struct SegmentOptions {
-  // A segment is a run of RunClock: a record more than gap_s after the one
-  // before it, or whose time goes backwards (logs concatenated), starts one.
-  double gap_s = kRunGapS;
-};
 
 // Rebuilds the StepContext of each record of a log, in order
 // (docs/models.md, "Context from a log"), by the runtime's one rule
@@ -48,12 +34,13 @@ class LogContext {
   RunClock clock_;
 };
 
-// Learns every record of `source` as a new teaching session of `model`:
-// gives it the next session id (NextSessionId), splits it into segments,
-// keeps each segment's samples per cell as its own contribution, and sets
-// each touched cell's total to the merge of its contributions, so removing
-// the session later gives back exactly the model without it. A model without
-// provenance gets it first (EnsureProvenance: its samples become session 0).
+// Learns every record of `source` as a new teaching session of `model`
+// (SessionLearner with merged totals), each with the step context LogContext
+// rebuilds: the new input gets the next session id and its segments; each
+// segment's samples per cell are kept as a contribution, and each touched
+// cell's total is the merge of its contributions, so removing the session
+// later gives back exactly the model without it. A model without provenance
+// gets it first (EnsureProvenance: its samples become session 0).
 // Non-finite velocities throw std::invalid_argument naming the source and
 // scan id; exceptions of the source propagate; either way `model` is
 // unchanged. Returns the new input (the last of model->inputs).

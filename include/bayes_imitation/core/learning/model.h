@@ -77,9 +77,11 @@ class Model {
   CellTable table;
   std::vector<ModelInput> inputs;
   // With provenance, every sample of `table` is in exactly one contribution
-  // and each cell's total is the merge of its contributions in the order
-  // below (provenance.h keeps it so). Without (version 1 files, models built
-  // by hand) `contributions` is empty and unused.
+  // and each cell's total equals the merge of its contributions up to
+  // rounding (CheckProvenance): bit for bit in the order below after learn,
+  // unlearn and merge (provenance.h keeps it so), in record order in a model
+  // `teach` wrote (SessionTotals). Without (version 1 files, models built by
+  // hand) `contributions` is empty and unused.
   bool has_provenance = false;
   std::vector<CellContribution> contributions;  // sorted by cell, session, segment
   // With provenance: the id the next session gets. Ids are never reused, so
