@@ -14,10 +14,7 @@ namespace {
 
 [[noreturn]] void Fail(const std::string& file, const YAML::Node& node, const std::string& field,
                        const std::string& message) {
-  std::ostringstream out;
-  out << file << ":" << (node.Mark().line >= 0 ? node.Mark().line + 1 : 0) << ": " << field
-      << ": " << message;
-  throw ArcosParamsError(out.str());
+  throw ArcosParamsError(file, node.Mark().line >= 0 ? node.Mark().line + 1 : 0, field, message);
 }
 
 double Number(const std::string& file, const YAML::Node& node, const std::string& field,
@@ -42,16 +39,9 @@ double Number(const std::string& file, const YAML::Node& node, const std::string
 ArcosParams LoadArcosParams(const std::string& file) {
   YAML::Node root;
   try {
-    // The robot file, read as robot_params reads it: no duplicate key, no
-    // alias, no directory (core/io/yaml_guard.h).
-    const std::string text = ReadBoundedFile(file, kMaxConfigFileBytes);
-    CheckYamlText(text, kMaxConfigNodes);
-    root = YAML::Load(text);
-  } catch (const YamlGuardError& e) {
-    throw ArcosParamsError(file + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") + "): " +
-                           e.what());
-  } catch (const YAML::ParserException& e) {
-    throw ArcosParamsError(file + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
+    root = LoadConfigYaml(file);  // read as robot_params reads it (core/io/yaml_guard.h)
+  } catch (const FileLineError& e) {
+    throw ArcosParamsError(e);
   }
   if (!root.IsMap()) Fail(file, root, "(top)", "expected a map of keys");
   const YAML::Node block = root["arcos"];

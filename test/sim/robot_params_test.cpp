@@ -51,6 +51,28 @@ void ExpectError(const std::string& file, const std::string& expected) {
   }
 }
 
+// The one input error of the core: one catch (FileLineError) handles robot,
+// model and log files, and the parts of the message are there to read.
+TEST(RobotParamsTest, ErrorsAreFileLineErrors) {
+  const std::string path = kSource + "/test/sim/invalid_robots/too_fast.yaml";
+  try {
+    LoadRobotParams(path);
+    FAIL() << "expected an error for " << path;
+  } catch (const FileLineError& e) {
+    EXPECT_NE(dynamic_cast<const RobotParamsError*>(&e), nullptr);
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.field(), "limits.max_trans_mm_s");
+  }
+  try {
+    LoadRobotParams(kSource + "/test/sim/invalid_robots/duplicate_key.yaml");
+    FAIL() << "expected an error";
+  } catch (const RobotParamsError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.field(), "(yaml)");
+  }
+}
+
 TEST(RobotParamsTest, ErrorsNameFileLineAndKey) {
   ExpectError("unknown_limit.yaml", ":11: limits.jerk_mm_s3: unknown key");
   ExpectError("missing_rate.yaml", ":14: laser.rate_hz: missing");

@@ -1,9 +1,10 @@
 #ifndef BAYES_IMITATION_ARCOS_ARCOS_PARAMS_H_
 #define BAYES_IMITATION_ARCOS_ARCOS_PARAMS_H_
 
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "bayes_imitation/core/io/file_line_error.h"
 
 namespace bayes_imitation {
 namespace arcos {
@@ -31,10 +32,12 @@ struct ArcosParams {
   std::vector<SonarPose> sonars;        // index = transducer number
 };
 
-// A robot file whose arcos block cannot be read; what() is "FILE:LINE: FIELD: message".
-class ArcosParamsError : public std::runtime_error {
+// A robot file whose arcos block cannot be read; what() is "FILE:LINE: FIELD:
+// message" (the core's one input error, FileLineError).
+class ArcosParamsError : public FileLineError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileLineError::FileLineError;
+  explicit ArcosParamsError(const FileLineError& e) : FileLineError(e) {}
 };
 
 // Reads the `arcos:` block of a robot file strictly (every key required,

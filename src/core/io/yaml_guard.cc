@@ -12,6 +12,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/parser.h>
+#include <yaml-cpp/yaml.h>
 
 namespace bayes_imitation {
 namespace {
@@ -102,6 +103,18 @@ void CheckYamlText(const std::string& text, size_t max_nodes) {
   YAML::Parser parser(in);
   GuardHandler handler(max_nodes);
   parser.HandleNextDocument(handler);
+}
+
+YAML::Node LoadConfigYaml(const std::string& path) {
+  try {
+    const std::string text = ReadBoundedFile(path, kMaxConfigFileBytes);
+    CheckYamlText(text, kMaxConfigNodes);
+    return YAML::Load(text);
+  } catch (const YamlGuardError& e) {
+    throw FileLineError(path, e.line(), e.line() ? "(yaml)" : "(file)", e.what());
+  } catch (const YAML::ParserException& e) {
+    throw FileLineError(path, e.mark.line + 1, "(syntax)", e.msg);
+  }
 }
 
 }  // namespace bayes_imitation

@@ -1,8 +1,10 @@
 #ifndef BAYES_IMITATION_CORE_IO_ROBOT_PARAMS_H_
 #define BAYES_IMITATION_CORE_IO_ROBOT_PARAMS_H_
 
-#include <stdexcept>
+#include <cstdint>
 #include <string>
+
+#include "bayes_imitation/core/io/file_line_error.h"
 
 namespace YAML {
 class Node;
@@ -51,10 +53,12 @@ struct RobotParams {
   LaserParams laser;
 };
 
-// A robot file that cannot be read; what() is "FILE:LINE: FIELD: message".
-class RobotParamsError : public std::runtime_error {
+// A robot file that cannot be read; what() is "FILE:LINE: FIELD: message"
+// (the core's one input error, FileLineError).
+class RobotParamsError : public FileLineError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileLineError::FileLineError;
+  explicit RobotParamsError(const FileLineError& e) : FileLineError(e) {}
 };
 
 // Reads a robot file (robots/p3dx.yaml). Every field is required, unknown keys

@@ -6,6 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "bayes_imitation/core/io/file_line_error.h"
+
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace bayes_imitation {
 
 // What a YAML file of this project (model, world, robot) may not be:
@@ -36,6 +42,13 @@ std::string ReadBoundedFile(const std::string& path, uint64_t max_bytes);
 // first anchor or alias, duplicate map key, or when the document has more
 // than `max_nodes` nodes. Syntax errors propagate as YAML::ParserException.
 void CheckYamlText(const std::string& text, size_t max_nodes);
+
+// A configuration file (a robot file, read by the core and by the base
+// driver for its arcos block) read the one strict way: ReadBoundedFile and
+// CheckYamlText with the config bounds, then parsed. Throws FileLineError
+// naming the file, the line and as the field "(file)" (cannot be read, line
+// 0), "(yaml)" (an alias, a duplicate key, too many nodes) or "(syntax)".
+YAML::Node LoadConfigYaml(const std::string& path);
 
 }  // namespace bayes_imitation
 
