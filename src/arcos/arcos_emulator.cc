@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <optional>
 #include <sstream>
 
+#include "bayes_imitation/serial/emulator_control.h"
 #include "bayes_imitation/sim/diff_drive.h"
 
 namespace bayes_imitation {
@@ -90,47 +93,18 @@ void ArcosEmulator::InjectFault(ArcosFault fault, double amount) {
 }
 
 bool ArcosEmulator::ApplyControlCommand(const std::string& line, std::string* message) {
-  std::istringstream in(line);
-  std::string word, extra;
-  if (!(in >> word)) {
-    *message = "empty command";
-    return false;
-  }
-  double amount = 1.0;
-  const bool has_amount = static_cast<bool>(in >> amount);
-  if (!has_amount && !in.eof()) {
-    *message = "'" + line + "': the amount must be a number";
-    return false;
-  }
-  if (in >> extra) {
-    *message = "'" + line + "': too many words";
-    return false;
-  }
-  if (!std::isfinite(amount) || amount < 0) {
-    *message = "'" + line + "': the amount must be a non-negative number";
-    return false;
-  }
-  ArcosFault fault;
-  if (word == "bad_checksum") {
-    fault = ArcosFault::kBadChecksum;
-  } else if (word == "truncate") {
-    fault = ArcosFault::kTruncated;
-  } else if (word == "garbage") {
-    fault = ArcosFault::kGarbage;
-    if (!has_amount) amount = 16;
-  } else if (word == "silence") {
-    fault = ArcosFault::kSilence;
-    if (!has_amount) amount = 2.0;
-  } else if (word == "disconnect") {
-    fault = ArcosFault::kDisconnect;
-    if (!has_amount) amount = 2.0;
-  } else {
-    *message = "unknown command '" + word +
-               "' (bad_checksum [N], truncate [N], garbage [N], silence [S], disconnect [S])";
-    return false;
-  }
-  InjectFault(fault, amount);
-  *message = "injected " + word + " " + std::to_string(amount);
+  const std::optional<serial::FaultCommand> command = serial::ParseFaultCommand(line, message);
+  if (!command) return false;
+  static const std::map<serial::LinkFault, ArcosFault> kFaults = {
+      {serial::LinkFault::kBadChecksum, ArcosFault::kBadChecksum},
+      {serial::LinkFault::kTruncated, ArcosFault::kTruncated},
+      {serial::LinkFault::kGarbage, ArcosFault::kGarbage},
+      {serial::LinkFault::kSilence, ArcosFault::kSilence},
+      {serial::LinkFault::kDisconnect, ArcosFault::kDisconnect}};
+  double amount = command->amount;
+  if (command->fault == serial::LinkFault::kGarbage && !command->amount_given) amount = 16;
+  InjectFault(kFaults.at(command->fault), amount);
+  *message = "injected " + command->word + " " + std::to_string(amount);
   return true;
 }
 

@@ -2,13 +2,7 @@
 // simulator world, and optionally the robot's URG laser on a second
 // pseudo-terminal scanning the same world. See docs/arcos_protocol.md.
 
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,13 +12,11 @@
 
 #include "bayes_imitation/arcos/arcos_emulator.h"
 #include "bayes_imitation/arcos/robot_world.h"
+#include "bayes_imitation/serial/emulator_control.h"
 #include "bayes_imitation/sim/world.h"
 #include "bayes_imitation/urg/urg_emulator.h"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 const char kUsage[] =
     "Usage: arcos_emulator --world FILE [--start NAME] [--robot FILE] [--link PATH]\n"
@@ -58,48 +50,6 @@ const char kUsage[] =
     "  disconnect [S]     unplug for S seconds (default 2); the robot stays open\n"
     "  quit               exit\n"
     "Arguments roslaunch adds (__name:=..., __log:=...) are ignored.\n";
-
-template <typename Emulator>
-bool HandleInput(int fd, std::string* pending, Emulator* emulator, const char* who, bool* closed) {
-  char chunk[256];
-  const ssize_t n = ::read(fd, chunk, sizeof(chunk));
-  if (n == 0) *closed = true;
-  if (n <= 0) return true;
-  pending->append(chunk, static_cast<size_t>(n));
-  size_t end;
-  while ((end = pending->find('\n')) != std::string::npos) {
-    std::string line = pending->substr(0, end);
-    pending->erase(0, end + 1);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (line == "quit") return false;
-    std::string message;
-    const bool ok = emulator->ApplyControlCommand(line, &message);
-    std::fprintf(ok ? stdout : stderr, "%s: %s\n", who, message.c_str());
-    std::fflush(stdout);
-  }
-  return true;
-}
-
-int OpenFifo(const std::string& path) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0 && !S_ISFIFO(st.st_mode)) {
-    std::fprintf(stderr, "arcos_emulator: %s exists and is not a FIFO\n", path.c_str());
-    return -1;
-  }
-  if (::mkfifo(path.c_str(), 0600) != 0 && errno != EEXIST) {
-    std::fprintf(stderr, "arcos_emulator: cannot create FIFO %s: %s\n", path.c_str(),
-                 std::strerror(errno));
-    return -1;
-  }
-  // Read-write so the FIFO never reports end-of-file between writers.
-  const int fd = ::open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    std::fprintf(stderr, "arcos_emulator: cannot open FIFO %s: %s\n", path.c_str(),
-                 std::strerror(errno));
-  }
-  return fd;
-}
 
 bool ParseInt(const std::string& text, long min, long max, long* value) {
   char* end = nullptr;
@@ -198,24 +148,32 @@ int main(int argc, char** argv) {
                 options.link_path.empty() ? "" : " linked at ", options.link_path.c_str());
     std::fflush(stdout);
   };
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  std::signal(SIGPIPE, SIG_IGN);
-
-  const int control_fd = control_path.empty() ? -1 : OpenFifo(control_path);
-  const int urg_control_fd = urg_control.empty() ? -1 : OpenFifo(urg_control);
-  if ((!control_path.empty() && control_fd < 0) || (!urg_control.empty() && urg_control_fd < 0)) {
+  serial::InstallStopSignals();
+  std::unique_ptr<arcos::ArcosEmulator> emulator;
+  std::unique_ptr<urg::UrgEmulator> laser;
+  serial::ControlChannels control;
+  const auto apply = [&emulator](const std::string& line, std::string* message) {
+    return emulator->ApplyControlCommand(line, message);
+  };
+  control.AddStdin("arcos_emulator", apply);
+  std::string error;
+  if ((!control_path.empty() && !control.AddFifo(control_path, "arcos_emulator", apply, &error)) ||
+      (!urg_control.empty() &&
+       !control.AddFifo(urg_control, "urg_emulator",
+                        [&laser](const std::string& line, std::string* message) {
+                          return laser->ApplyControlCommand(line, message);
+                        },
+                        &error))) {
+    std::fprintf(stderr, "arcos_emulator: %s\n", error.c_str());
     return 1;
   }
 
   world->Start();
-  arcos::ArcosEmulator emulator(options, world.get());
-  std::string error;
-  if (!emulator.Start(&error)) {
+  emulator = std::make_unique<arcos::ArcosEmulator>(options, world.get());
+  if (!emulator->Start(&error)) {
     std::fprintf(stderr, "arcos_emulator: %s\n", error.c_str());
     return 1;
   }
-  std::unique_ptr<urg::UrgEmulator> laser;
   if (!urg_link.empty()) {
     urg::UrgEmulatorOptions urg_options;
     urg_options.link_path = urg_link;
@@ -231,32 +189,9 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-
-  std::string stdin_pending, control_pending, urg_pending;
-  bool stdin_closed = false, ignored = false, running = true;
-  while (running && !g_stop) {
-    pollfd fds[3] = {{stdin_closed ? -1 : 0, POLLIN, 0},
-                     {control_fd, POLLIN, 0},
-                     {urg_control_fd, POLLIN, 0}};
-    if (::poll(fds, 3, 200) <= 0) continue;
-    if (fds[0].revents & (POLLIN | POLLHUP)) {
-      running = HandleInput(0, &stdin_pending, &emulator, "arcos_emulator", &stdin_closed);
-    }
-    if (running && (fds[1].revents & POLLIN)) {
-      running = HandleInput(control_fd, &control_pending, &emulator, "arcos_emulator", &ignored);
-    }
-    if (running && laser && (fds[2].revents & POLLIN)) {
-      running = HandleInput(urg_control_fd, &urg_pending, laser.get(), "urg_emulator", &ignored);
-    }
-  }
+  control.Run();
   if (laser) laser->Stop();
-  emulator.Stop();
+  emulator->Stop();
   world->Stop();
-  for (const auto& [fd, path] : {std::pair{control_fd, control_path}, {urg_control_fd, urg_control}}) {
-    if (fd >= 0) {
-      ::close(fd);
-      ::unlink(path.c_str());
-    }
-  }
   return 0;
 }

@@ -71,7 +71,4 @@ int Cells(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Cells);
-}
+BAYES_IMITATION_TOOL_MAIN(kSpec, Cells)

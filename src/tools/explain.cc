@@ -199,7 +199,4 @@ int Explain(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Explain);
-}
+BAYES_IMITATION_TOOL_MAIN(kSpec, Explain)

@@ -180,7 +180,4 @@ int Inspect(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Inspect);
-}
+BAYES_IMITATION_TOOL_MAIN(kSpec, Inspect)

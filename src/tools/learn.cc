@@ -225,7 +225,4 @@ int Learn(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(Spec(), argc, argv, Learn);
-}
+BAYES_IMITATION_TOOL_MAIN(Spec(), Learn)

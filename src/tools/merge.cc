@@ -67,7 +67,4 @@ int Merge(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Merge);
-}
+BAYES_IMITATION_TOOL_MAIN(kSpec, Merge)

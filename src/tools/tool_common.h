@@ -57,6 +57,14 @@ ParsedArgs ParseArgs(const ToolSpec& spec, int argc, char** argv);
 int RunTool(const ToolSpec& spec, int argc, char** argv,
             const std::function<int(const ParsedArgs&)>& body);
 
+// A tool's main(): RunTool with its spec and body (named as in its own
+// namespace), so every tool ends the same way in one line.
+#define BAYES_IMITATION_TOOL_MAIN(spec, body)                     \
+  int main(int argc, char** argv) {                               \
+    using namespace ::bayes_imitation::tools;                     \
+    return RunTool(spec, argc, argv, body);                       \
+  }
+
 // The registered feature model of that name or alias; throws UsageError
 // listing the registered names.
 std::shared_ptr<const FeatureModelInterface> FeatureModelByName(const std::string& name);

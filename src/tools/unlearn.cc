@@ -119,7 +119,4 @@ int Unlearn(const ParsedArgs& args) {
 }  // namespace tools
 }  // namespace bayes_imitation
 
-int main(int argc, char** argv) {
-  using namespace bayes_imitation::tools;
-  return RunTool(kSpec, argc, argv, Unlearn);
-}
+BAYES_IMITATION_TOOL_MAIN(kSpec, Unlearn)

@@ -12,8 +12,12 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "bayes_imitation/serial/emulator_control.h"
 
 namespace bayes_imitation {
 namespace urg {
@@ -134,47 +138,17 @@ void UrgEmulator::InjectFault(UrgFault fault, double amount) {
 }
 
 bool UrgEmulator::ApplyControlCommand(const std::string& line, std::string* message) {
-  std::istringstream in(line);
-  std::string word;
-  if (!(in >> word)) {
-    *message = "empty command";
-    return false;
-  }
-  double amount = 1.0;
-  std::string extra;
-  const bool has_amount = static_cast<bool>(in >> amount);
-  if (!has_amount && !in.eof()) {
-    *message = "'" + line + "': the amount must be a number";
-    return false;
-  }
-  if (in >> extra) {
-    *message = "'" + line + "': too many words";
-    return false;
-  }
-  if (!std::isfinite(amount) || amount < 0) {
-    *message = "'" + line + "': the amount must be a non-negative number";
-    return false;
-  }
-  UrgFault fault;
-  if (word == "bad_checksum") {
-    fault = UrgFault::kBadChecksum;
-  } else if (word == "truncate") {
-    fault = UrgFault::kTruncatedLine;
-  } else if (word == "garbage") {
-    fault = UrgFault::kGarbage;
-  } else if (word == "silence") {
-    fault = UrgFault::kSilence;
-    if (!has_amount) amount = 2.0;
-  } else if (word == "disconnect") {
-    fault = UrgFault::kDisconnect;
-    if (!has_amount) amount = 2.0;
-  } else {
-    *message = "unknown command '" + word +
-               "' (bad_checksum [N], truncate [N], garbage [N], silence [S], disconnect [S])";
-    return false;
-  }
-  InjectFault(fault, amount);
-  *message = "injected " + word + " " + std::to_string(amount);
+  const std::optional<serial::FaultCommand> command = serial::ParseFaultCommand(line, message);
+  if (!command) return false;
+  static const std::map<serial::LinkFault, UrgFault> kFaults = {
+      {serial::LinkFault::kBadChecksum, UrgFault::kBadChecksum},
+      {serial::LinkFault::kTruncated, UrgFault::kTruncatedLine},
+      {serial::LinkFault::kGarbage, UrgFault::kGarbage},
+      {serial::LinkFault::kSilence, UrgFault::kSilence},
+      {serial::LinkFault::kDisconnect, UrgFault::kDisconnect}};
+  double amount = command->amount;
+  InjectFault(kFaults.at(command->fault), amount);
+  *message = "injected " + command->word + " " + std::to_string(amount);
   return true;
 }
 

@@ -1,26 +1,17 @@
 // urg_emulator: an emulated Hokuyo URG-04LX on a pseudo-terminal, with fault
 // injection from stdin or a control FIFO. See docs/urg.md.
 
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 
+#include "bayes_imitation/serial/emulator_control.h"
 #include "bayes_imitation/urg/urg_emulator.h"
 #include "bayes_imitation/urg/world_scene.h"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 const char kUsage[] =
     "Usage: urg_emulator [--link PATH] [--control FIFO] [--scip1] [--quirks] [--period S]\n"
@@ -48,29 +39,6 @@ const char kUsage[] =
     "  disconnect [S]     unplug for S seconds (default 2), then appear as a new device\n"
     "  quit               exit\n"
     "Arguments roslaunch adds (__name:=..., __log:=...) are ignored.\n";
-
-// Reads lines from `fd` into `pending` and runs each as a command; false on quit.
-bool HandleInput(int fd, std::string* pending, bayes_imitation::urg::UrgEmulator* emulator,
-                 bool* closed) {
-  char chunk[256];
-  const ssize_t n = ::read(fd, chunk, sizeof(chunk));
-  if (n == 0) *closed = true;
-  if (n <= 0) return true;
-  pending->append(chunk, static_cast<size_t>(n));
-  size_t end;
-  while ((end = pending->find('\n')) != std::string::npos) {
-    std::string line = pending->substr(0, end);
-    pending->erase(0, end + 1);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (line == "quit") return false;
-    std::string message;
-    const bool ok = emulator->ApplyControlCommand(line, &message);
-    std::fprintf(ok ? stdout : stderr, "urg_emulator: %s\n", message.c_str());
-    std::fflush(stdout);
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -137,57 +105,23 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
 
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  std::signal(SIGPIPE, SIG_IGN);
-
-  int control_fd = -1;
-  if (!control_path.empty()) {
-    struct stat st;
-    if (::stat(control_path.c_str(), &st) == 0 && !S_ISFIFO(st.st_mode)) {
-      std::fprintf(stderr, "urg_emulator: --control %s exists and is not a FIFO\n",
-                   control_path.c_str());
-      return 1;
-    }
-    if (::mkfifo(control_path.c_str(), 0600) != 0 && errno != EEXIST) {
-      std::fprintf(stderr, "urg_emulator: cannot create FIFO %s: %s\n", control_path.c_str(),
-                   std::strerror(errno));
-      return 1;
-    }
-    // Read-write so the FIFO never reports end-of-file between writers.
-    control_fd = ::open(control_path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
-    if (control_fd < 0) {
-      std::fprintf(stderr, "urg_emulator: cannot open FIFO %s: %s\n", control_path.c_str(),
-                   std::strerror(errno));
-      return 1;
-    }
-  }
-
+  bayes_imitation::serial::InstallStopSignals();
   bayes_imitation::urg::UrgEmulator emulator(options);
+  bayes_imitation::serial::ControlChannels control;
+  const auto apply = [&emulator](const std::string& line, std::string* message) {
+    return emulator.ApplyControlCommand(line, message);
+  };
+  control.AddStdin("urg_emulator", apply);
   std::string error;
+  if (!control_path.empty() && !control.AddFifo(control_path, "urg_emulator", apply, &error)) {
+    std::fprintf(stderr, "urg_emulator: --control %s\n", error.c_str());
+    return 1;
+  }
   if (!emulator.Start(&error)) {
     std::fprintf(stderr, "urg_emulator: %s\n", error.c_str());
     return 1;
   }
-
-  std::string stdin_pending, control_pending;
-  bool stdin_closed = false;
-  bool running = true;
-  while (running && !g_stop) {
-    pollfd fds[2] = {{stdin_closed ? -1 : 0, POLLIN, 0}, {control_fd, POLLIN, 0}};
-    if (::poll(fds, 2, 200) <= 0) continue;
-    bool ignored = false;
-    if (fds[0].revents & (POLLIN | POLLHUP)) {
-      running = HandleInput(0, &stdin_pending, &emulator, &stdin_closed);
-    }
-    if (running && (fds[1].revents & POLLIN)) {
-      running = HandleInput(control_fd, &control_pending, &emulator, &ignored);
-    }
-  }
+  control.Run();
   emulator.Stop();
-  if (control_fd >= 0) {
-    ::close(control_fd);
-    ::unlink(control_path.c_str());
-  }
   return 0;
 }

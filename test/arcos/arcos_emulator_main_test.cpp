@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "../common/shell_run.h"
 #include "arcos_test_util.h"
 
 namespace bayes_imitation {
@@ -16,16 +17,7 @@ namespace {
 
 const std::string kEmulator = ARCOS_EMULATOR_PATH;
 
-int RunShell(const std::string& command, std::string* output) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[512];
-  output->clear();
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output->append(buffer, n);
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using testing_util::RunShell;
 
 TEST(ArcosEmulatorMainTest, HelpExitsZero) {
   std::string out;

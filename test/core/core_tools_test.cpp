@@ -1,8 +1,6 @@
 // The learn, inspect, cells, merge, unlearn and explain executables: exit
 // codes, messages, exact CSV headers, merge == learning on the concatenated
 // logs, un-teaching a session, the coverage plot.
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,6 +16,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/io/scan_log.h"
+#include "../common/shell_run.h"
 #include "core_test_util.h"
 
 #ifndef LEARN_EXE
@@ -32,25 +31,12 @@ using testing_util::ReadText;
 using testing_util::TempDir;
 using testing_util::WriteText;
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
+using ToolRun = testing_util::ShellRun;
 
 class ToolsTest : public ::testing::Test {
  protected:
   ToolRun Exec(const std::string& exe, const std::string& args) {
-    const std::string err_path = dir_.File("stderr.txt");
-    const std::string command = std::string(exe) + " " + args + " 2>" + err_path;
-    ToolRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = ReadText(err_path);
-    return run;
+    return testing_util::RunShell(std::string(exe) + " " + args, dir_.File("stderr.txt"));
   }
 
   // A log of `count` records spread over four cells with random velocities.

@@ -23,6 +23,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/learning/welford.h"
+#include "../common/shell_run.h"
 #include "core_test_util.h"
 
 #ifndef LEARN_EXE
@@ -37,26 +38,12 @@ using testing_util::ReadText;
 using testing_util::TempDir;
 using testing_util::WriteText;
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
+using ToolRun = testing_util::ShellRun;
 
 class ToolSafetyTest : public ::testing::Test {
  protected:
   // Runs `command` through sh (so tests may set ulimit or traps first).
-  ToolRun Shell(const std::string& command) {
-    const std::string err_path = dir_.File("stderr.txt");
-    ToolRun run;
-    FILE* pipe = ::popen(("(" + command + ") 2>" + err_path).c_str(), "r");
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = ReadText(err_path);
-    return run;
-  }
+  ToolRun Shell(const std::string& command) { return testing_util::RunShell(command, dir_.File("stderr.txt")); }
 
   std::string MakeLog(const std::string& name, int count, double trans_mm_s = 300.0) {
     const std::string path = dir_.File(name);

@@ -9,6 +9,8 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Int32.h>
 
+#include "rostest_main.h"
+
 namespace {
 
 // A URG-like scan in ROS units: 161 beams, -80..80 deg, everything 3.995 m.
@@ -81,9 +83,5 @@ TEST_F(CellNodeTest, MostlyInvalidScanHasNoCell) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "cell_node_test");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return bayes_imitation::testing::RunRostest(argc, argv, "cell_node_test");
 }

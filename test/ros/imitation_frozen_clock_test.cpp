@@ -17,6 +17,7 @@
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/learning/welford.h"
 #include "test/ros/imitation_test_util.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -110,12 +111,5 @@ TEST(ImitationFrozenClockTest, WatchdogStopsTheRobotWhenTheSimulatorAndItsClockF
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "imitation_frozen_clock_test");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  bayes_imitation::testing::RemoveTempFiles();
-  return result;
+  return bayes_imitation::testing::RunRostest(argc, argv, "imitation_frozen_clock_test", 1, bayes_imitation::testing::RemoveTempFiles);
 }

@@ -12,6 +12,7 @@
 
 #include "bayes_imitation/core/io/scan_log.h"
 #include "test/ros/imitation_test_util.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -68,10 +69,5 @@ TEST(ImitationLaunchTest, TeleopDrivesTheSimulatedRobotAndIsRecorded) {
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "imitation_launch_test");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return bayes_imitation::testing::RunRostest(argc, argv, "imitation_launch_test");
 }

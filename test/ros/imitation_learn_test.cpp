@@ -18,6 +18,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "test/ros/imitation_test_util.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -266,12 +267,5 @@ TEST_F(ImitationLearnTest, AnExistingLogIsNeverOverwrittenUnlessAsked) {
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "imitation_learn_test");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  bayes_imitation::testing::RemoveTempFiles();
-  return result;
+  return bayes_imitation::testing::RunRostest(argc, argv, "imitation_learn_test", 1, bayes_imitation::testing::RemoveTempFiles);
 }

@@ -27,6 +27,7 @@
 #include "bayes_imitation/core/learning/welford.h"
 #include "test/core/core_test_util.h"
 #include "test/ros/imitation_test_util.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -495,12 +496,5 @@ TEST_F(ImitationRunTest, BadParameterExitsNamingIt) {
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "imitation_run_test");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  bayes_imitation::testing::RemoveTempFiles();
-  return result;
+  return bayes_imitation::testing::RunRostest(argc, argv, "imitation_run_test", 1, bayes_imitation::testing::RemoveTempFiles);
 }

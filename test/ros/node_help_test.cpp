@@ -1,14 +1,13 @@
 // Every node and the teleop script print their usage on --help and exit 0,
 // before contacting a ROS master (none runs in this test: ROS_MASTER_URI points
 // at a closed port, so a node that tried to register would hang or fail).
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "../common/shell_run.h"
 
 namespace {
 
@@ -19,14 +18,8 @@ struct Result {
 
 Result RunWithTimeout(const std::string& command) {
   Result result;
-  const std::string line = "ROS_MASTER_URI=http://127.0.0.1:1 timeout 10 " + command + " 2>&1";
-  FILE* pipe = popen(line.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.exit_code = bayes_imitation::testing_util::RunShell(
+      "ROS_MASTER_URI=http://127.0.0.1:1 timeout 10 " + command, &result.output);
   return result;
 }
 

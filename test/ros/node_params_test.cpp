@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 
 #include "test/ros/imitation_test_util.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -85,10 +86,5 @@ TEST(NodeParamsTest, EveryNodeExitsWithCodeTwoNamingTheBadParameter) {
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "node_params_test");
-  ros::NodeHandle nh;
-  const int result = RUN_ALL_TESTS();
-  bayes_imitation::testing::RemoveTempFiles();
-  return result;
+  return bayes_imitation::testing::RunRostest(argc, argv, "node_params_test", 0, bayes_imitation::testing::RemoveTempFiles);
 }

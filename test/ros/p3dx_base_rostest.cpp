@@ -29,6 +29,7 @@
 #include "bayes_imitation/arcos/arcos_emulator.h"
 #include "bayes_imitation/arcos/robot_world.h"
 #include "bayes_imitation/sim/world.h"
+#include "rostest_main.h"
 
 namespace bayes_imitation {
 namespace {
@@ -305,8 +306,5 @@ TEST_F(P3dxBaseTest, F_ReconnectsAfterAnUnplug) {
 }  // namespace bayes_imitation
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "p3dx_base_rostest");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return bayes_imitation::testing::RunRostest(argc, argv, "p3dx_base_rostest", 0);
 }

@@ -16,6 +16,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "rostest_main.h"
+
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -161,8 +163,5 @@ TEST_F(SimNodeTest, ResetToAStartRegionDrawsAPoseInside) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "sim_node_test");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return bayes_imitation::testing::RunRostest(argc, argv, "sim_node_test", 0);
 }

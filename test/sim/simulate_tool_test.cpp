@@ -1,7 +1,4 @@
 // End-to-end tests of the simulate tool: runs the real binary headless.
-#include <sys/wait.h>
-
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +11,7 @@
 
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
+#include "../common/shell_run.h"
 
 namespace bayes_imitation {
 namespace {
@@ -27,13 +25,7 @@ struct Result {
 
 Result Simulate(const std::string& args) {
   Result result;
-  FILE* pipe = popen((std::string(SIMULATE_BIN) + " " + args + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.status = testing_util::RunShell(std::string(SIMULATE_BIN) + " " + args, &result.output);
   return result;
 }
 
@@ -207,14 +199,9 @@ TEST(SimulateToolTest, ShapesBox2DCannotHoldAreAClearErrorNotAnAbort) {
 
 // 1e12 trials wrapped into a negative int ("must not be negative").
 TEST(EvaluateToolTest, TrialCountBeyondAnIntIsAClearError) {
-  FILE* pipe = popen((std::string(EVALUATE_BIN) + " --world scenario1 --model x --trials 1e12 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
   std::string output;
-  std::array<char, 4096> buffer;
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(testing_util::RunShell(std::string(EVALUATE_BIN) + " --world scenario1 --model x --trials 1e12", &output),
+            2);
   EXPECT_NE(output.find("--trials: 1e12 is more than 1000000"), std::string::npos) << output;
 }
 

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "../common/shell_run.h"
 #include "urg_test_util.h"
 
 namespace bayes_imitation {
@@ -21,17 +22,7 @@ namespace {
 
 const std::string kEmulator = URG_EMULATOR_PATH;
 
-// Runs a shell command; returns its exit status and output (stdout + stderr).
-int RunShell(const std::string& command, std::string* output) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[512];
-  output->clear();
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output->append(buffer, n);
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using testing_util::RunShell;
 
 TEST(UrgEmulatorMainTest, HelpExitsZero) {
   std::string out;
