@@ -154,4 +154,58 @@ geometry_msgs::Point PointFromMm(double x_mm, double y_mm) {
   return p;
 }
 
+sensor_msgs::LaserScan LaserScanFromFullScan(const urg::FullScan& scan, const std::string& frame_id) {
+  sensor_msgs::LaserScan msg;
+  msg.header.stamp = ros::Time(scan.stamp_s);
+  msg.header.frame_id = frame_id;
+  msg.angle_min = static_cast<float>(scan.angle_min_rad);
+  msg.angle_max = static_cast<float>(scan.angle_max_rad);
+  msg.angle_increment = static_cast<float>(scan.angle_increment_rad);
+  msg.time_increment = static_cast<float>(scan.time_increment_s);
+  msg.scan_time = static_cast<float>(scan.scan_time_s);
+  msg.range_min = static_cast<float>(scan.range_min_m);
+  msg.range_max = static_cast<float>(scan.range_max_m);
+  msg.ranges.reserve(scan.ranges_mm.size());
+  const double min_mm = scan.range_min_m * 1000.0;
+  for (uint32_t mm : scan.ranges_mm) {
+    msg.ranges.push_back(mm < min_mm ? std::numeric_limits<float>::quiet_NaN()
+                                     : static_cast<float>(mm * 1e-3));
+  }
+  return msg;
+}
+
+sensor_msgs::PointCloud SonarCloudFromStatus(const arcos::ArcosStatus& status,
+                                     const arcos::ArcosParams& params, const std::string& frame,
+                                     const ros::Time& stamp) {
+  sensor_msgs::PointCloud cloud;
+  cloud.header.stamp = stamp;
+  cloud.header.frame_id = frame;
+  for (const auto& [number, range_mm] : status.sonar_mm) {
+    if (number < 0 || number >= static_cast<int>(params.sonars.size())) continue;  // unknown transducer
+    const arcos::SonarPose& s = params.sonars[static_cast<size_t>(number)];
+    const double a = s.heading_deg * M_PI / 180.0;
+    geometry_msgs::Point32 p;
+    p.x = static_cast<float>((s.x_mm + range_mm * std::cos(a)) / 1000.0);
+    p.y = static_cast<float>((s.y_mm + range_mm * std::sin(a)) / 1000.0);
+    cloud.points.push_back(p);
+  }
+  return cloud;
+}
+
+BumperState BumperStateFromStatus(const arcos::ArcosStatus& status, int front, int rear,
+                          const ros::Time& stamp) {
+  BumperState msg;
+  msg.header.stamp = stamp;
+  for (int i = 0; i < front; ++i) msg.front_bumpers.push_back((status.front_bumpers >> i) & 1);
+  for (int i = 0; i < rear; ++i) msg.rear_bumpers.push_back((status.rear_bumpers >> i) & 1);
+  return msg;
+}
+
+diagnostic_msgs::KeyValue DiagnosticEntry(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  kv.value = value;
+  return kv;
+}
+
 }  // namespace bayes_imitation

@@ -1,38 +1,14 @@
 #include "p3dx_base_node.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
-#include <diagnostic_msgs/KeyValue.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float64.h>
-
-#include <cmath>
-#include <sstream>
 
 #include "bayes_imitation/core/io/robot_params.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_params.h"
 
 namespace bayes_imitation {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-diagnostic_msgs::KeyValue Entry(const std::string& key, const std::string& value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  kv.value = value;
-  return kv;
-}
-
-template <typename T>
-diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
-  std::ostringstream text;
-  text << value;
-  return Entry(key, text.str());
-}
-
-}  // namespace
-
 P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh, const std::string& default_robot_file,
                                     arcos::ArcosParams* params) {
   const ParamReader p(pnh);
@@ -64,33 +40,6 @@ P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& pnh, const std::strin
   return o;
 }
 
-sensor_msgs::PointCloud ToSonarCloud(const arcos::ArcosStatus& status,
-                                     const arcos::ArcosParams& params, const std::string& frame,
-                                     const ros::Time& stamp) {
-  sensor_msgs::PointCloud cloud;
-  cloud.header.stamp = stamp;
-  cloud.header.frame_id = frame;
-  for (const auto& [number, range_mm] : status.sonar_mm) {
-    if (number < 0 || number >= static_cast<int>(params.sonars.size())) continue;  // unknown transducer
-    const arcos::SonarPose& s = params.sonars[static_cast<size_t>(number)];
-    const double a = s.heading_deg * kPi / 180.0;
-    geometry_msgs::Point32 p;
-    p.x = static_cast<float>((s.x_mm + range_mm * std::cos(a)) / 1000.0);
-    p.y = static_cast<float>((s.y_mm + range_mm * std::sin(a)) / 1000.0);
-    cloud.points.push_back(p);
-  }
-  return cloud;
-}
-
-BumperState ToBumperState(const arcos::ArcosStatus& status, int front, int rear,
-                          const ros::Time& stamp) {
-  BumperState msg;
-  msg.header.stamp = stamp;
-  for (int i = 0; i < front; ++i) msg.front_bumpers.push_back((status.front_bumpers >> i) & 1);
-  for (int i = 0; i < rear; ++i) msg.rear_bumpers.push_back((status.rear_bumpers >> i) & 1);
-  return msg;
-}
-
 diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const arcos::ArcosStatus& now,
                                                      const arcos::ArcosStatus& previous) {
   diagnostic_msgs::DiagnosticStatus status;
@@ -116,29 +65,29 @@ diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const arcos::ArcosStatus& n
     status.message = "Connected";
   }
   status.values = {
-      Entry("Port", now.port),
-      Entry("State", arcos::ToString(now.state)),
-      Entry("Robot Name", now.identity.name),
-      Entry("Robot Class", now.identity.robot_class),
-      Entry("Robot Subclass", now.identity.subclass),
-      Entry("Battery (V)", now.battery_v),
-      Entry("Motors Enabled", now.motors_enabled ? "true" : "false"),
-      Entry("Left Stalled", now.left_stalled ? "true" : "false"),
-      Entry("Right Stalled", now.right_stalled ? "true" : "false"),
-      Entry("SIPs", now.sips),
-      Entry("Dropped (checksum)", now.bad_checksum),
-      Entry("Dropped (truncated)", now.truncated),
-      Entry("Dropped (malformed)", now.malformed),
-      Entry("Garbage Bytes", now.skipped_bytes),
-      Entry("Timeouts", now.timeouts),
-      Entry("I/O Errors", now.io_errors),
-      Entry("Connects", now.connects),
-      Entry("Connect Failures", now.connect_failures),
-      Entry("Found Open", now.already_open),
-      Entry("Watchdog Stops", now.watchdog_stops),
-      Entry("Last Reconnect (s)", now.last_reconnect_s),
-      Entry("Seconds Since Last SIP", now.seconds_since_last_sip),
-      Entry("Last Error", now.last_error),
+      DiagnosticEntry("Port", now.port),
+      DiagnosticEntry("State", arcos::ToString(now.state)),
+      DiagnosticEntry("Robot Name", now.identity.name),
+      DiagnosticEntry("Robot Class", now.identity.robot_class),
+      DiagnosticEntry("Robot Subclass", now.identity.subclass),
+      DiagnosticEntry("Battery (V)", now.battery_v),
+      DiagnosticEntry("Motors Enabled", now.motors_enabled ? "true" : "false"),
+      DiagnosticEntry("Left Stalled", now.left_stalled ? "true" : "false"),
+      DiagnosticEntry("Right Stalled", now.right_stalled ? "true" : "false"),
+      DiagnosticEntry("SIPs", now.sips),
+      DiagnosticEntry("Dropped (checksum)", now.bad_checksum),
+      DiagnosticEntry("Dropped (truncated)", now.truncated),
+      DiagnosticEntry("Dropped (malformed)", now.malformed),
+      DiagnosticEntry("Garbage Bytes", now.skipped_bytes),
+      DiagnosticEntry("Timeouts", now.timeouts),
+      DiagnosticEntry("I/O Errors", now.io_errors),
+      DiagnosticEntry("Connects", now.connects),
+      DiagnosticEntry("Connect Failures", now.connect_failures),
+      DiagnosticEntry("Found Open", now.already_open),
+      DiagnosticEntry("Watchdog Stops", now.watchdog_stops),
+      DiagnosticEntry("Last Reconnect (s)", now.last_reconnect_s),
+      DiagnosticEntry("Seconds Since Last SIP", now.seconds_since_last_sip),
+      DiagnosticEntry("Last Error", now.last_error),
   };
   return status;
 }
@@ -187,8 +136,8 @@ void P3dxBaseNode::PublishSip(const arcos::ArcosStatus& s) {
   std_msgs::Bool motors;
   motors.data = s.motors_enabled;
   motors_pub_.publish(motors);
-  bumper_pub_.publish(ToBumperState(s, options_.front_bumpers, options_.rear_bumpers, stamp));
-  sonar_pub_.publish(ToSonarCloud(s, params_, options_.base_frame, stamp));
+  bumper_pub_.publish(BumperStateFromStatus(s, options_.front_bumpers, options_.rear_bumpers, stamp));
+  sonar_pub_.publish(SonarCloudFromStatus(s, params_, options_.base_frame, stamp));
 }
 
 void P3dxBaseNode::PublishDiagnostics(const ros::WallTimerEvent&) {

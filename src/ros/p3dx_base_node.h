@@ -42,16 +42,6 @@ struct P3dxNodeOptions {
 P3dxNodeOptions ReadP3dxNodeOptions(const ros::NodeHandle& private_nh,
                                     const std::string& default_robot_file, arcos::ArcosParams* params);
 
-// The sonar readings as a point cloud in the base frame: each transducer's
-// echo point at its place on the ring (RosAria's sonar topic).
-sensor_msgs::PointCloud ToSonarCloud(const arcos::ArcosStatus& status,
-                                     const arcos::ArcosParams& params, const std::string& frame,
-                                     const ros::Time& stamp);
-
-// The SIP's bumper bits as BumperState (bit i = bumper i).
-BumperState ToBumperState(const arcos::ArcosStatus& status, int front, int rear,
-                          const ros::Time& stamp);
-
 // OK while SIPs arrive without drops since `previous`, WARN on dropped
 // packets or a stall, ERROR when not connected.
 diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const arcos::ArcosStatus& now,

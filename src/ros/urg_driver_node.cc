@@ -1,32 +1,15 @@
 #include "urg_driver_node.h"
 
+#include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_params.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
-#include <diagnostic_msgs/KeyValue.h>
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 namespace bayes_imitation {
-namespace {
-
-diagnostic_msgs::KeyValue Entry(const std::string& key, const std::string& value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  kv.value = value;
-  return kv;
-}
-
-template <typename T>
-diagnostic_msgs::KeyValue Entry(const std::string& key, T value) {
-  std::ostringstream text;
-  text << value;
-  return Entry(key, text.str());
-}
-
-}  // namespace
 
 UrgNodeOptions ReadUrgNodeOptions(const ros::NodeHandle& pnh) {
   const ParamReader p(pnh);
@@ -50,26 +33,6 @@ UrgNodeOptions ReadUrgNodeOptions(const ros::NodeHandle& pnh) {
   const std::string error = urg::ValidateOptions(d);
   if (!error.empty()) throw ParameterError(pnh.getNamespace() + ": " + error);
   return o;
-}
-
-sensor_msgs::LaserScan ToLaserScan(const urg::FullScan& scan, const std::string& frame_id) {
-  sensor_msgs::LaserScan msg;
-  msg.header.stamp = ros::Time(scan.stamp_s);
-  msg.header.frame_id = frame_id;
-  msg.angle_min = static_cast<float>(scan.angle_min_rad);
-  msg.angle_max = static_cast<float>(scan.angle_max_rad);
-  msg.angle_increment = static_cast<float>(scan.angle_increment_rad);
-  msg.time_increment = static_cast<float>(scan.time_increment_s);
-  msg.scan_time = static_cast<float>(scan.scan_time_s);
-  msg.range_min = static_cast<float>(scan.range_min_m);
-  msg.range_max = static_cast<float>(scan.range_max_m);
-  msg.ranges.reserve(scan.ranges_mm.size());
-  const double min_mm = scan.range_min_m * 1000.0;
-  for (uint32_t mm : scan.ranges_mm) {
-    msg.ranges.push_back(mm < min_mm ? std::numeric_limits<float>::quiet_NaN()
-                                     : static_cast<float>(mm * 1e-3));
-  }
-  return msg;
 }
 
 diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const urg::UrgDiagnostics& now,
@@ -99,28 +62,28 @@ diagnostic_msgs::DiagnosticStatus ToDiagnosticStatus(const urg::UrgDiagnostics& 
     status.message = "Streaming";
   }
   status.values = {
-      Entry("Port", now.port),
-      Entry("State", urg::ToString(now.state)),
-      Entry("Vendor Name", now.version.vendor),
-      Entry("Product Name", now.version.product),
-      Entry("Firmware Version", now.version.firmware),
-      Entry("Protocol", now.version.protocol),
-      Entry("Hardware ID", now.version.serial),
-      Entry("Model", now.parameters.model),
-      Entry("Switched from SCIP 1.1", now.switched_from_scip1 ? "true" : "false"),
-      Entry("Scan Rate (Hz)", now.scan_rate_hz),
-      Entry("Expected Scan Rate (Hz)", expected_hz),
-      Entry("Scans", now.scans),
-      Entry("Dropped (checksum)", now.dropped_checksum),
-      Entry("Dropped (malformed)", now.dropped_malformed),
-      Entry("Device Errors", now.device_errors),
-      Entry("Timeouts", now.timeouts),
-      Entry("I/O Errors", now.io_errors),
-      Entry("Connects", now.connects),
-      Entry("Connect Failures", now.connect_failures),
-      Entry("Consecutive Errors", now.consecutive_errors),
-      Entry("Seconds Since Last Scan", now.seconds_since_last_scan),
-      Entry("Last Error", now.last_error),
+      DiagnosticEntry("Port", now.port),
+      DiagnosticEntry("State", urg::ToString(now.state)),
+      DiagnosticEntry("Vendor Name", now.version.vendor),
+      DiagnosticEntry("Product Name", now.version.product),
+      DiagnosticEntry("Firmware Version", now.version.firmware),
+      DiagnosticEntry("Protocol", now.version.protocol),
+      DiagnosticEntry("Hardware ID", now.version.serial),
+      DiagnosticEntry("Model", now.parameters.model),
+      DiagnosticEntry("Switched from SCIP 1.1", now.switched_from_scip1 ? "true" : "false"),
+      DiagnosticEntry("Scan Rate (Hz)", now.scan_rate_hz),
+      DiagnosticEntry("Expected Scan Rate (Hz)", expected_hz),
+      DiagnosticEntry("Scans", now.scans),
+      DiagnosticEntry("Dropped (checksum)", now.dropped_checksum),
+      DiagnosticEntry("Dropped (malformed)", now.dropped_malformed),
+      DiagnosticEntry("Device Errors", now.device_errors),
+      DiagnosticEntry("Timeouts", now.timeouts),
+      DiagnosticEntry("I/O Errors", now.io_errors),
+      DiagnosticEntry("Connects", now.connects),
+      DiagnosticEntry("Connect Failures", now.connect_failures),
+      DiagnosticEntry("Consecutive Errors", now.consecutive_errors),
+      DiagnosticEntry("Seconds Since Last Scan", now.seconds_since_last_scan),
+      DiagnosticEntry("Last Error", now.last_error),
   };
   return status;
 }
@@ -134,7 +97,7 @@ UrgDriverNode::UrgDriverNode(ros::NodeHandle nh, UrgNodeOptions options)
   driver_ = std::make_unique<urg::UrgDriver>(
       options_.driver,
       [scan_pub, frame_id](const urg::FullScan& scan) {
-        scan_pub.publish(ToLaserScan(scan, frame_id));  // Publisher::publish is thread-safe
+        scan_pub.publish(LaserScanFromFullScan(scan, frame_id));  // Publisher::publish is thread-safe
       });
   driver_->Start();
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(options_.diagnostics_period_s),

@@ -7,7 +7,7 @@ target_include_directories(bayes_imitation_urg_driver_node PUBLIC
   ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS}
   ${diagnostic_msgs_INCLUDE_DIRS})
 target_link_libraries(bayes_imitation_urg_driver_node PUBLIC
-  bayes_imitation_urg bayes_imitation_ros_params ${catkin_LIBRARIES} ${diagnostic_msgs_LIBRARIES})
+  bayes_imitation_urg bayes_imitation_ros_conversion bayes_imitation_ros_params ${catkin_LIBRARIES} ${diagnostic_msgs_LIBRARIES})
 add_dependencies(bayes_imitation_urg_driver_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(urg_driver_node ${CMAKE_CURRENT_LIST_DIR}/urg_driver_node_main.cc)

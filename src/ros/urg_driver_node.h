@@ -30,10 +30,6 @@ struct UrgNodeOptions {
 // invalid (ros/node_params.h).
 UrgNodeOptions ReadUrgNodeOptions(const ros::NodeHandle& private_nh);
 
-// A full-resolution URG scan as a LaserScan in SI units; URG error codes
-// (readings below DMIN) become NaN: the feature spec treats them as invalid.
-sensor_msgs::LaserScan ToLaserScan(const urg::FullScan& scan, const std::string& frame_id);
-
 // urg_node-style diagnostics: OK "Streaming" when scans arrive at the
 // expected rate without drops since `previous`, WARN on drops or a low rate,
 // ERROR when not streaming. `expected_hz` is the configured scan rate.

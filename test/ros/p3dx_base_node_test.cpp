@@ -37,7 +37,7 @@ TEST(P3dxBaseConversions, SonarPointsAtTheirTransducers) {
   params.sonars = {{69, 136, 90}, {166, -27, -10}};
   arcos::ArcosStatus s;
   s.sonar_mm = {{0, 1000.0}, {1, 500.0}, {7, 300.0}};  // 7: no such transducer, skipped
-  const sensor_msgs::PointCloud cloud = ToSonarCloud(s, params, "base_link", ros::Time(1, 0));
+  const sensor_msgs::PointCloud cloud = SonarCloudFromStatus(s, params, "base_link", ros::Time(1, 0));
   ASSERT_EQ(cloud.points.size(), 2u);
   // Transducer 0 at (69, 136) facing 90 deg, 1000 mm: (69, 1136) mm.
   EXPECT_NEAR(cloud.points[0].x, 0.069, 1e-6);
@@ -52,7 +52,7 @@ TEST(P3dxBaseConversions, BumperBits) {
   arcos::ArcosStatus s;
   s.front_bumpers = 0x05;  // bumpers 0 and 2
   s.rear_bumpers = 0x10;   // bumper 4
-  const BumperState b = ToBumperState(s, 5, 5, ros::Time(1, 0));
+  const BumperState b = BumperStateFromStatus(s, 5, 5, ros::Time(1, 0));
   ASSERT_EQ(b.front_bumpers.size(), 5u);
   EXPECT_TRUE(b.front_bumpers[0]);
   EXPECT_FALSE(b.front_bumpers[1]);

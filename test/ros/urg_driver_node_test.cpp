@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bayes_imitation/ros/msg_conversion.h"
+
 #include <cmath>
 
 namespace bayes_imitation {
@@ -24,7 +26,7 @@ urg::FullScan MakeScan() {
 }
 
 TEST(UrgDriverNodeTest, LaserScanInSiUnitsWithErrorCodesAsNan) {
-  const sensor_msgs::LaserScan msg = ToLaserScan(MakeScan(), "laser");
+  const sensor_msgs::LaserScan msg = LaserScanFromFullScan(MakeScan(), "laser");
   EXPECT_EQ(msg.header.frame_id, "laser");
   EXPECT_EQ(msg.header.stamp.sec, 1700000000u);
   EXPECT_NEAR(msg.header.stamp.nsec, 250000000u, 1000);

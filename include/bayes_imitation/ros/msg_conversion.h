@@ -1,8 +1,10 @@
 #ifndef BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 #define BAYES_IMITATION_ROS_MSG_CONVERSION_H_
 
+#include <sstream>
 #include <string>
 
+#include <diagnostic_msgs/KeyValue.h>
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Pose2D.h>
@@ -12,10 +14,15 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud.h>
 
 #include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/BumperState.h"
+#include "bayes_imitation/arcos/arcos_driver.h"
+#include "bayes_imitation/arcos/arcos_params.h"
 #include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/urg/urg_driver.h"
 
 // Every conversion between ROS messages (REP-103: metres, radians) and the
 // core's ARIA units (mm, deg), in one place as cartographer_ros keeps them.
@@ -64,6 +71,29 @@ geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros:
                                                  const std::string& parent, const std::string& child);
 // A point (mm) in metres, z = 0.
 geometry_msgs::Point PointFromMm(double x_mm, double y_mm);
+
+// The devices' readings as the drivers' nodes publish them.
+// A full-resolution URG scan as a LaserScan in SI units; URG error codes
+// (readings below DMIN) become NaN: the feature spec treats them as invalid.
+sensor_msgs::LaserScan LaserScanFromFullScan(const urg::FullScan& scan, const std::string& frame_id);
+// The sonar readings as a point cloud in the base frame: each transducer's
+// echo point at its place on the ring (RosAria's sonar topic).
+sensor_msgs::PointCloud SonarCloudFromStatus(const arcos::ArcosStatus& status,
+                                             const arcos::ArcosParams& params, const std::string& frame,
+                                             const ros::Time& stamp);
+// The bumper bits as RosAria's BumperState: `front` and `rear` bumpers, bit i
+// of each ring its i-th bumper.
+BumperState BumperStateFromStatus(const arcos::ArcosStatus& status, int front, int rear,
+                                  const ros::Time& stamp);
+
+// One diagnostics value; numbers as operator<< writes them.
+diagnostic_msgs::KeyValue DiagnosticEntry(const std::string& key, const std::string& value);
+template <typename T>
+diagnostic_msgs::KeyValue DiagnosticEntry(const std::string& key, T value) {
+  std::ostringstream text;
+  text << value;
+  return DiagnosticEntry(key, text.str());
+}
 
 }  // namespace bayes_imitation
 
