@@ -37,6 +37,7 @@ add_library(bayes_imitation_core SHARED
   # runtime/: the one runtime step: the session, its run clock, who drives,
   # velocity limits, the log recorder
   runtime/drive_arbiter.cc
+  runtime/imitation_runtime.cc
   runtime/log_recorder.cc
   runtime/run_clock.cc
   runtime/session.cc

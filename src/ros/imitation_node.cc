@@ -1,7 +1,8 @@
 // imitation_node: learn (teleop + recording) or run (policy + takeover) mode.
-// It only converts (ros/msg_conversion) and forwards: the runtime Session of
-// the core decides (policy, takeover, pause, watchdog, limits) and records
-// (LogRecorder); this file publishes what it returns. Topics: scan, odom,
+// It only converts (ros/msg_conversion) and forwards: the core's
+// ImitationRuntime (model or recorder, and the runtime Session: policy,
+// takeover, pause, watchdog, limits) decides and records; this file
+// publishes what it returns. Topics: scan, odom,
 // teleop/cmd_vel -> cmd_vel, imitation/markers, imitation/explanation (run,
 // latched, when it changes). Services (run): imitation/set_autonomy
 // (SetBool), imitation/resume (Trigger). Parameters: imitation_options.h, README.
@@ -19,13 +20,7 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "bayes_imitation/core/explain/explain.h"
-#include "bayes_imitation/core/features/feature_model_registry.h"
-#include "bayes_imitation/core/io/model_file.h"
-#include "bayes_imitation/core/io/scan_log.h"
-#include "bayes_imitation/core/learning/learn_from_source.h"
-#include "bayes_imitation/core/runtime/log_recorder.h"
-#include "bayes_imitation/core/runtime/session.h"
+#include "bayes_imitation/core/runtime/imitation_runtime.h"
 #include "bayes_imitation/ros/msg_conversion.h"
 #include "bayes_imitation/ros/node_params.h"
 #include "bayes_imitation/ros/node_usage.h"
@@ -37,34 +32,18 @@ namespace {
 
 class ImitationNode {
  public:
-  // Opens the log and, in run mode, loads the model; throws naming the file.
-  ImitationNode(const ImitationOptions& options, ros::NodeHandle nh) : options_(options), nh_(nh) {
-    const bool run = options_.mode == ImitationMode::kRun;
-    std::unique_ptr<Policy> policy;
-    if (run) {
-      const Model model = LoadModel(options_.model_path);  // throws naming file and line
-      feature_model_ = model.shared_features();
-      policy = std::make_unique<Policy>(feature_model_, model.table, options_.policy);
-      explainer_ = std::make_unique<DecisionExplainer>(model);
-      ROS_INFO("Loaded %s: feature model %s, %d of %d cells seen, %s", options_.model_path.c_str(),
-               model.feature_model_name().c_str(), model.table.SeenCells(), model.table.CellCount(),
-               model.has_provenance ? (std::to_string(model.inputs.size()) + " teaching session(s)").c_str()
-                                    : "no provenance (explanations say 'unknown')");
-    } else {
-      feature_model_ = CreateFeatureModel(options_.feature_model);  // checked by the options
-    }
-    recorder_ = std::make_unique<LogRecorder>(options_.log_path, options_.overwrite_log, run ? nullptr : feature_model_);
-    session_ = std::make_unique<Session>(std::move(policy), options_.session, recorder_.get());
+  // Opens the log and, in run mode, loads the model (ImitationRuntime); throws naming the file.
+  ImitationNode(const ImitationOptions& options, ros::NodeHandle nh) : options_(options), runtime_(options.runtime), nh_(nh) {
+    ROS_INFO("%s", runtime_.description().c_str());
     const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
     cmd_vel_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (options_.publish_markers) markers_ = nh_.advertise<visualization_msgs::MarkerArray>("imitation/markers", 2);
     subscribers_.push_back(nh_.subscribe("scan", 5, &ImitationNode::HandleScan, this, no_delay));
     subscribers_.push_back(nh_.subscribe("teleop/cmd_vel", 10, &ImitationNode::HandleOperator, this, no_delay));
     subscribers_.push_back(nh_.subscribe("odom", 10, &ImitationNode::HandleOdometry, this, no_delay));
-    if (feature_model_->NeedsOdometry()) ROS_INFO("Feature model %s needs nav_msgs/Odometry on odom", feature_model_->Name().c_str());
-    if (!run) {
-      ROS_INFO("Recording to %s. Drive with: rosrun bayes_imitation teleop_keyboard _repeat_rate:=10 "
-               "_key_timeout:=0 (a key keeps its motion until k)", options_.log_path.c_str());
+    if (runtime_.features().NeedsOdometry()) ROS_INFO("Feature model %s needs nav_msgs/Odometry on odom", runtime_.features().Name().c_str());
+    if (options_.runtime.mode == ImitationMode::kLearn) {
+      ROS_INFO("Drive with: rosrun bayes_imitation teleop_keyboard _repeat_rate:=10 _key_timeout:=0 (a key keeps its motion until k)");
       return;
     }
     explanation_ = nh_.advertise<std_msgs::String>("imitation/explanation", 1, /*latch=*/true);
@@ -75,25 +54,16 @@ class ImitationNode {
     ROS_INFO("Running. Take over any time with: rosrun bayes_imitation teleop_keyboard (r resumes, p pauses)");
   }
 
-  void StopRobot() { Publish(session_->Stop(ros::Time::now().toSec())); }
-  int64_t records() const { return recorder_->records(); }
+  void StopRobot() { Publish(runtime_.Stop(ros::Time::now().toSec())); }
+  int64_t records() const { return runtime_.records(); }
 
-  // Learn mode with learn_on_exit: the model from the log as written, as the learn tool would.
   bool LearnOnExit() {
-    if (options_.mode != ImitationMode::kLearn || !options_.learn_on_exit) return true;
     try {
-      if (recorder_->records() == 0) throw std::runtime_error("no scan was recorded in " + options_.log_path);
-      ScanLogReader reader(options_.log_path);
-      Model model(feature_model_);
-      model.has_provenance = true;
-      const ModelInput input = LearnSession(&reader, &model);
-      SaveModel(options_.model_path, model);
-      ROS_INFO("learn_on_exit: %s from %lld records (%lld without cell), %d cells seen", options_.model_path.c_str(),
-               static_cast<long long>(input.records), static_cast<long long>(input.skipped_no_cell),
-               model.table.SeenCells());
+      const std::string summary = runtime_.LearnOnExit();
+      if (!summary.empty()) ROS_INFO("learn_on_exit: %s", summary.c_str());
       return true;
     } catch (const std::exception& e) {
-      ROS_ERROR("learn_on_exit: %s; %s not written", e.what(), options_.model_path.c_str());
+      ROS_ERROR("learn_on_exit: %s; %s not written", e.what(), options_.runtime.model_path.c_str());
       return false;
     }
   }
@@ -107,82 +77,63 @@ class ImitationNode {
   }
 
   void HandleOperator(const geometry_msgs::Twist::ConstPtr& msg) {
-    const double now = ros::Time::now().toSec();
-    if (session_->policy() && session_->CurrentDriver(now) != Driver::kOperator) ROS_INFO("Operator takes over");
-    Publish(session_->OnOperatorCommand(VelocitiesFromTwist(*msg), now));
+    bool takes_over = false;
+    Publish(runtime_.OnOperatorCommand(VelocitiesFromTwist(*msg), ros::Time::now().toSec(), &takes_over));
+    if (takes_over) ROS_INFO("Operator takes over");
   }
 
   void HandleScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const ros::Time now = ros::Time::now();
     Scan scan = ScanFromLaserScan(*msg);
     if (msg->header.stamp.isZero()) scan.time_s = now.toSec();  // the log's clock
-    const bool learn = !session_->policy();
-    if (!learn && feature_model_->NeedsOdometry() && !odom_pose_) ROS_WARN_THROTTLE(1.0, "No odometry on odom yet: stopping");
-    const bool odom_velocities = options_.velocity_source == VelocitySource::kOdometry;
-    if (learn && odom_velocities && !odom_velocities_) ROS_WARN_THROTTLE(5.0, "No odometry on odom yet: recording velocities 0");
-    StepInput input;
-    input.scan = &scan;
-    input.time_s = now.toSec();
-    input.steady_s = ros::WallTime::now().toSec();
-    input.odometry = odom_pose_;
-    if (odom_velocities) input.recorded = odom_velocities_.value_or(Velocities{});
-    const int64_t skipped = recorder_->skipped_non_finite();
-    const StepResult step = session_->Step(input);
-    if (step.command) Publish(*step.command);
-    if (recorder_->skipped_non_finite() > skipped) ROS_WARN_THROTTLE(1.0, "Non-finite velocity: scan not recorded");
-    if (step.driver == Driver::kRobot && step.decision->source == PolicyDecision::Source::kStopNoCell) {
-      ROS_WARN_THROTTLE(1.0, "Scan has no cell (too few valid readings): stopping");
-    }
+    const ImitationStep step = runtime_.Step(scan, now.toSec(), ros::WallTime::now().toSec(), odom_pose_, odom_velocities_);
+    if (step.step.command) Publish(*step.step.command);
+    if (step.waiting_for_odometry) ROS_WARN_THROTTLE(1.0, "No odometry on odom yet: stopping");
+    if (step.recording_zero_velocities) ROS_WARN_THROTTLE(5.0, "No odometry on odom yet: recording velocities 0");
+    if (step.not_recorded) ROS_WARN_THROTTLE(1.0, "Non-finite velocity: scan not recorded");
+    if (step.stop_no_cell) ROS_WARN_THROTTLE(1.0, "Scan has no cell (too few valid readings): stopping");
     // After the command went out: the view is not on the scan -> cmd_vel path.
-    if (explainer_ && step.decision) {
+    if (step.explanation) {
       std_msgs::String text;
-      text.data = explainer_->Explain(*step.decision);
-      if (text.data != last_explanation_) explanation_.publish(text);
-      last_explanation_ = text.data;
+      text.data = *step.explanation;
+      explanation_.publish(text);
     }
     if (!options_.publish_markers || markers_.getNumSubscribers() == 0) return;
-    const CellTable& table = learn ? *recorder_->live_table() : session_->policy()->table();
     markers_.publish(BuildImitationMarkers(ImitationMarkerView{
-        *msg, scan, *feature_model_, table, step, session_->policy(), explainer_.get(), session_->in_force(),
-        options_.text_frame, options_.text_x_m, options_.text_y_m, options_.text_z_m}));
+        *msg, scan, runtime_.features(), runtime_.table(), step.step, runtime_.session().policy(), runtime_.explainer(),
+        runtime_.session().in_force(), options_.text_frame, options_.text_x_m, options_.text_y_m, options_.text_z_m}));
   }
 
   void HandleWatchdog(const ros::WallTimerEvent&) {
-    if (!session_->WatchdogStop(ros::Time::now().toSec(), ros::WallTime::now().toSec())) return;
-    ROS_WARN("No valid scan for %.2f s: stopping", options_.session.arbiter.scan_timeout_s);
+    if (!runtime_.WatchdogStop(ros::Time::now().toSec(), ros::WallTime::now().toSec())) return;
+    ROS_WARN("No valid scan for %.2f s: stopping", options_.runtime.session.arbiter.scan_timeout_s);
     Publish(Velocities{});
   }
 
   bool HandleSetAutonomy(std_srvs::SetBool::Request& request, std_srvs::SetBool::Response& response) {
-    session_->SetAutonomyEnabled(request.data);
-    if (!request.data) StopRobot();
-    response.success = true;
-    response.message = request.data ? "autonomy resumed" : "autonomy paused";
-    ROS_INFO("%s", response.message.c_str());
-    return true;
+    return SetAutonomy(request.data, &response.success, &response.message);
   }
-
   bool HandleResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
-    session_->SetAutonomyEnabled(true);
-    response.success = true;
-    response.message = "autonomy resumed";
-    ROS_INFO("%s", response.message.c_str());
+    return SetAutonomy(true, &response.success, &response.message);
+  }
+  bool SetAutonomy(bool enabled, uint8_t* success, std::string* message) {
+    runtime_.SetAutonomyEnabled(enabled);
+    if (!enabled) StopRobot();
+    *success = true;
+    *message = enabled ? "autonomy resumed" : "autonomy paused";
+    ROS_INFO("%s", message->c_str());
     return true;
   }
 
   const ImitationOptions options_;
+  ImitationRuntime runtime_;
   ros::NodeHandle nh_;
-  std::shared_ptr<const FeatureModelInterface> feature_model_;
-  std::unique_ptr<DecisionExplainer> explainer_;  // run mode only
-  std::unique_ptr<LogRecorder> recorder_;
-  std::unique_ptr<Session> session_;
   ros::Publisher cmd_vel_, markers_, explanation_;
   std::vector<ros::Subscriber> subscribers_;
   std::vector<ros::ServiceServer> services_;
   ros::WallTimer watchdog_;
   std::optional<Pose2D> odom_pose_;
   std::optional<Velocities> odom_velocities_;
-  std::string last_explanation_;
 };
 
 std::atomic<bool> g_stop_requested{false};
@@ -232,7 +183,7 @@ int main(int argc, char** argv) {
   }
   node->StopRobot();
   ros::WallDuration(0.1).sleep();  // let the zero command leave before the sockets close
-  ROS_INFO("imitation_node: %lld records in %s", static_cast<long long>(node->records()), options.log_path.c_str());
+  ROS_INFO("imitation_node: %lld records in %s", static_cast<long long>(node->records()), options.runtime.log_path.c_str());
   const bool learned = node->LearnOnExit();  // before ros::shutdown(), which also ends rosconsole
   ros::shutdown();
   return learned ? 0 : 1;

@@ -1,7 +1,6 @@
 #include "src/ros/imitation_options.h"
 
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <sstream>
 
@@ -16,16 +15,6 @@ namespace {
 
 constexpr double kMmPerM = 1000.0, kDegPerRad = 180.0 / M_PI;
 
-// PREFIX_YYYYmmdd_HHMMSS.log in the working directory (ROS_HOME under roslaunch).
-std::string DefaultLogName(const std::string& prefix) {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char stamp[32];
-  std::strftime(stamp, sizeof(stamp), "%Y%m%d_%H%M%S", &local);
-  return prefix + "_" + stamp + ".log";
-}
-
 // The package's robots/p3dx.yaml, or "" (built-in P3DX defaults) without the package.
 std::string DefaultRobotFile() {
   const std::string package = ros::package::getPath("bayes_imitation");
@@ -38,7 +27,8 @@ std::string DefaultRobotFile() {
 
 ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   const ParamReader p(nh);
-  ImitationOptions o;
+  ImitationOptions options;
+  ImitationRuntimeOptions& o = options.runtime;
   o.mode = p.Choice<ImitationMode>("mode", "learn", {{"learn", ImitationMode::kLearn}, {"run", ImitationMode::kRun}});
   const bool learn = o.mode == ImitationMode::kLearn;
   o.log_path = p.String("log", "");  // unset or empty: a new file per session
@@ -87,33 +77,20 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   o.session.arbiter.takeover_quiet_s = p.Number("takeover_quiet_time", 2.0, NumberRange::kNonNegative);
   o.session.arbiter.start_paused = p.Bool("start_paused", false);
   o.session.record = learn ? RecordSteps::kAll : RecordSteps::kOperator;
-  o.watchdog_rate_hz = p.Number("watchdog_rate", 20.0, NumberRange::kPositive);
-  o.publish_markers = p.Bool("publish_markers", true);
-  o.text_frame = p.String("text_frame", "");
-  o.text_x_m = p.Number("text_x", 0.0);
-  o.text_y_m = p.Number("text_y", 0.0);
-  o.text_z_m = p.Number("text_z", 0.8);
-  return o;
+  options.watchdog_rate_hz = p.Number("watchdog_rate", 20.0, NumberRange::kPositive);
+  options.publish_markers = p.Bool("publish_markers", true);
+  options.text_frame = p.String("text_frame", "");
+  options.text_x_m = p.Number("text_x", 0.0);
+  options.text_y_m = p.Number("text_y", 0.0);
+  options.text_z_m = p.Number("text_z", 0.8);
+  return options;
 }
 
 std::string ToString(const ImitationOptions& o) {
-  const VelocityLimits& l = *o.session.limits;
-  const DriveArbiterOptions& a = o.session.arbiter;
   std::ostringstream out;
-  out << "mode: " << (o.mode == ImitationMode::kLearn ? "learn" : "run") << ", log: " << o.log_path
-      << (o.overwrite_log ? " (may overwrite)" : "") << ", velocity_source: "
-      << (o.velocity_source == VelocitySource::kOdometry ? "odom" : "command") << "\nmodel: "
-      << (o.model_path.empty() ? "(none)" : o.model_path) << ", learn_on_exit: " << o.learn_on_exit
-      << ", feature_model (learn mode): " << o.feature_model << "\nrobot_file: "
-      << (o.robot_file.empty() ? "(built-in p3dx defaults)" : o.robot_file) << "\nmax speed: " << l.max_trans_mm_s
-      << " mm/s, " << l.max_rot_deg_s << " deg/s; accel / decel: " << l.trans_accel_mm_s2 << " / "
-      << l.trans_decel_mm_s2 << " mm/s^2, " << l.rot_accel_deg_s2 << " / " << l.rot_decel_deg_s2
-      << " deg/s^2 (0 = unlimited)\nfallback: " << ToString(o.policy.fallback) << ", seed: " << o.policy.seed
-      << "\nscan_timeout: " << a.scan_timeout_s << " s (ROS and wall clock), takeover_quiet_time: "
-      << a.takeover_quiet_s << " s (0 = until resumed), start_paused: " << a.start_paused
-      << "\nwatchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: " << o.publish_markers
-      << "\ntext: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at (" << o.text_x_m << ", "
-      << o.text_y_m << ", " << o.text_z_m << ") m";
+  out << ToString(o.runtime) << "\nwatchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: "
+      << o.publish_markers << "\ntext: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at ("
+      << o.text_x_m << ", " << o.text_y_m << ", " << o.text_z_m << ") m";
   return out.str();
 }
 

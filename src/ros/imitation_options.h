@@ -5,27 +5,14 @@
 
 #include <ros/node_handle.h>
 
-#include "bayes_imitation/core/features/feature_model.h"
-#include "bayes_imitation/core/inference/policy.h"
-#include "bayes_imitation/core/runtime/session.h"
+#include "bayes_imitation/core/runtime/imitation_runtime.h"
 
 namespace bayes_imitation {
 
-enum class ImitationMode { kLearn, kRun };  // record the operator / drive from a model
-enum class VelocitySource { kOdometry, kCommand };  // what learn mode logs: odom twist / cmd_vel
-
-// imitation_node's parameters (README, "Teach and run"), read once at start.
+// imitation_node's parameters (README, "Teach and run"), read once at start:
+// the core runtime's and the node's own (watchdog timer, rviz view).
 struct ImitationOptions {
-  ImitationMode mode = ImitationMode::kLearn;
-  std::string log_path;  // default: a new imitation_{learn,corrections}_TIME.log
-  bool overwrite_log = false;
-  VelocitySource velocity_source = VelocitySource::kOdometry;
-  bool learn_on_exit = false;
-  std::string model_path;  // run: the model; learn with learn_on_exit: the one written
-  std::string feature_model = kDefaultFeatureModel;  // learn mode
-  std::string robot_file;  // limits (default robots/p3dx.yaml; "" built-in)
-  PolicyOptions policy;
-  SessionOptions session;  // arbiter, limits (always set), recording
+  ImitationRuntimeOptions runtime;
   double watchdog_rate_hz = 20.0;
   bool publish_markers = true;
   std::string text_frame;  // "" = base_link
