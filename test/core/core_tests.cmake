@@ -4,6 +4,7 @@ foreach(unit
     conflict
     explain
     feature_model_registry
+    imitation_runtime
     learn_from_source
     learner
     model_file
