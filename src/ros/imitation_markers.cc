@@ -10,6 +10,7 @@
 
 #include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/features/scan.h"
+#include "src/ros/place_markers.h"
 
 namespace bayes_imitation {
 namespace {
@@ -113,6 +114,7 @@ ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view) {
   input.driver = view.step.driver;
   input.command_trans_mm_s = view.command.trans_mm_s;
   input.command_rot_deg_s = view.command.rot_deg_s;
+  if (view.policy) input.place = view.policy->Place();
   return input;
 }
 
@@ -220,6 +222,11 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
       break;
   }
   array.markers.push_back(arrow);
+  if (input.place) {
+    for (auto& marker : BuildPlaceMarkers(*input.place, input.stamp, input.place_frame).markers) {
+      array.markers.push_back(std::move(marker));
+    }
+  }
   return array;
 }
 

@@ -12,6 +12,7 @@
 #include "bayes_imitation/core/runtime/drive_arbiter.h"
 #include "bayes_imitation/core/explain/explain.h"
 #include "bayes_imitation/core/features/cone_view.h"
+#include "bayes_imitation/core/features/place_estimate.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
@@ -44,6 +45,10 @@ struct ImitationMarkerInput {
   // The command sent to the base (or the operator's), mm/s and deg/s.
   double command_trans_mm_s = 0.0;
   double command_rot_deg_s = 0.0;
+  // A localising model's belief (Policy::Place()), drawn in place_frame by
+  // BuildPlaceMarkers (place_markers.h); nullopt for other models.
+  std::optional<PlaceEstimate> place;
+  std::string place_frame = "map";
 };
 
 // Namespaces of the markers, for rviz configs and tests.
@@ -55,8 +60,9 @@ constexpr char kCommandNamespace[] = "command";
 // Builds the imitation view: six cones (triangle fans from the laser out to
 // each cone's nearest reading, coloured red near to green far), outlines of the
 // two chosen cones (a thick, b thin), a text with the cell, its statistics, who
-// taught it (run mode), the fallback and who drives, and an arrow of the
-// command (the chord of the arc driven in one second). Starts with a DELETEALL so nothing stale remains.
+// taught it (run mode), the fallback and who drives, an arrow of the
+// command (the chord of the arc driven in one second) and, for a localising
+// model, its belief about the place (namespace "place"). Starts with a DELETEALL so nothing stale remains.
 visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput& input);
 
 // What the node knows after one step, from which the view is built.

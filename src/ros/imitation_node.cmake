@@ -3,6 +3,7 @@
 add_library(bayes_imitation_imitation_node
   ${CMAKE_CURRENT_LIST_DIR}/imitation_markers.cc
   ${CMAKE_CURRENT_LIST_DIR}/imitation_options.cc
+  ${CMAKE_CURRENT_LIST_DIR}/place_markers.cc
 )
 target_include_directories(bayes_imitation_imitation_node PUBLIC
   ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})

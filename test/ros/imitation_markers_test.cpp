@@ -1,6 +1,7 @@
 // The rviz view of one scan; expected geometry and text by hand from the
 // spec's worked example r[80] = 250 mm (cell 75: D = 3, a = 3, b = 0).
 #include "src/ros/imitation_markers.h"
+#include "src/ros/place_markers.h"
 
 #include <cmath>
 
@@ -161,6 +162,23 @@ TEST(ImitationMarkersTest, NoCellDrawsNoConesAndSaysSo) {
   const std::string text = CellText(input);
   EXPECT_NE(text.find("no cell"), std::string::npos) << text;
   EXPECT_NE(text.find("n=0"), std::string::npos) << text;
+}
+
+TEST(ImitationMarkersTest, ALocalisingModelsBeliefIsDrawnInThePlaceFrame) {
+  ImitationMarkerInput input = Cell75Input();
+  EXPECT_EQ(Find(BuildImitationMarkers(input), kPlaceNamespace, 0), nullptr) << "no place, no marker";
+  PlaceEstimate place;
+  place.pose = {500.0, -250.0, 180.0};
+  place.spread_mm = 100.0;
+  input.place = place;
+  input.place_frame = "map";
+  const auto array = BuildImitationMarkers(input);
+  const auto* arrow = Find(array, kPlaceNamespace, 0);
+  ASSERT_NE(arrow, nullptr);
+  EXPECT_EQ(arrow->header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(arrow->points[0].x, 0.5);
+  EXPECT_NEAR(arrow->points[1].x, 0.1, 1e-12) << "180 deg: 0.4 m along -x";
+  EXPECT_EQ(array.markers[0].action, visualization_msgs::Marker::DELETEALL) << "still cleared first";
 }
 
 }  // namespace

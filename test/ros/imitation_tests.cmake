@@ -19,6 +19,8 @@ add_dependencies(imitation_launch_test imitation_node sim_node)
 
 catkin_add_gtest(imitation_markers_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_markers_test.cpp)
 target_link_libraries(imitation_markers_test bayes_imitation_imitation_node GTest::gtest_main)
+catkin_add_gtest(place_markers_test ${PROJECT_SOURCE_DIR}/test/ros/place_markers_test.cpp)
+target_link_libraries(place_markers_test bayes_imitation_imitation_node GTest::gtest_main)
 
 # The rosbag reader of `learn --bag` (writes its bags itself, needs no master).
 catkin_add_gtest(imitation_bag_record_source_test
