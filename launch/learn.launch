@@ -18,6 +18,9 @@
   <arg name="use_sim_time" default="true" doc="every node on the simulator's /clock"/>
   <arg name="text_x" default="2.55" doc="rviz cell text position in map, m (below the paper's arenas)"/>
   <arg name="text_y" default="-0.5"/>
+  <arg name="odometry_origin" default="world" doc="sim odometry: world, or start (zero at the start, as RosAria's)"/>
+  <arg name="odometry_scale_error" default="0" doc="sim odometry translation scale error, percent"/>
+  <arg name="odometry_drift" default="0" doc="sim odometry heading drift, deg per metre"/>
   <arg name="seed" default="0"/>
 
   <include file="$(find bayes_imitation)/launch/sim.launch">
@@ -27,6 +30,9 @@
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="start" value="$(arg start)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="odometry_origin" value="$(arg odometry_origin)"/>
+    <arg name="odometry_scale_error" value="$(arg odometry_scale_error)"/>
+    <arg name="odometry_drift" value="$(arg odometry_drift)"/>
   </include>
 
   <node pkg="bayes_imitation" type="imitation_node" name="imitation_node" output="screen" required="true">

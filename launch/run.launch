@@ -10,6 +10,9 @@
   <arg name="model" default="" doc="model file written by learn or learn_on_exit (required; the node names it if it is missing or invalid)"/>
   <arg name="start" default="" doc="start pose name of the world; empty: its first"/>
   <arg name="rviz" default="true"/>
+  <arg name="odometry_origin" default="world" doc="sim odometry: world, or start (zero at the start, as RosAria's)"/>
+  <arg name="odometry_scale_error" default="0" doc="sim odometry translation scale error, percent"/>
+  <arg name="odometry_drift" default="0" doc="sim odometry heading drift, deg per metre"/>
   <arg name="seed" default="0" doc="seed of the policy's sampling and of the simulator"/>
   <arg name="log" default="" doc="operator corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
@@ -28,6 +31,9 @@
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="start" value="$(arg start)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="odometry_origin" value="$(arg odometry_origin)"/>
+    <arg name="odometry_scale_error" value="$(arg odometry_scale_error)"/>
+    <arg name="odometry_drift" value="$(arg odometry_drift)"/>
   </include>
 
   <node pkg="bayes_imitation" type="imitation_node" name="imitation_node" output="screen" required="true">

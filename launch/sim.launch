@@ -12,6 +12,9 @@
   <arg name="speed" default="1.0" doc="times real time; 0 = as fast as possible (use_sim_time only)"/>
   <arg name="seed" default="0"/>
   <arg name="start" default="" doc="start pose name; empty = the world's first"/>
+  <arg name="odometry_origin" default="world" doc="world: odom reads the true pose at the start; start: (0, 0, 0) there, as RosAria's"/>
+  <arg name="odometry_scale_error" default="0" doc="odometry translation scale error, percent"/>
+  <arg name="odometry_drift" default="0" doc="odometry heading drift, deg per metre travelled"/>
 
   <param name="use_sim_time" value="$(arg use_sim_time)"/>
   <param name="robot_description" textfile="$(find bayes_imitation)/urdf/$(arg urdf).urdf"/>
@@ -24,6 +27,9 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="start" value="$(arg start)"/>
+    <param name="odometry_origin" value="$(arg odometry_origin)"/>
+    <param name="odometry_scale_error" value="$(arg odometry_scale_error)"/>
+    <param name="odometry_drift" value="$(arg odometry_drift)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find bayes_imitation)/rviz/sim.rviz"/>

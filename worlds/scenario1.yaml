@@ -34,3 +34,9 @@ goal:
   pose: {x_mm: 4700, y_mm: 450, theta_deg: -90}
   position_tolerance_mm: 250
   heading_tolerance_deg: 30
+# The route the careful operator drives (scripted teaching and evaluation;
+# the learner never sees it): south past the first obstacle, east under it,
+# north between the two, east over the second, south to qf.
+route:
+  loop: false
+  waypoints_mm: [[400, 1700], [400, 450], [2550, 450], [2550, 1650], [4700, 1650], [4700, 450]]

@@ -26,3 +26,9 @@ goal:
   pose: {x_mm: 4700, y_mm: 1650, theta_deg: 90}
   position_tolerance_mm: 250
   heading_tolerance_deg: 30
+# The route the careful operator drives (scripted teaching and evaluation;
+# the learner never sees it): the lower corridor (the paper's operator always
+# took it), then north to qf.
+route:
+  loop: false
+  waypoints_mm: [[450, 400], [4700, 375], [4700, 1650]]

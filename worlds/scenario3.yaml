@@ -25,3 +25,9 @@ goal:
   position_tolerance_mm: 300
   heading_tolerance_deg: 30
   min_travel_mm: 9000
+# The route the careful operator drives (scripted teaching and evaluation;
+# the learner never sees it): a clockwise lap with the wall on the left,
+# 450 mm from the walls, from q0.
+route:
+  loop: true
+  waypoints_mm: [[3000, 450], [450, 450], [450, 1650], [4650, 1650], [4650, 450]]

@@ -4,6 +4,7 @@
 add_library(bayes_imitation_experiments
   clearance.cc
   evaluation.cc
+  localisation_check.cc
   operator_drive.cc
   route.cc
   scripted_operator.cc

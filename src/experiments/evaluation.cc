@@ -60,6 +60,24 @@ bool OnStraight(const Route& route, const std::vector<double>& corners, double s
   return true;
 }
 
+// The kidnap's own random stream ("kidnap" in ASCII), apart from the trial's
+// laser, start and policy streams, so adding a kidnap changes nothing else.
+constexpr uint64_t kKidnapStream = 0x6b69646e6170ULL;
+
+// A free pose on the route: a route point at a uniformly drawn arc length,
+// heading along the route within +-heading_deg.
+Pose2D KidnapPose(const sim::Simulator& sim, const Route& route, double heading_deg, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> arc(0.0, route.Length());
+  std::uniform_real_distribution<double> turn(-heading_deg, heading_deg);
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const double s = arc(*rng);
+    const sim::PointMm p = route.PointAt(s), d = route.DirectionAt(s);
+    const Pose2D pose{p.x_mm, p.y_mm, std::atan2(d.y_mm, d.x_mm) * 180.0 / M_PI + turn(*rng)};
+    if (sim.PoseIsFree(pose)) return pose;
+  }
+  throw std::runtime_error(sim.spec().file + ": no free kidnap pose on the route in 1000 draws");
+}
+
 TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
                      const std::shared_ptr<const FeatureModelInterface>& features, const Route& route,
                      const ClearanceMap& clearance, const std::vector<int>& goal_cells,
@@ -68,6 +86,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   sim_options.seed = MixSeed(options.seed, 3 * k);
   sim_options.noise_stddev_mm = options.laser_noise_mm;
   sim_options.dropout_probability = options.laser_dropout;
+  sim_options.odometry = options.odometry;
   sim::Simulator sim(world, sim_options);
   if (options.varied_starts) {
     if (world.start_regions.empty()) throw std::invalid_argument(world.file + ": no start region for varied starts");
@@ -75,7 +94,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
     const std::optional<Pose2D> pose = sim.SampleStartPose(world.start_regions.front(), &rng);
     if (!pose) throw std::runtime_error(world.file + ": no free start pose in region " + world.start_regions.front().name);
     sim.PlaceRobot(*pose);
-    sim.MoveOdometryTo(*pose);
+    sim.StartOdometryAt(*pose);
   }
   PolicyOptions policy_options;
   policy_options.max_trans_mm_s = world.robot.max_trans_mm_s;
@@ -110,7 +129,9 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   const Box box = FirstObstacleBox(world);
   bool above = false, below = false;
   Welford wall;
-  bool lifted = false;
+  bool lifted = false, kidnapped = false;
+  std::mt19937_64 kidnap_rng(MixSeed(options.seed ^ kKidnapStream, k));
+  LocalisationCounter localisation(options.localisation);
   const bool keep = k < options.keep_trajectories;
   int64_t handled = 0;
   for (;;) {
@@ -123,6 +144,20 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         tracker = std::make_unique<RouteTracker>(route, result.start);
         classifier.ResetProgress();
         if (options.operator_drives) op.TakeOver(t, result.start, {sim.GetVel(), sim.GetRotVel()}, start_s);
+        result.moved_at_s = t;
+        result.moved_to = result.start;
+        localisation.Moved(t);
+      }
+      if (options.kidnap_s && !kidnapped && t >= *options.kidnap_s) {
+        kidnapped = true;
+        const Pose2D to = KidnapPose(sim, route, options.kidnap_heading_deg, &kidnap_rng);
+        sim.PlaceRobot(to);  // the odometry is not told
+        tracker = std::make_unique<RouteTracker>(route, to);
+        classifier.ResetProgress();
+        if (options.operator_drives) op.TakeOver(t, to, {sim.GetVel(), sim.GetRotVel()}, tracker->s_mm());
+        result.moved_at_s = t;
+        result.moved_to = to;
+        localisation.Moved(t);
       }
       const Pose2D pose = sim.TruePose();
       tracker->Update(pose);
@@ -162,6 +197,8 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         ++result.decisions;
         if (cell) ++result.cell_visits[*cell];
       } else if (const std::optional<StepResult> step = loop.Step()) {
+        const std::optional<PlaceEstimate> place = session.policy()->Place();
+        localisation.Add(t, place ? place->world : std::nullopt, pose);
         const PolicyDecision& decision = *step->decision;
         ++result.decisions;
         if (decision.scan_cell) ++result.cell_visits[*decision.scan_cell];
@@ -170,6 +207,9 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
     }
     sim.Step();
   }
+  result.place_steps = localisation.steps();
+  result.localised_steps = localisation.within();
+  result.recovery_s = localisation.recovery_s();
   result.outcome = classifier.outcome();
   result.detail = classifier.detail();
   result.time_s = sim.time_s();
@@ -287,6 +327,18 @@ EvaluationSummary Summarize(const std::vector<TrialResult>& results) {
   s.wall_distance_mean_mm = wall_mean.mean();
   s.wall_distance_sd_mm = wall_sd.mean();
   s.mean_progress = progress.mean();
+  int64_t place_steps = 0, localised_steps = 0;
+  Welford recovery;
+  for (const TrialResult& r : results) {
+    place_steps += r.place_steps;
+    localised_steps += r.localised_steps;
+    if (!r.moved_at_s) continue;
+    ++s.moved;
+    if (r.recovery_s) recovery.Add(*r.recovery_s);
+    if (r.recovery_s && *r.recovery_s <= 3.0) ++s.recovered_3s;
+  }
+  if (place_steps > 0) s.localised_share = static_cast<double>(localised_steps) / static_cast<double>(place_steps);
+  if (recovery.n() > 0) s.mean_recovery_s = recovery.mean();
   return s;
 }
 

@@ -90,21 +90,12 @@ std::vector<double> Route::CornerArcLengths() const {
 }
 
 Route RouteForWorld(const sim::WorldSpec& world) {
-  if (world.name == "scenario1") {
-    // South past the first obstacle, east under it, north between the two,
-    // east over the second, south to qf.
-    return Route({{400, 1700}, {400, 450}, {2550, 450}, {2550, 1650}, {4700, 1650}, {4700, 450}}, false);
+  if (!world.route) {
+    throw sim::WorldError(world.file, 0, "route",
+                          "world '" + world.name + "' has no route: teach and evaluate need the operator's route, "
+                          "a block `route: {loop: false, waypoints_mm: [[x, y], ...]}` (worlds/README.md)");
   }
-  if (world.name == "scenario2") {
-    // The lower corridor (the paper's operator always took it), then north to qf.
-    return Route({{450, 400}, {4700, 375}, {4700, 1650}}, false);
-  }
-  if (world.name == "scenario3") {
-    // Clockwise lap with the wall on the left, 450 mm from the walls, from q0.
-    return Route({{3000, 450}, {450, 450}, {450, 1650}, {4650, 1650}, {4650, 450}}, true);
-  }
-  throw std::invalid_argument("no operator route for world '" + world.name +
-                              "' (routes exist for scenario1, scenario2, scenario3)");
+  return Route(world.route->waypoints_mm, world.route->loop);
 }
 
 }  // namespace experiments

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,6 +37,9 @@ class TeachingSession {
         throw std::invalid_argument("teaching budgets must be ascending");
       }
     }
+    if (!(options.varied_start_share >= 0.0 && options.varied_start_share <= 1.0)) {
+      throw std::invalid_argument("the varied start share must be in [0, 1]");
+    }
     if (options.budgets_min.empty() || !(options.budgets_min.front() > 0)) {
       throw std::invalid_argument("teaching budgets must be positive");
     }
@@ -68,6 +72,7 @@ class TeachingSession {
     sim_options.seed = MixSeed(options_.seed, 2 * episode);
     sim_options.noise_stddev_mm = options_.laser_noise_mm;
     sim_options.dropout_probability = options_.laser_dropout;
+    sim_options.odometry = options_.odometry;
     sim::Simulator sim(world_, sim_options);
     OperatorOptions op_options = options_.op;
     op_options.seed = MixSeed(options_.seed, 2 * episode + 1);
@@ -87,6 +92,7 @@ class TeachingSession {
     } else {
       ++stats_.demonstrations;
     }
+    if (!operator_driving && options_.varied_start_share > 0.0) PlaceAtVariedStart(episode, &sim);
     const Pose2D start = sim.TruePose();
     RouteTracker tracker(route_, start);
     const double start_s = tracker.s_mm();
@@ -158,6 +164,21 @@ class TeachingSession {
     }
     return result;
   }
+
+  // With probability varied_start_share, puts an autonomous run's robot at a
+  // start drawn from the world's start region (its own stream of the seed:
+  // neither the laser's, the operator's, the policy's nor the evaluation's).
+  void PlaceAtVariedStart(int episode, sim::Simulator* sim) {
+    if (world_.start_regions.empty()) throw std::invalid_argument(world_.file + ": no start region for varied teaching starts");
+    std::mt19937_64 rng(MixSeed(options_.seed ^ kVariedStartStream, episode));
+    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= options_.varied_start_share) return;
+    const std::optional<Pose2D> pose = sim->SampleStartPose(world_.start_regions.front(), &rng);
+    if (!pose) throw std::runtime_error(world_.file + ": no free start pose in region " + world_.start_regions.front().name);
+    sim->PlaceRobot(*pose);
+    sim->StartOdometryAt(*pose);
+  }
+  // "teachvar" in ASCII.
+  static constexpr uint64_t kVariedStartStream = 0x7465616368766172ULL;
 
   // The operator's steps of an episode, once the operator has reacted
   // (before that the robot still rolls on what it did).

@@ -25,6 +25,13 @@ SimNodeOptions ReadSimNodeOptions(const ros::NodeHandle& private_nh) {
   o.dropout_probability = p.OptionalNumber("dropout_probability", NumberRange::kNonNegative);
   if (o.dropout_probability && *o.dropout_probability > 1.0) p.Fail("dropout_probability", "must be in [0, 1]");
   o.start = p.String("start", o.start);
+  o.odometry.origin = p.Choice<sim::OdometryOrigin>(
+      "odometry_origin", "world", {{"world", sim::OdometryOrigin::kWorld}, {"start", sim::OdometryOrigin::kStart}});
+  const double scale_pct = p.Number("odometry_scale_error", 0.0);
+  if (!(scale_pct > -100.0 && scale_pct < 100.0)) p.Fail("odometry_scale_error", "must be in (-100, 100) percent");
+  o.odometry.scale_error = scale_pct / 100.0;
+  o.odometry.drift_deg_per_m = p.Number("odometry_drift", 0.0);
+  if (std::abs(o.odometry.drift_deg_per_m) > 360.0) p.Fail("odometry_drift", "must be in [-360, 360] deg/m");
   o.speed = p.Number("speed", o.speed, NumberRange::kNonNegative);
   o.cmd_vel_timeout_s = p.Number("cmd_vel_timeout", o.cmd_vel_timeout_s, NumberRange::kPositive);
   o.odom_rate_hz = p.Number("odom_rate", o.odom_rate_hz, NumberRange::kPositive);
@@ -41,6 +48,7 @@ SimNode::SimNode(ros::NodeHandle nh, const SimNodeOptions& options)
   sim_options.noise_stddev_mm = options.noise_stddev_mm;
   sim_options.dropout_probability = options.dropout_probability;
   if (!options.start.empty()) sim_options.start_pose = options.start;
+  sim_options.odometry = options.odometry;
   sim_ = std::make_unique<sim::Simulator>(world_, sim_options);
   start_rng_.seed(static_cast<uint64_t>(options.seed));
   steps_per_odom_ = std::max(1, static_cast<int>(std::lround(1.0 / (options.odom_rate_hz * sim_->time_step_s()))));

@@ -26,6 +26,7 @@ struct SimNodeOptions {
   std::optional<double> noise_stddev_mm;
   std::optional<double> dropout_probability;
   std::string start;             // start pose name ("" = the world's first)
+  sim::OdometryOptions odometry;  // ~odometry_origin, ~odometry_scale_error (%), ~odometry_drift (deg/m)
   double speed = 1.0;            // times real time; 0 = as fast as possible (needs use_sim_time)
   double cmd_vel_timeout_s = 0.6;  // RosAria's watchdog
   double odom_rate_hz = 50.0;

@@ -1,6 +1,7 @@
 #include "bayes_imitation/sim/simulator.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "bayes_imitation/sim/urdf_mount.h"
 
@@ -86,6 +87,7 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
       time_step_s_(world.physics.time_step_s),
       steps_per_scan_(static_cast<int>(std::lround(1.0 / (world.robot.laser.rate_hz * time_step_s_)))),
       laser_enabled_(options.laser_enabled),
+      odometry_options_(options.odometry),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       drive_(world.robot) {
   // Walls and obstacles are fixtures of one static body, tagged by index.
@@ -140,15 +142,19 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
   const std::string start = options.start_pose.value_or(spec_.start_poses.front().first);
   const Pose2D pose = StartPose(spec_, start);
   if (!PlaceRobot(pose)) {
-    throw WorldError(spec_.file + ":0: start_poses." + start + ": robot footprint overlaps a wall or obstacle");
+    throw WorldError(spec_.file, 0, "start_poses." + start, "robot footprint overlaps a wall or obstacle");
   }
-  odometry_ = pose;
+  StartOdometryAt(pose);
   if (laser_enabled_) TakeScan();
 }
 
 Simulator::~Simulator() {
   // Detach the listener before the world (declared earlier) is destroyed.
   world_->SetContactListener(nullptr);
+}
+
+void Simulator::StartOdometryAt(const Pose2D& true_pose) {
+  odometry_ = odometry_options_.origin == OdometryOrigin::kStart ? Pose2D{} : true_pose;
 }
 
 bool Simulator::PoseIsFree(const Pose2D& pose) const {
@@ -217,13 +223,21 @@ void Simulator::Step() {
   const b2Vec2 after = robot_->GetPosition();
   const double dx = (after.x - before.x) * 1000.0, dy = (after.y - before.y) * 1000.0;
   const double c = std::cos(before_angle), s = std::sin(before_angle);
-  const double forward = c * dx + s * dy, left = -s * dx + c * dy;
+  double forward = c * dx + s * dy, left = -s * dx + c * dy;
+  double turn_deg = (robot_->GetAngle() - before_angle) / kDegToRad;
+  const double step_mm = std::hypot(dx, dy);
+  // The errors of a real robot's encoders (the branches keep a perfect
+  // odometry's arithmetic exactly as it was).
+  if (odometry_options_.scale_error != 0.0) {
+    forward *= 1.0 + odometry_options_.scale_error;
+    left *= 1.0 + odometry_options_.scale_error;
+  }
+  if (odometry_options_.drift_deg_per_m != 0.0) turn_deg += odometry_options_.drift_deg_per_m * step_mm / 1000.0;
   const double odom_heading = odometry_.theta_deg * kDegToRad;
   odometry_.x_mm += std::cos(odom_heading) * forward - std::sin(odom_heading) * left;
   odometry_.y_mm += std::sin(odom_heading) * forward + std::cos(odom_heading) * left;
-  odometry_.theta_deg =
-      std::remainder(odometry_.theta_deg + (robot_->GetAngle() - before_angle) / kDegToRad, 360.0);
-  travelled_mm_ += std::hypot(dx, dy);
+  odometry_.theta_deg = std::remainder(odometry_.theta_deg + turn_deg, 360.0);
+  travelled_mm_ += step_mm;
 
   if (laser_enabled_ && steps_ % steps_per_scan_ == 0) TakeScan();
 }

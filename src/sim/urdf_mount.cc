@@ -20,7 +20,7 @@ namespace {
 Pose2D ParseMount(const std::string& urdf_path, const std::string& urdf_text, const std::string& base_link,
                   const std::string& child_link) {
   const auto fail = [&](const std::string& message) -> WorldError {
-    return WorldError(urdf_path + ":0: urdf: " + message);
+    return WorldError(urdf_path, 0, "urdf", message);
   };
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_text);
   if (!model) throw fail("not a valid URDF");
@@ -59,7 +59,7 @@ Pose2D ParseMount(const std::string& urdf_path, const std::string& urdf_text, co
 Pose2D MountFromUrdf(const std::string& urdf_path, const std::string& base_link,
                      const std::string& child_link) {
   std::ifstream in(urdf_path);
-  if (!in) throw WorldError(urdf_path + ":0: urdf: cannot open");
+  if (!in) throw WorldError(urdf_path, 0, "urdf", "cannot open");
   std::stringstream text;
   text << in.rdbuf();
   // Every simulator (each trial and teaching episode) asks for its mount:

@@ -128,6 +128,37 @@ bool InsideConvex(const std::vector<PointMm>& v, const PointMm& p) {
   return true;
 }
 
+// The optional route block: loop, then at least two waypoints inside the
+// arena and outside every obstacle, with a positive length.
+RouteSpec ReadRoute(const YamlBlock& block, const WorldSpec& world) {
+  RouteSpec route;
+  route.line = block.node().Mark().line + 1;
+  route.loop = block.Bool("loop");
+  const auto nodes = block.Sequence("waypoints_mm", false);
+  const std::string field = block.FieldName("waypoints_mm");
+  if (nodes.size() < 2) block.Fail(block.node()["waypoints_mm"], field, "needs at least two waypoints");
+  double length = 0.0;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const PointMm p = ReadPoint(block, at, nodes[i]);
+    if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm)) block.Fail(nodes[i], at, "must be finite");
+    if (p.x_mm < 0 || p.x_mm > world.width_mm || p.y_mm < 0 || p.y_mm > world.height_mm) {
+      block.Fail(nodes[i], at, "(" + FormatMm(p.x_mm) + ", " + FormatMm(p.y_mm) + ") mm is outside the arena");
+    }
+    for (const Obstacle& obstacle : world.obstacles) {
+      if (InsideConvex(obstacle.vertices, p)) {
+        block.Fail(nodes[i], at, "(" + FormatMm(p.x_mm) + ", " + FormatMm(p.y_mm) + ") mm is inside obstacle '" +
+                                     obstacle.name + "'");
+      }
+    }
+    if (!route.waypoints_mm.empty()) length += Distance(route.waypoints_mm.back(), p);
+    route.waypoints_mm.push_back(p);
+  }
+  if (!(length > 0)) block.Fail(block.node()["waypoints_mm"], field, "the waypoints must not all coincide");
+  block.Finish();
+  return route;
+}
+
 }  // namespace
 
 std::string ObstacleShapeProblem(const std::vector<PointMm>& v) {
@@ -208,7 +239,7 @@ WorldSpec LoadWorld(const std::string& path) {
     try {
       world.robot = ParseRobotParams(top.Raw("robot"), path, "robot");
     } catch (const RobotParamsError& e) {
-      throw WorldError(e.what());
+      throw WorldError(e.file(), e.line(), e.field(), e.message());
     }
   } else {
     const std::string robot_file = top.String("robot");
@@ -293,6 +324,8 @@ WorldSpec LoadWorld(const std::string& path) {
   }
   goal.Finish();
 
+  if (top.Has("route")) world.route = ReadRoute(top.Child("route"), world);
+
   if (top.Has("physics")) {
     const YamlBlock physics = top.Child("physics");
     world.physics.time_step_s = physics.DoubleOr("time_step_s", 0.01, 1e-4, 0.1);
@@ -331,7 +364,7 @@ Pose2D StartPose(const WorldSpec& world, const std::string& name) {
     if (pose_name == name) return pose;
     names += (names.empty() ? "" : ", ") + pose_name;
   }
-  throw WorldError(world.file + ":0: start_poses: no start pose '" + name + "' (have: " + names + ")");
+  throw WorldError(world.file, 0, "start_poses", "no start pose '" + name + "' (have: " + names + ")");
 }
 
 }  // namespace sim

@@ -21,11 +21,9 @@ std::string YamlBlock::FieldName(const std::string& key) const {
 
 void YamlBlock::Fail(const YAML::Node& node, const std::string& field,
                      const std::string& message) const {
-  std::ostringstream out;
   // yaml-cpp lines are 0-based; editors count from 1.
   const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-  out << file_ << ":" << line << ": " << field << ": " << message;
-  throw WorldError(out.str());
+  throw WorldError(file_, line, field, message);
 }
 
 void YamlBlock::Fail(const std::string& key, const std::string& message) const {
@@ -91,6 +89,13 @@ std::string YamlBlock::String(const std::string& key) const {
   return value.Scalar();
 }
 
+bool YamlBlock::Bool(const std::string& key) const {
+  const YAML::Node value = Get(key);
+  if (value.IsScalar() && value.Scalar() == "true") return true;
+  if (value.IsScalar() && value.Scalar() == "false") return false;
+  Fail(value, FieldName(key), "expected true or false, got '" + (value.IsScalar() ? value.Scalar() : "") + "'");
+}
+
 YamlBlock YamlBlock::Child(const std::string& key) const {
   return YamlBlock(Get(key), file_, FieldName(key));
 }
@@ -146,9 +151,9 @@ YAML::Node LoadYamlFile(const std::string& file) {
     CheckYamlText(text, kMaxConfigNodes);
     return YAML::Load(text);
   } catch (const YamlGuardError& e) {
-    throw WorldError(file + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") + "): " + e.what());
+    throw WorldError(file, e.line(), e.line() ? "(yaml)" : "(file)", e.what());
   } catch (const YAML::ParserException& e) {
-    throw WorldError(file + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
+    throw WorldError(file, e.mark.line + 1, "(syntax)", e.msg);
   }
 }
 

@@ -43,6 +43,11 @@ deviation of the distance to the (left) wall, sampled on the straights only
 zigzag shows as a large sd.
 Diagnostics per trial: where it first left the route (more than 450 mm off)
 and in which cell, its end cell, and which way it passed the first obstacle.
+Localisation, for a model that estimates its place in the world: the share of
+its decisions whose estimate was within 150 mm and 10 deg of the true pose
+(the summary's localised=PCT, n/a for other models) and, after a lift or a
+kidnap, the seconds until the estimate was back within those bounds.
+The world file must have a route (worlds/README.md).
 
   --world W            world name (scenario1, scenario2, scenario3) or YAML path
   --model M            model file (learn's or teach's output)
@@ -55,8 +60,12 @@ and in which cell, its end cell, and which way it passed the first obstacle.
   --noise MM           laser range noise sd (default: robot file)
   --dropout P          laser beam dropout probability (default: robot file)
   --lift-at S          lift the robot at S s and put it back at its start
+                       (the odometry not told)
+  --kidnap-at S        at S s put the robot down at a random free pose on the route
+                       (a route point at a random arc length, heading along the route
+                       within +-20 deg, seeded per trial), the odometry not told
   --fallback MODE      nearest (default) or stop for unseen cells
-  --backoff N          models with a coarse model (docs/models.md): a cell with
+%ODOMETRY%  --backoff N          models with a coarse model (docs/models.md): a cell with
                        fewer than N samples draws from its coarse cell
                        (default 1: only unseen cells back off)
   --operator           baseline: the scripted operator drives every trial (the
@@ -103,6 +112,11 @@ int Main(const ParsedArgs& args) {
     throw UsageError("--dropout must be in [0, 1]");
   }
   if (auto v = args.Value("--lift-at")) options.lift_and_replace_s = ParseDoubleOption("--lift-at", *v);
+  if (auto v = args.Value("--kidnap-at")) {
+    options.kidnap_s = ParseDoubleOption("--kidnap-at", *v);
+    if (*options.kidnap_s < 0) throw UsageError("--kidnap-at must not be negative");
+  }
+  options.odometry = ParseOdometryOptions(args);
   if (auto v = args.Value("--fallback")) {
     try {
       options.fallback = ParseFallbackMode(*v);
@@ -130,7 +144,8 @@ int Main(const ParsedArgs& args) {
     csv << "trial,start_x_mm,start_y_mm,start_theta_deg,outcome,detail,time_s,end_x_mm,end_y_mm,end_theta_deg,"
            "travelled_mm,route_progress,laps,corners,wall_mean_mm,wall_sd_mm,first_off_route_x_mm,"
            "first_off_route_y_mm,first_off_route_cell,decisions,fallback_decisions,end_cell,end_cell_is_goal_cell,"
-           "first_obstacle\n";
+           "first_obstacle,moved_at_s,moved_to_x_mm,moved_to_y_mm,moved_to_theta_deg,place_steps,localised_share,"
+           "recovery_s\n";
     for (const auto& r : results) {
       csv << r.trial << "," << Fixed(r.start.x_mm, 1) << "," << Fixed(r.start.y_mm, 1) << ","
           << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << ",\"" << r.detail << "\","
@@ -142,7 +157,12 @@ int Main(const ParsedArgs& args) {
           << (r.first_off_route ? Fixed(r.first_off_route->y_mm, 1) : "") << ","
           << (r.first_off_route_cell ? std::to_string(*r.first_off_route_cell) : "") << "," << r.decisions << ","
           << r.fallback_decisions << "," << (r.end_cell ? std::to_string(*r.end_cell) : "") << ","
-          << (r.end_cell_is_goal_cell ? 1 : 0) << "," << experiments::ToString(r.first_obstacle) << "\n";
+          << (r.end_cell_is_goal_cell ? 1 : 0) << "," << experiments::ToString(r.first_obstacle) << ","
+          << (r.moved_at_s ? Fixed(*r.moved_at_s, 2) : "") << "," << (r.moved_to ? Fixed(r.moved_to->x_mm, 1) : "")
+          << "," << (r.moved_to ? Fixed(r.moved_to->y_mm, 1) : "") << ","
+          << (r.moved_to ? Fixed(r.moved_to->theta_deg, 2) : "") << "," << r.place_steps << ","
+          << (r.place_steps > 0 ? Fixed(static_cast<double>(r.localised_steps) / r.place_steps, 4) : "") << ","
+          << (r.recovery_s ? Fixed(*r.recovery_s, 2) : "") << "\n";
     }
   }
   if (auto path = args.Value("--trajectory-csv")) {
@@ -199,7 +219,8 @@ int Main(const ParsedArgs& args) {
     if (!csv) throw std::runtime_error(*path + ": cannot write");
     if (is_new) {
       csv << "label,world,model,starts,seed,trials,goal_reached,stopped_away,lost,bumped,completed,success_rate,"
-             "mean_progress,mean_laps,lapped,mean_corners,wall_mean_mm,wall_sd_mm,noise_mm,dropout,lift_at_s,wall_s\n";
+             "mean_progress,mean_laps,lapped,mean_corners,wall_mean_mm,wall_sd_mm,noise_mm,dropout,lift_at_s,wall_s,"
+             "kidnap_at_s,odometry,localised,recovered_3s,mean_recovery_s\n";
     }
     csv << label << "," << world.name << "," << model_path << "," << starts << "," << options.seed << ","
         << s.trials << "," << s.goal_reached << "," << s.stopped_away << "," << s.lost << "," << s.bumped << ","
@@ -209,7 +230,10 @@ int Main(const ParsedArgs& args) {
         << (options.laser_noise_mm ? Fixed(*options.laser_noise_mm, 1) : "robot") << ","
         << (options.laser_dropout ? Fixed(*options.laser_dropout, 3) : "robot") << ","
         << (options.lift_and_replace_s ? Fixed(*options.lift_and_replace_s, 1) : "") << "," << Fixed(wall_s, 2)
-        << "\n";
+        << "," << (options.kidnap_s ? Fixed(*options.kidnap_s, 1) : "") << "," << DescribeOdometry(options.odometry)
+        << "," << (s.localised_share ? Fixed(*s.localised_share, 4) : "") << ","
+        << (s.moved > 0 ? std::to_string(s.recovered_3s) : "") << ","
+        << (s.mean_recovery_s ? Fixed(*s.mean_recovery_s, 2) : "") << "\n";
   }
   std::cout << "summary: world=" << world.name << " model=" << model_path << " starts=" << starts
             << " seed=" << options.seed << " trials=" << s.trials << " goal_reached=" << s.goal_reached << " ("
@@ -219,6 +243,11 @@ int Main(const ParsedArgs& args) {
     std::cout << " completed=" << s.completed << " laps=" << Fixed(s.mean_laps, 2) << " lapped=" << s.lapped
               << " corners=" << Fixed(s.mean_corners, 2) << " wall_distance=" << Fixed(s.wall_distance_mean_mm, 0)
               << "+-" << Fixed(s.wall_distance_sd_mm, 0) << "mm";
+  }
+  std::cout << " localised=" << (s.localised_share ? Fixed(100.0 * *s.localised_share, 1) + "%" : "n/a");
+  if (s.moved > 0 && s.localised_share) {
+    std::cout << " recovered_3s=" << s.recovered_3s << "/" << s.moved
+              << " mean_recovery=" << (s.mean_recovery_s ? Fixed(*s.mean_recovery_s, 2) + "s" : "n/a");
   }
   std::cout << " mean_progress=" << Fixed(s.mean_progress, 3) << " wall_time=" << Fixed(wall_s, 2) << "s\n";
   return 0;
@@ -233,9 +262,11 @@ int main(int argc, char** argv) {
   ToolSpec spec;
   spec.name = "evaluate";
   spec.usage = kUsage;
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, kOdometryUsage);
   spec.value_options = {"--world", "--model", "--trials", "--starts", "--seed", "--threads", "--time-limit",
                         "--noise", "--dropout", "--lift-at", "--fallback", "--backoff", "--csv", "--summary", "--label",
-                        "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv"};
+                        "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv", "--kidnap-at"};
+  spec.value_options.insert(kOdometryOptions.begin(), kOdometryOptions.end());
   spec.flag_options = {"--operator"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, Main);

@@ -31,6 +31,46 @@ std::string FindWorldFile(const std::string& name_or_path) {
                    BAYES_IMITATION_SOURCE_DIR + "/worlds");
 }
 
+const char kOdometryUsage[] =
+    R"(  --odometry-origin O    world (default): the odometry reads the true pose at the
+                         start; start: it reads (0, 0, 0) at each run's own start
+                         pose, as RosAria's does where the robot is switched on
+  --odometry-scale-error PCT  translation scale error of the odometry in percent
+                         (2: 1000 mm driven read 1020 mm; default 0)
+  --odometry-drift DEG_PER_M  heading drift of the odometry per metre travelled,
+                         counter-clockwise positive (default 0)
+)";
+const std::vector<std::string> kOdometryOptions = {"--odometry-origin", "--odometry-scale-error",
+                                                   "--odometry-drift"};
+
+sim::OdometryOptions ParseOdometryOptions(const ParsedArgs& args) {
+  sim::OdometryOptions odometry;
+  if (auto v = args.Value("--odometry-origin")) {
+    try {
+      odometry.origin = sim::ParseOdometryOrigin(*v);
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--odometry-origin: expected start or world, got '" + *v + "'");
+    }
+  }
+  if (auto v = args.Value("--odometry-scale-error")) {
+    const double pct = ParseDoubleOption("--odometry-scale-error", *v);
+    if (!(pct > -100.0 && pct < 100.0)) throw UsageError("--odometry-scale-error must be in (-100, 100) percent");
+    odometry.scale_error = pct / 100.0;
+  }
+  if (auto v = args.Value("--odometry-drift")) {
+    odometry.drift_deg_per_m = ParseDoubleOption("--odometry-drift", *v);
+    if (std::abs(odometry.drift_deg_per_m) > 360.0) throw UsageError("--odometry-drift must be in [-360, 360] deg/m");
+  }
+  return odometry;
+}
+
+std::string DescribeOdometry(const sim::OdometryOptions& odometry) {
+  std::ostringstream out;
+  out << (odometry.origin == sim::OdometryOrigin::kStart ? "start" : "world") << " " << 100.0 * odometry.scale_error
+      << "% " << odometry.drift_deg_per_m << "deg/m";
+  return out.str();
+}
+
 double ParseDoubleOption(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/sim/odometry_options.h"
+#include "tool_common.h"
+
 namespace bayes_imitation {
 namespace tools {
 
@@ -18,6 +21,15 @@ long long ParseCountOption(const std::string& option, const std::string& text);
 int ParseIntOption(const std::string& option, const std::string& text, int max);
 // "5,20,40": ascending positive numbers.
 std::vector<double> ParseNumberList(const std::string& option, const std::string& text);
+
+// The odometry options of teach, evaluate and simulate (one definition, one
+// help text): --odometry-origin start|world, --odometry-scale-error PCT,
+// --odometry-drift DEG_PER_M. Unset: a perfect odometry in the world frame.
+extern const char kOdometryUsage[];
+extern const std::vector<std::string> kOdometryOptions;
+sim::OdometryOptions ParseOdometryOptions(const ParsedArgs& args);
+// "world 0% 0deg/m" style text for summaries.
+std::string DescribeOdometry(const sim::OdometryOptions& odometry);
 
 }  // namespace tools
 }  // namespace bayes_imitation

@@ -48,7 +48,7 @@ outcome (goal_reached / bumped / timed_out) and the real-time factor.
   --noise MM          Gaussian laser range noise, standard deviation in mm (default: robot file)
   --dropout P         probability that a beam reads 0 (default: robot file)
   --fallback MODE     policy for unseen cells: nearest (default) or stop
-  --keep-going        do not end the run at the first bump
+%ODOMETRY%  --keep-going        do not end the run at the first bump
   --no-stop-at-goal   run all --seconds even after reaching the goal (demonstrations
                       that must show the stop); the outcome is then goal_reached
                       only if the final pose is within the goal
@@ -125,6 +125,7 @@ int Run(const ParsedArgs& args) {
     throw UsageError(std::string("--fallback: ") + e.what());
   }
   const bool keep_going = args.Has("--keep-going"), stop_at_goal = !args.Has("--no-stop-at-goal");
+  sim_options.odometry = tools::ParseOdometryOptions(args);
 
   const sim::WorldSpec world = sim::LoadWorld(tools::FindWorldFile(*world_name));
   if (!start_name.empty()) sim_options.start_pose = start_name;
@@ -139,7 +140,7 @@ int Run(const ParsedArgs& args) {
     const auto pose = sim.SampleStartPose(*region, &rng);
     if (!pose) throw std::runtime_error(world.file + ": no free start pose found in region '" + start_region + "'");
     sim.PlaceRobot(*pose);
-    sim.MoveOdometryTo(*pose);
+    sim.StartOdometryAt(*pose);
   }
 
   std::optional<sim::VelocityScript> script;
@@ -261,8 +262,10 @@ int main(int argc, char** argv) {
   tools::ToolSpec spec;
   spec.name = "simulate";
   spec.usage = kUsage;
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, tools::kOdometryUsage);
   spec.value_options = {"--world", "--model", "--script", "--seconds", "--seed", "--log", "--trajectory",
                         "--start", "--start-region", "--noise", "--dropout", "--fallback", "--realtime"};
+  spec.value_options.insert(tools::kOdometryOptions.begin(), tools::kOdometryOptions.end());
   spec.flag_options = {"--keep-going", "--no-stop-at-goal"};
   spec.max_positional = 0;
   return tools::RunTool(spec, static_cast<int>(args.size()), args.data(), Run);

@@ -25,7 +25,8 @@ person: demonstrations from q0, then autonomous runs of the relearned model in
 which the operator takes over as soon as the robot is lost (no progress along
 the route for T s, off the route by more than D mm, or about to touch
 something) and drives to the goal. Only operator-driven scans are learned.
-Teaching minutes = simulated time of operator-driven data. Writes
+Teaching minutes = simulated time of operator-driven data. The world file
+must have a route (worlds/README.md): the operator drives it. Writes
 DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
 
   --world W              world name (scenario1, scenario2, scenario3) or YAML path
@@ -40,7 +41,13 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
   --cruise MM_S          operator straight-line speed (default 300)
   --hold-at-goal S       how long the operator holds still at qf (default 3)
   --no-takeover          ablation: only full demonstrations from q0, no autonomous runs
-  --lost-no-progress S   lost after S s without route progress (default 8)
+  --varied-starts SHARE  share (0..1) of the autonomous runs that start from the
+                         world's start region instead of q0, so the operator's
+                         takeovers teach those starts (default 0: all from q0, the
+                         paper's protocol; demonstrations are always from q0). The
+                         starts come from the teaching seed's own stream, apart
+                         from evaluate's
+%ODOMETRY%  --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
   --feature-model NAME   feature model of docs/models.md (default: config, the best measured):
@@ -82,6 +89,13 @@ int Main(const ParsedArgs& args) {
     if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
   options.takeover = !args.Has("--no-takeover");
+  if (auto v = args.Value("--varied-starts")) {
+    options.varied_start_share = ParseDoubleOption("--varied-starts", *v);
+    if (!(options.varied_start_share >= 0 && options.varied_start_share <= 1)) {
+      throw UsageError("--varied-starts must be in [0, 1]");
+    }
+  }
+  options.odometry = ParseOdometryOptions(args);
   if (options.laser_noise_mm && *options.laser_noise_mm < 0) throw UsageError("--laser-noise must not be negative");
   if (options.laser_dropout && (*options.laser_dropout < 0 || *options.laser_dropout > 1)) {
     throw UsageError("--dropout must be in [0, 1]");
@@ -128,9 +142,11 @@ int main(int argc, char** argv) {
   ToolSpec spec;
   spec.name = "teach";
   spec.usage = std::string(kUsage) + FeatureModelChoices(25) + kUsageTail;
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, kOdometryUsage);
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
-                        "--lost-off-route", "--lost-touch", "--feature-model", "--backoff"};
+                        "--lost-off-route", "--lost-touch", "--feature-model", "--backoff", "--varied-starts"};
+  spec.value_options.insert(kOdometryOptions.begin(), kOdometryOptions.end());
   spec.flag_options = {"--no-takeover", "--quiet"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, [](const ParsedArgs& args) {

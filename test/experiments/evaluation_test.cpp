@@ -15,7 +15,11 @@
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 
+#include "bayes_imitation/experiments/clearance.h"
+#include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/experiments/teaching.h"
+
+#include <cmath>
 
 namespace bayes_imitation {
 namespace experiments {
@@ -188,6 +192,108 @@ TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
   }
   EXPECT_EQ(total, 900);
   EXPECT_LE(moved, 2 * 45);  // each moved scan counts twice; at most 5 % of the scans move
+}
+
+// A test model for the evaluation's localisation figures: the paper's cells,
+// and a tracker whose place estimate is the odometry (the truth, with a
+// perfect odometry in the world frame) plus a known offset: 100 mm and 5 deg
+// (within the bounds) on even steps, 12 deg (outside) on odd steps.
+class OffsetPlaceTracker : public CellTrackerInterface {
+ public:
+  explicit OffsetPlaceTracker(const FeatureModelInterface* cells) : cells_(cells) {}
+  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
+    const bool even = steps_++ % 2 == 0;
+    const Pose2D o = *context.odometry;
+    place_.world = even ? Pose2D{o.x_mm + 100.0, o.y_mm, o.theta_deg + 5.0} : Pose2D{o.x_mm, o.y_mm, o.theta_deg + 12.0};
+    return cells_->Cell(scan);
+  }
+  std::optional<PlaceEstimate> Place() const override { return steps_ > 0 ? std::optional(place_) : std::nullopt; }
+
+ private:
+  const FeatureModelInterface* cells_;
+  int64_t steps_ = 0;
+  PlaceEstimate place_;
+};
+
+class OffsetPlaceModel : public PaperFeatureModel {
+ public:
+  std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable&) const override {
+    return std::make_unique<OffsetPlaceTracker>(this);
+  }
+};
+
+TEST(EvaluationTest, LocalisedShareCountsTheStepsWithinTheBounds) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions teaching;
+  teaching.budgets_min = {0.5};
+  teaching.feature_model = "paper";
+  const Model taught = RunTeaching(world, teaching).back().model;
+  Model model(std::make_shared<OffsetPlaceModel>());
+  model.table = taught.table;
+  EvaluationOptions options;
+  options.trials = 2;
+  options.classifier.time_limit_s = 20;
+  options.threads = 1;
+  const std::vector<TrialResult> results = RunEvaluation(world, model, options);
+  int64_t decisions = 0, within = 0;
+  for (const TrialResult& r : results) {
+    ASSERT_GT(r.decisions, 10);
+    // Every decision has an estimate; steps 0, 2, 4, ... are within.
+    EXPECT_EQ(r.place_steps, r.decisions);
+    EXPECT_EQ(r.localised_steps, (r.decisions + 1) / 2);
+    EXPECT_FALSE(r.recovery_s.has_value());  // never moved
+    decisions += r.decisions;
+    within += (r.decisions + 1) / 2;
+  }
+  const EvaluationSummary s = Summarize(results);
+  ASSERT_TRUE(s.localised_share.has_value());
+  EXPECT_DOUBLE_EQ(*s.localised_share, static_cast<double>(within) / decisions);
+  EXPECT_EQ(s.moved, 0);
+  // A model without a place: no share at all.
+  EXPECT_FALSE(Summarize(RunEvaluation(world, taught, options)).localised_share.has_value());
+}
+
+// Kidnapped at 5 s: put down on the route (within 1 mm of it), heading along
+// it within 20 deg, free, at the first scan at or after 5 s; the odometry
+// not told, so the odometry-based estimate above is not back within bounds.
+TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions teaching;
+  teaching.budgets_min = {0.5};
+  teaching.feature_model = "paper";
+  Model model(std::make_shared<OffsetPlaceModel>());
+  model.table = RunTeaching(world, teaching).back().model.table;
+  EvaluationOptions options;
+  options.trials = 6;
+  options.classifier.time_limit_s = 15;
+  options.threads = 1;
+  options.kidnap_s = 5.0;
+  const std::vector<TrialResult> results = RunEvaluation(world, model, options);
+  const Route route = RouteForWorld(world);
+  const ClearanceMap clearance(world);
+  std::vector<double> xs;
+  for (const TrialResult& r : results) {
+    if (r.time_s < 5.0) continue;  // ended (bumped) before the kidnap
+    ASSERT_TRUE(r.moved_at_s.has_value());
+    EXPECT_NEAR(*r.moved_at_s, 5.0, 1e-9);
+    ASSERT_TRUE(r.moved_to.has_value());
+    const RouteProjection on = route.Project({r.moved_to->x_mm, r.moved_to->y_mm});
+    EXPECT_LT(on.lateral_mm, 1.0);
+    const sim::PointMm d = route.DirectionAt(on.s_mm);
+    EXPECT_LE(std::abs(sim::AngleDiffDeg(r.moved_to->theta_deg, std::atan2(d.y_mm, d.x_mm) * 180.0 / M_PI)), 20.0 + 1e-9);
+    EXPECT_GT(clearance.FootprintClearanceMm(*r.moved_to), 0.0);
+    xs.push_back(r.moved_to->x_mm);
+  }
+  ASSERT_GE(xs.size(), 2u);
+  EXPECT_NE(xs[0], xs[1]);  // seeded per trial
+  // The same seed puts every trial down at the same place again.
+  const std::vector<TrialResult> again = RunEvaluation(world, model, options);
+  for (size_t k = 0; k < results.size(); ++k) {
+    EXPECT_EQ(results[k].moved_to.has_value(), again[k].moved_to.has_value());
+    if (results[k].moved_to) {
+      EXPECT_EQ(results[k].moved_to->x_mm, again[k].moved_to->x_mm);
+    }
+  }
 }
 
 }  // namespace

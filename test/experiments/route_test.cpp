@@ -79,8 +79,16 @@ TEST(RouteTest, PaperRoutesRunFromStartToGoalClearOfTheWorld) {
       ASSERT_GE(clearance.FootprintClearanceMm(pose), 150.0) << "at s=" << s;
     }
   }
+  // A world without a route block: an error naming the file and the field.
   sim::WorldSpec box = sim::LoadWorld(kSource + "/worlds/box.yaml");
-  EXPECT_THROW(RouteForWorld(box), std::invalid_argument);
+  try {
+    RouteForWorld(box);
+    FAIL() << "expected WorldError";
+  } catch (const sim::WorldError& e) {
+    EXPECT_EQ(e.file(), box.file);
+    EXPECT_EQ(e.field(), "route");
+    EXPECT_NE(std::string(e.what()).find("has no route"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ClearanceTest, FootprintGapsByHand) {

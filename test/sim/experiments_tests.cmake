@@ -2,6 +2,7 @@
 set(_experiments_tests
   clearance_test
   evaluation_test
+  localisation_check_test
   route_test
   scripted_operator_test
   trial_monitor_test

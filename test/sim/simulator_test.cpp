@@ -236,6 +236,78 @@ TEST(SimulatorTest, SameSeedGivesBitIdenticalRuns) {
   EXPECT_NE(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);  // the noise differs
 }
 
+// Odometry as a real robot has it (issue 17), against hand computation.
+// Drives straight ahead at 300 mm/s and stops so that the true path is about
+// `mm` long: braking from 300 mm/s at the robot file's 600 mm/s^2 takes
+// 300^2 / (2 * 600) = 75 mm.
+void DriveStraight(Simulator* sim, double mm) {
+  sim->SetVel(300);
+  while (sim->travelled_mm() < mm - 75.0) sim->Step();
+  sim->SetVel(0);
+  sim->StepFor(2.0);
+}
+
+TEST(SimulatorTest, OdometryScaleErrorStretchesTheDistance) {
+  SimOptions options;
+  options.odometry.scale_error = 0.02;  // 2 %
+  Simulator sim(BoxWorld(), options);   // from (2000, 1500) heading east, origin world
+  DriveStraight(&sim, 1000.0);
+  const Pose2D truth = sim.TruePose(), odom = sim.GetPose();
+  ASSERT_NEAR(truth.x_mm - 2000.0, 1000.0, 5.0);
+  // 1000 mm driven read 1020 mm: 2000 + 1.02 * driven.
+  EXPECT_NEAR(odom.x_mm, 2000.0 + 1.02 * (truth.x_mm - 2000.0), 0.1);
+  EXPECT_NEAR(odom.x_mm - 2000.0, 1020.0, 5.1);
+  EXPECT_NEAR(odom.y_mm, 1500.0, 0.1);
+  EXPECT_NEAR(odom.theta_deg, 0.0, 1e-3);  // no drift asked
+}
+
+TEST(SimulatorTest, OdometryDriftTurnsTheHeadingPerMetre) {
+  SimOptions options;
+  options.odometry.drift_deg_per_m = 1.0;
+  Simulator sim(BoxWorld(), options);
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{500, 1500, 0}));
+  sim.StartOdometryAt(Pose2D{500, 1500, 0});
+  DriveStraight(&sim, 2000.0);
+  const Pose2D truth = sim.TruePose(), odom = sim.GetPose();
+  EXPECT_NEAR(truth.theta_deg, 0.0, 1e-3);  // the robot itself drove straight
+  // 1 deg per metre over the 2 m driven: 2 deg to the left.
+  EXPECT_NEAR(odom.theta_deg, sim.travelled_mm() / 1000.0, 1e-3);
+  EXPECT_NEAR(odom.theta_deg, 2.0, 0.005);
+  // The odometry's path bends left: an arc of 2 m turning 2 deg ends
+  // 2000 * sin(1 deg) = 34.9 mm north (chord at half the turn).
+  EXPECT_NEAR(odom.y_mm - 1500.0, sim.travelled_mm() * std::sin(0.5 * odom.theta_deg * M_PI / 180.0), 0.5);
+}
+
+TEST(SimulatorTest, OdometryOriginStartReadsZeroAtTheStart) {
+  SimOptions options;
+  options.odometry.origin = OdometryOrigin::kStart;
+  Simulator sim(BoxWorld(), options);
+  EXPECT_EQ(sim.GetPose().x_mm, 0.0);  // the world's start is (2000, 1500, 0)
+  EXPECT_EQ(sim.GetPose().y_mm, 0.0);
+  EXPECT_EQ(sim.GetPose().theta_deg, 0.0);
+  // A run started at (1000, 1000) facing north: odometry zero there, and
+  // 500 mm forward is +x of the odometry, +y of the world.
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{1000, 1000, 90}));
+  sim.StartOdometryAt(Pose2D{1000, 1000, 90});
+  EXPECT_EQ(sim.GetPose().x_mm, 0.0);
+  DriveStraight(&sim, 500.0);
+  EXPECT_NEAR(sim.TruePose().y_mm - 1000.0, sim.travelled_mm(), 0.1);
+  EXPECT_NEAR(sim.GetPose().x_mm, sim.travelled_mm(), 0.1);
+  EXPECT_NEAR(sim.GetPose().y_mm, 0.0, 0.1);
+  EXPECT_NEAR(sim.GetPose().theta_deg, 0.0, 1e-3);
+  // Origin world (the default) reads the true start instead.
+  Simulator world_sim(BoxWorld(), SimOptions());
+  world_sim.StartOdometryAt(Pose2D{1000, 1000, 90});
+  EXPECT_EQ(world_sim.GetPose().x_mm, 1000.0);
+  EXPECT_EQ(world_sim.GetPose().theta_deg, 90.0);
+}
+
+TEST(SimulatorTest, OdometryOriginParses) {
+  EXPECT_EQ(ParseOdometryOrigin("start"), OdometryOrigin::kStart);
+  EXPECT_EQ(ParseOdometryOrigin("world"), OdometryOrigin::kWorld);
+  EXPECT_THROW(ParseOdometryOrigin("odom"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace bayes_imitation

@@ -153,7 +153,49 @@ INSTANTIATE_TEST_SUITE_P(
         InvalidCase{"duplicate_key.yaml", ":10: (yaml): duplicate key 'position_tolerance_mm'"},
         InvalidCase{"alias.yaml", ":6: (yaml): an anchor"},
         InvalidCase{"", ":0: (file): is a directory, not a file"},
-        InvalidCase{"goal_outside.yaml", ":11: goal.pose.x_mm: goal (6000, 450) mm is outside the arena"}));
+        InvalidCase{"goal_outside.yaml", ":11: goal.pose.x_mm: goal (6000, 450) mm is outside the arena"},
+        // The optional route block (issue 17): its lines 14-16 in every fixture.
+        InvalidCase{"route_one_waypoint.yaml", ":16: route.waypoints_mm: needs at least two waypoints"},
+        InvalidCase{"route_missing_loop.yaml", ":15: route.loop: missing"},
+        InvalidCase{"route_bad_loop.yaml", ":15: route.loop: expected true or false, got 'yes'"},
+        InvalidCase{"route_outside.yaml", ":16: route.waypoints_mm[1]: (5200, 450) mm is outside the arena"},
+        InvalidCase{"route_in_obstacle.yaml", ":16: route.waypoints_mm[1]: (2500, 1000) mm is inside obstacle 'block'"},
+        InvalidCase{"route_bad_point.yaml", ":16: route.waypoints_mm[1]: expected [x_mm, y_mm]"},
+        InvalidCase{"route_unknown_key.yaml", ": route.waypoints_mm: missing"}));
+
+// The route comes from the world file: scenario2's block as written there,
+// scenario3's a lap, and a world without the block has none.
+TEST(WorldTest, ReadsTheRouteBlock) {
+  const WorldSpec s2 = LoadWorld(kSource + "/worlds/scenario2.yaml");
+  ASSERT_TRUE(s2.route.has_value());
+  EXPECT_FALSE(s2.route->loop);
+  ASSERT_EQ(s2.route->waypoints_mm.size(), 3u);
+  EXPECT_EQ(s2.route->waypoints_mm[0].x_mm, 450);
+  EXPECT_EQ(s2.route->waypoints_mm[0].y_mm, 400);
+  EXPECT_EQ(s2.route->waypoints_mm[1].x_mm, 4700);
+  EXPECT_EQ(s2.route->waypoints_mm[1].y_mm, 375);
+  EXPECT_EQ(s2.route->waypoints_mm[2].x_mm, 4700);
+  EXPECT_EQ(s2.route->waypoints_mm[2].y_mm, 1650);
+  const WorldSpec s3 = LoadWorld(kSource + "/worlds/scenario3.yaml");
+  ASSERT_TRUE(s3.route.has_value());
+  EXPECT_TRUE(s3.route->loop);
+  EXPECT_EQ(s3.route->waypoints_mm.size(), 5u);
+  EXPECT_FALSE(LoadWorld(kSource + "/worlds/box.yaml").route.has_value());
+}
+
+// One error type: a world error is the core's FileLineError with its parts.
+TEST(WorldTest, WorldErrorIsAFileLineError) {
+  const std::string path = kSource + "/test/sim/invalid_worlds/route_bad_loop.yaml";
+  try {
+    LoadWorld(path);
+    FAIL() << "expected an error";
+  } catch (const FileLineError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 15);
+    EXPECT_EQ(e.field(), "route.loop");
+    EXPECT_EQ(e.message(), "expected true or false, got 'yes'");
+  }
+}
 
 // Every obstacle the loader accepts must be one Box2D holds as it is: its
 // hull keeps every vertex (b2PolygonShape::Set aborts the process otherwise).

@@ -9,8 +9,10 @@
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/experiments/localisation_check.h"
 #include "bayes_imitation/experiments/scripted_operator.h"
 #include "bayes_imitation/experiments/trial_monitor.h"
+#include "bayes_imitation/sim/odometry_options.h"
 #include "bayes_imitation/sim/world.h"
 
 namespace bayes_imitation {
@@ -24,6 +26,7 @@ struct EvaluationOptions {
   int threads = 2;
   std::optional<double> laser_noise_mm;  // default: the robot file
   std::optional<double> laser_dropout;
+  sim::OdometryOptions odometry;  // default: perfect, world frame
   FallbackMode fallback = FallbackMode::kNearest;
   int backoff_min_samples = PolicyOptions().backoff_min_samples;  // docs/models.md
   ClassifierOptions classifier;  // classifier.loop is set from the world's route
@@ -31,6 +34,14 @@ struct EvaluationOptions {
   int keep_trajectories = 0;     // keep the poses of the first N trials (plots)
   // Robustness: lift the robot at this time and put it back at the start.
   std::optional<double> lift_and_replace_s;
+  // Kidnap: at this time put the robot down at a random pose on the route
+  // (a route point at a uniformly drawn arc length, heading along the route
+  // within +-kidnap_heading_deg, free of walls; seeded per trial), the
+  // odometry not told.
+  std::optional<double> kidnap_s;
+  double kidnap_heading_deg = 20.0;
+  // A localising model's estimate counts as right within these (issue 17).
+  LocalisationBounds localisation;
   // Baseline: the scripted operator drives every trial instead of the model
   // (same starts, judging and diagnostics; the model only names the cells).
   bool operator_drives = false;
@@ -77,6 +88,15 @@ struct TrialResult {
   int64_t decisions = 0;
   int64_t fallback_decisions = 0;  // scan's cell unseen: nearest cell or stop
   std::vector<Pose2D> trajectory;  // only for the first keep_trajectories trials
+  // Lift or kidnap: where the robot was put down and when (nullopt: never).
+  std::optional<double> moved_at_s;
+  std::optional<Pose2D> moved_to;
+  // Localisation, for models whose tracker has a place with a world pose:
+  // decisions with an estimate, those within the bounds of the true pose,
+  // and after a lift or kidnap the seconds until it was back within them.
+  int64_t place_steps = 0;
+  int64_t localised_steps = 0;
+  std::optional<double> recovery_s;
 };
 
 // Runs `options.trials` independent trials (trial k seeded from seed and k,
@@ -92,6 +112,12 @@ struct EvaluationSummary {
   int lapped = 0;  // trials with at least one lap
   double wall_distance_mean_mm = 0.0, wall_distance_sd_mm = 0.0;  // over trials' means / sds
   double mean_progress = 0.0;
+  // Localisation over all trials' decisions with a place estimate (nullopt:
+  // the model does not localise); trials moved, and of those back within
+  // the bounds within 3 s, and their mean recovery time.
+  std::optional<double> localised_share;
+  int moved = 0, recovered_3s = 0;
+  std::optional<double> mean_recovery_s;
 };
 EvaluationSummary Summarize(const std::vector<TrialResult>& results);
 

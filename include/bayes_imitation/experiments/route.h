@@ -48,11 +48,9 @@ class Route {
   bool loop_ = false;
 };
 
-// The route the careful operator drives in one of the paper's worlds, by the
-// world's name (scenario1, scenario2, scenario3). Throws std::invalid_argument
-// for a world without a route. Routes keep to the middle of the corridors of
-// the world files; scenario3 is a clockwise lap 450 mm from the walls (the
-// wall on the robot's left).
+// The route the careful operator drives in `world`: its world file's
+// `route:` block. Throws sim::WorldError (FILE:0: route: ...) for a world
+// without one.
 Route RouteForWorld(const sim::WorldSpec& world);
 
 }  // namespace experiments

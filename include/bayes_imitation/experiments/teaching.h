@@ -12,6 +12,7 @@
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/experiments/scripted_operator.h"
 #include "bayes_imitation/experiments/trial_monitor.h"
+#include "bayes_imitation/sim/odometry_options.h"
 #include "bayes_imitation/sim/world.h"
 
 namespace bayes_imitation {
@@ -27,8 +28,14 @@ struct TeachingOptions {
   LostOptions lost;
   std::optional<double> laser_noise_mm;       // default: the robot file
   std::optional<double> laser_dropout;        // default: the robot file
+  sim::OdometryOptions odometry;              // default: perfect, world frame
   int initial_demonstrations = 1;  // full operator runs from q0 before the first autonomous one
   bool takeover = true;            // false: only full demonstrations (ablation)
+  // Share of the autonomous runs that start from the world's (first) start
+  // region instead of q0, drawn with the teaching seed's own stream (apart
+  // from the evaluation's), so the operator's takeovers teach those starts.
+  // 0: every run from q0 (the paper's protocol). Demonstrations stay at q0.
+  double varied_start_share = 0.0;
   double episode_limit_s = 300.0;  // one episode never runs longer
   int laps_per_demonstration = 1;  // loop worlds: a demonstration ends back at q0
   std::string feature_model = kDefaultFeatureModel;

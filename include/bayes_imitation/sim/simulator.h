@@ -16,6 +16,7 @@
 #include "bayes_imitation/hal/robot_base.h"
 #include "bayes_imitation/sim/diff_drive.h"
 #include "bayes_imitation/sim/laser.h"
+#include "bayes_imitation/sim/odometry_options.h"
 #include "bayes_imitation/sim/world.h"
 
 namespace bayes_imitation {
@@ -28,6 +29,7 @@ struct SimOptions {
   std::optional<double> dropout_probability;
   std::optional<std::string> start_pose;  // name; default: the world's first start pose
   bool laser_enabled = true;  // false: no scans at all (to time physics alone)
+  OdometryOptions odometry;
 };
 
 // The robot touched a wall or obstacle: when (sim time), where (world mm, the
@@ -93,6 +95,9 @@ class Simulator : public RobotBaseInterface, public RangeDeviceInterface {
   Pose2D GetPose() const override { return odometry_; }
   // Sets the odometry pose without moving the robot (ARIA's moveTo).
   void MoveOdometryTo(const Pose2D& pose) { odometry_ = pose; }
+  // A run starts at `true_pose` (the pose the robot was just placed at): the
+  // odometry reads it (origin world) or (0, 0, 0) (origin start).
+  void StartOdometryAt(const Pose2D& true_pose);
   bool IsBumped() const override;
   bool IsStalled() const override;
 
@@ -111,6 +116,7 @@ class Simulator : public RobotBaseInterface, public RangeDeviceInterface {
   const double time_step_s_;
   const int steps_per_scan_;
   const bool laser_enabled_;
+  const OdometryOptions odometry_options_;
   std::unique_ptr<b2World> world_;
   std::unique_ptr<RobotContactListener> contacts_;
   std::vector<std::string> obstacle_names_;

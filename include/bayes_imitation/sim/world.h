@@ -2,6 +2,7 @@
 #define BAYES_IMITATION_SIM_WORLD_H_
 
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -45,6 +46,16 @@ struct Goal {
   double min_travel_mm = 0.0;
 };
 
+// The route a careful operator drives (optional `route:` block): a polyline
+// of waypoints in world mm; a loop is a lap (wall following) that closes
+// from the last waypoint back to the first. Ground truth of the experiments
+// (scripted operator, lost detector, kidnap poses), never seen by a learner.
+struct RouteSpec {
+  bool loop = false;
+  std::vector<PointMm> waypoints_mm;
+  int line = 0;  // of the block in the world file, for errors about it
+};
+
 // Fixed-step physics settings.
 struct PhysicsParams {
   double time_step_s = 0.01;
@@ -63,6 +74,7 @@ struct WorldSpec {
   std::vector<std::pair<std::string, Pose2D>> start_poses;  // file order
   std::vector<StartRegion> start_regions;
   Goal goal;
+  std::optional<RouteSpec> route;  // absent: teach and evaluate cannot run here
   PhysicsParams physics;
   RobotParams robot;
 };

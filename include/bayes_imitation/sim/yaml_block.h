@@ -8,13 +8,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bayes_imitation/core/io/file_line_error.h"
+
 namespace bayes_imitation {
 namespace sim {
 
-// A world file that cannot be read; what() is "FILE:LINE: FIELD: message".
-class WorldError : public std::runtime_error {
+// A world file that cannot be read; what() is "FILE:LINE: FIELD: message"
+// (the core's one input error type).
+class WorldError : public FileLineError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileLineError::FileLineError;
 };
 
 // Reads one YAML map strictly, as flatland's YamlReader: a missing key or a
@@ -32,6 +35,8 @@ class YamlBlock {
   double DoubleOr(const std::string& key, double fallback, double min, double max) const;
   int Int(const std::string& key, int min, int max) const;
   std::string String(const std::string& key) const;
+  // true or false (YAML's true/false; yes/no and 0/1 are not accepted).
+  bool Bool(const std::string& key) const;
   YamlBlock Child(const std::string& key) const;
   // The node under `key` as it is (missing is an error); marks it read.
   YAML::Node Raw(const std::string& key) const { return Get(key); }

@@ -12,6 +12,7 @@ FileLineError::FileLineError(const std::string& file, int64_t line, const std::s
     : std::runtime_error(FormatFileLineError(file, line, field, message)),
       file_(file),
       line_(line),
-      field_(field) {}
+      field_(field),
+      message_(message) {}
 
 }  // namespace bayes_imitation

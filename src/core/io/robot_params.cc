@@ -22,10 +22,7 @@ class StrictMap {
 
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
                          const std::string& message) const {
-    std::ostringstream out;
-    out << file_ << ":" << (node.Mark().line >= 0 ? node.Mark().line + 1 : 0) << ": "
-        << field << ": " << message;
-    throw RobotParamsError(out.str());
+    throw RobotParamsError(file_, node.Mark().line >= 0 ? node.Mark().line + 1 : 0, field, message);
   }
 
   std::string Field(const std::string& key) const {
@@ -97,11 +94,9 @@ RobotParams LoadRobotParams(const std::string& yaml_path) {
     CheckYamlText(text, kMaxConfigNodes);
     root = YAML::Load(text);
   } catch (const YamlGuardError& e) {
-    throw RobotParamsError(yaml_path + ":" + std::to_string(e.line()) + ": (" + (e.line() ? "yaml" : "file") +
-                           "): " + e.what());
+    throw RobotParamsError(yaml_path, e.line(), e.line() ? "(yaml)" : "(file)", e.what());
   } catch (const YAML::ParserException& e) {
-    throw RobotParamsError(yaml_path + ":" + std::to_string(e.mark.line + 1) +
-                           ": (syntax): " + e.msg);
+    throw RobotParamsError(yaml_path, e.mark.line + 1, "(syntax)", e.msg);
   }
 
   return ParseRobotParams(root, yaml_path);

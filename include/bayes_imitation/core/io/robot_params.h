@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "bayes_imitation/core/io/file_line_error.h"
+
 namespace YAML {
 class Node;
 }  // namespace YAML
@@ -52,9 +54,9 @@ struct RobotParams {
 };
 
 // A robot file that cannot be read; what() is "FILE:LINE: FIELD: message".
-class RobotParamsError : public std::runtime_error {
+class RobotParamsError : public FileLineError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileLineError::FileLineError;
 };
 
 // Reads a robot file (robots/p3dx.yaml). Every field is required, unknown keys
