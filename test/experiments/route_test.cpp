@@ -59,10 +59,11 @@ TEST(RouteTest, TooFewWaypointsAreRejected) {
   EXPECT_THROW(Route({{0, 0}}, false), std::invalid_argument);
 }
 
-// The paper's routes start at q0, end at qf and keep the robot's footprint,
+// The routes (the paper's three and our variants) start at q0, end at qf and keep the robot's footprint,
 // turned along the route, at least 150 mm from every wall and obstacle.
 TEST(RouteTest, PaperRoutesRunFromStartToGoalClearOfTheWorld) {
-  for (const std::string name : {"scenario1", "scenario2", "scenario3"}) {
+  for (const std::string name : {"scenario1", "scenario2", "scenario3", "variants/scenario1_shifted",
+                                 "variants/scenario2_wide", "variants/scenario3_large"}) {
     SCOPED_TRACE(name);
     const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
     const Route route = RouteForWorld(world);
@@ -71,7 +72,7 @@ TEST(RouteTest, PaperRoutesRunFromStartToGoalClearOfTheWorld) {
     EXPECT_NEAR(route.waypoints().front().y_mm, q0.y_mm, 60.0);
     EXPECT_NEAR(route.waypoints().back().x_mm, world.goal.pose.x_mm, 1.0);
     EXPECT_NEAR(route.waypoints().back().y_mm, world.goal.pose.y_mm, 1.0);
-    EXPECT_EQ(route.loop(), name == "scenario3");
+    EXPECT_EQ(route.loop(), name.find("scenario3") != std::string::npos);
     const ClearanceMap clearance(world);
     for (double s = 0; s <= route.Length(); s += 25.0) {
       const sim::PointMm p = route.PointAt(s), d = route.DirectionAt(s);
