@@ -232,7 +232,7 @@ int Main(const ParsedArgs& args) {
         << (options.lift_and_replace_s ? Fixed(*options.lift_and_replace_s, 1) : "") << "," << Fixed(wall_s, 2)
         << "," << (options.kidnap_s ? Fixed(*options.kidnap_s, 1) : "") << "," << DescribeOdometry(options.odometry)
         << "," << (s.localised_share ? Fixed(*s.localised_share, 4) : "") << ","
-        << (s.moved > 0 ? std::to_string(s.recovered_3s) : "") << ","
+        << (s.moved > 0 && s.localised_share ? std::to_string(s.recovered_3s) : "") << ","
         << (s.mean_recovery_s ? Fixed(*s.mean_recovery_s, 2) : "") << "\n";
   }
   std::cout << "summary: world=" << world.name << " model=" << model_path << " starts=" << starts

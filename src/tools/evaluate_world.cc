@@ -65,6 +65,9 @@ sim::OdometryOptions ParseOdometryOptions(const ParsedArgs& args) {
 }
 
 std::string DescribeOdometry(const sim::OdometryOptions& odometry) {
+  if (odometry.origin == sim::OdometryOrigin::kWorld && odometry.scale_error == 0.0 && odometry.drift_deg_per_m == 0.0) {
+    return "";
+  }
   std::ostringstream out;
   out << (odometry.origin == sim::OdometryOrigin::kStart ? "start" : "world") << " " << 100.0 * odometry.scale_error
       << "% " << odometry.drift_deg_per_m << "deg/m";

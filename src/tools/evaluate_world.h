@@ -28,7 +28,7 @@ std::vector<double> ParseNumberList(const std::string& option, const std::string
 extern const char kOdometryUsage[];
 extern const std::vector<std::string> kOdometryOptions;
 sim::OdometryOptions ParseOdometryOptions(const ParsedArgs& args);
-// "world 0% 0deg/m" style text for summaries.
+// "start 2% 1deg/m" for summaries; "" for a perfect odometry in the world frame.
 std::string DescribeOdometry(const sim::OdometryOptions& odometry);
 
 }  // namespace tools
