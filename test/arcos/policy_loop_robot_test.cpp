@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "arcos_test_util.h"
+#include "../common/constant_policy.h"
 #include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/arcos/arcos_driver.h"
 #include "bayes_imitation/core/features/feature_model_registry.h"
@@ -22,17 +23,7 @@ namespace bayes_imitation {
 namespace arcos {
 namespace {
 
-// Every cell saw (300 mm/s, 10 deg/s) twice: zero variance, so every
-// decision is exactly that (as test/sim/policy_loop_test.cpp).
-std::unique_ptr<Policy> ConstantPolicy() {
-  std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel("paper");
-  CellTable table(model->CellCount());
-  for (int cell = 0; cell < model->CellCount(); ++cell) {
-    table.Add(cell, 300, 10);
-    table.Add(cell, 300, 10);
-  }
-  return std::make_unique<Policy>(model, table, PolicyOptions());
-}
+using testing_util::ConstantPolicy;
 
 TEST(PolicyLoopOnTheRobotPath, DrivesTheEmulatedP3dxFromUrgScans) {
   EmulatedRobot robot;

@@ -14,10 +14,7 @@
 namespace bayes_imitation {
 namespace {
 
-using testing_util::FarScan;
-using testing_util::ReadText;
-using testing_util::TempDir;
-using testing_util::WriteText;
+using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
 TEST(LearnSessionTest, CountsRecordsSkipsAndBytes) {
   TempDir dir;

@@ -14,10 +14,7 @@
 namespace bayes_imitation {
 namespace {
 
-using testing_util::FarScan;
-using testing_util::ReadText;
-using testing_util::TempDir;
-using testing_util::WriteText;
+using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
 // "scanI:" with `pairs` pairs "0 1000" (every reading 1000 mm).
 std::string ScanLine(int pairs, const std::string& pair = "0 1000") {

@@ -13,6 +13,7 @@
 #include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/runtime/run_clock.h"
 #include "core_test_util.h"
+#include "../common/constant_policy.h"
 
 namespace bayes_imitation {
 namespace {
@@ -51,16 +52,7 @@ TEST(RunClockTest, ARunStartsAtTheFirstStepAGapOrTimeGoingBack) {
   EXPECT_DOUBLE_EQ(kRunGapS, 1.0);
 }
 
-// Every cell of the paper model taught (300 mm/s, 10 deg/s) with no spread.
-std::unique_ptr<Policy> ConstantPolicy() {
-  std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel("paper");
-  CellTable table(model->CellCount());
-  for (int cell = 0; cell < model->CellCount(); ++cell) {
-    table.Add(cell, 300, 10);
-    table.Add(cell, 300, 10);
-  }
-  return std::make_unique<Policy>(model, table, PolicyOptions());
-}
+using testing_util::ConstantPolicy;
 
 SessionOptions Limited() {
   SessionOptions options;

@@ -33,10 +33,7 @@
 namespace bayes_imitation {
 namespace {
 
-using testing_util::FarScan;
-using testing_util::ReadText;
-using testing_util::TempDir;
-using testing_util::WriteText;
+using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
 using ToolRun = testing_util::ShellRun;
 

@@ -11,23 +11,14 @@
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/sim/simulator.h"
+#include "../common/constant_policy.h"
 
 namespace bayes_imitation {
 namespace {
 
 const std::string kSource = BAYES_IMITATION_SOURCE_DIR;
 
-// A table where every cell saw (300 mm/s, 10 deg/s) twice: zero variance, so
-// every decision is exactly that.
-std::unique_ptr<Policy> ConstantPolicy() {
-  std::shared_ptr<const FeatureModelInterface> model = CreateFeatureModel("paper");
-  CellTable table(model->CellCount());
-  for (int cell = 0; cell < model->CellCount(); ++cell) {
-    table.Add(cell, 300, 10);
-    table.Add(cell, 300, 10);
-  }
-  return std::make_unique<Policy>(model, table, PolicyOptions());
-}
+using testing_util::ConstantPolicy;
 
 TEST(PolicyLoopTest, DecidesOncePerNewScanAndDrivesTheSimulatedBase) {
   sim::Simulator sim(sim::LoadWorld(kSource + "/worlds/box.yaml"), sim::SimOptions());
