@@ -16,8 +16,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/io/scan_log.h"
-#include "../common/shell_run.h"
-#include "core_test_util.h"
+#include "tool_test_fixture.h"
 
 #ifndef LEARN_EXE
 #error "LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE, UNLEARN_EXE, EXPLAIN_EXE must be defined"
@@ -28,13 +27,9 @@ namespace {
 
 using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
-using ToolRun = testing_util::ShellRun;
-
-class ToolsTest : public ::testing::Test {
+class ToolsTest : public ToolTest {
  protected:
-  ToolRun Exec(const std::string& exe, const std::string& args) {
-    return testing_util::RunShell(std::string(exe) + " " + args, dir_.File("stderr.txt"));
-  }
+  ToolRun Exec(const std::string& exe, const std::string& args) { return Shell(std::string(exe) + " " + args); }
 
   // A log of `count` records spread over four cells with random velocities.
   std::string MakeLog(const std::string& name, int first_id, int count, uint64_t seed) {
@@ -58,8 +53,6 @@ class ToolsTest : public ::testing::Test {
       writer->Write(r);
     }
   }
-
-  TempDir dir_;
 };
 
 TEST_F(ToolsTest, HelpExitsZero) {

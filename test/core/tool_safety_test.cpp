@@ -23,8 +23,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/learning/welford.h"
-#include "../common/shell_run.h"
-#include "core_test_util.h"
+#include "tool_test_fixture.h"
 
 #ifndef LEARN_EXE
 #error "LEARN_EXE, INSPECT_EXE, MERGE_EXE, EXPLAIN_EXE must be defined"
@@ -35,13 +34,8 @@ namespace {
 
 using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
-using ToolRun = testing_util::ShellRun;
-
-class ToolSafetyTest : public ::testing::Test {
+class ToolSafetyTest : public ToolTest {
  protected:
-  // Runs `command` through sh (so tests may set ulimit or traps first).
-  ToolRun Shell(const std::string& command) { return testing_util::RunShell(command, dir_.File("stderr.txt")); }
-
   std::string MakeLog(const std::string& name, int count, double trans_mm_s = 300.0) {
     const std::string path = dir_.File(name);
     ScanLogWriter writer(path);
@@ -60,8 +54,6 @@ class ToolSafetyTest : public ::testing::Test {
     }
     return names;
   }
-
-  TempDir dir_;
 };
 
 // --- item 2: learn never destroys its input --------------------------------
