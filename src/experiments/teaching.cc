@@ -176,6 +176,7 @@ class TeachingSession {
     if (!pose) throw std::runtime_error(world_.file + ": no free start pose in region " + world_.start_regions.front().name);
     sim->PlaceRobot(*pose);
     sim->StartOdometryAt(*pose);
+    ++stats_.varied_start_runs;
   }
   // "teachvar" in ASCII.
   static constexpr uint64_t kVariedStartStream = 0x7465616368766172ULL;

@@ -296,6 +296,32 @@ TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
   }
 }
 
+// teach --varied-starts: that share of the autonomous runs starts in the
+// start region; 0 (the default) teaches exactly what it taught before.
+TEST(TeachingTest, VariedStartShareStartsThatShareOfTheAutonomousRuns) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {1.5};
+  options.seed = 4;
+  const TeachingSnapshot none = RunTeaching(world, options).back();
+  EXPECT_EQ(none.stats.varied_start_runs, 0);
+  options.varied_start_share = 1.0;
+  const TeachingSnapshot all = RunTeaching(world, options).back();
+  ASSERT_GT(all.stats.autonomous_runs, 0);
+  EXPECT_EQ(all.stats.varied_start_runs, all.stats.autonomous_runs);
+  options.varied_start_share = 0.5;
+  const TeachingSnapshot half = RunTeaching(world, options).back();
+  EXPECT_LE(half.stats.varied_start_runs, half.stats.autonomous_runs);
+  // Starting elsewhere teaches other data.
+  bool differs = false;
+  for (int c = 0; c < none.model.table.CellCount() && !differs; ++c) {
+    differs = none.model.table.At(c).translation_mm_s.n() != all.model.table.At(c).translation_mm_s.n();
+  }
+  EXPECT_TRUE(differs);
+  options.varied_start_share = 1.5;
+  EXPECT_THROW(RunTeaching(world, options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace experiments
 }  // namespace bayes_imitation

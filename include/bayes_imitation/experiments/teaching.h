@@ -49,6 +49,7 @@ struct TeachingStats {
   int demonstrations = 0;          // full operator runs
   int autonomous_runs = 0;
   int autonomous_successes = 0;    // reached the goal (or lapped) with no takeover
+  int varied_start_runs = 0;       // autonomous runs started from the start region
   std::map<LostReason, int> takeovers;
   int64_t operator_samples = 0;    // scans recorded while the operator drove
   double operator_s = 0.0;         // teaching time: simulated time the operator drove
