@@ -2,10 +2,12 @@
 // exit code 2 with a message naming a bad parameter.
 #include "bayes_imitation/ros/node_params.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
 #include "test/ros/imitation_test_util.h"
@@ -82,6 +84,35 @@ TEST(NodeParamsTest, EveryNodeExitsWithCodeTwoNamingTheBadParameter) {
     NodeProcess node(c.binary, c.args, TempPath("bad_param.out"));
     EXPECT_EQ(node.WaitForExit(20.0), kBadParameterExit) << c.binary << "\n" << node.Output();
     EXPECT_NE(node.Output().find(c.named), std::string::npos) << c.named << "\n" << node.Output();
+  }
+}
+
+// sim_node's odometry as a real robot's (issue 17): with ~odometry_origin
+// start the first odom reads (0, 0, 0) while the robot stands at the box
+// world's start (2 m, 1.5 m, 0) in ground truth; world (the default) reads
+// the start itself.
+TEST(NodeParamsTest, SimNodeOdometryOriginStartReadsZeroAtTheStart) {
+  for (const std::string origin : {"start", "world"}) {
+    SCOPED_TRACE(origin);
+    NodeProcess node(SIM_NODE_PATH, {"__name:=origin_sim", "__ns:=origin_" + origin, "_world:=box",
+                                     "_odometry_origin:=" + origin}, TempPath("origin_sim.out"));
+    ros::NodeHandle nh;
+    std::optional<nav_msgs::Odometry> odom, truth;
+    ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>(
+        "/origin_" + origin + "/odom", 10, [&](const nav_msgs::Odometry::ConstPtr& m) { if (!odom) odom = *m; });
+    ros::Subscriber truth_sub = nh.subscribe<nav_msgs::Odometry>(
+        "/origin_" + origin + "/ground_truth", 10,
+        [&](const nav_msgs::Odometry::ConstPtr& m) { if (!truth) truth = *m; });
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+    while ((!odom || !truth) && ros::WallTime::now() < deadline) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+    ASSERT_TRUE(odom && truth) << node.Output();
+    EXPECT_NEAR(truth->pose.pose.position.x, 2.0, 1e-3);
+    EXPECT_NEAR(truth->pose.pose.position.y, 1.5, 1e-3);
+    EXPECT_NEAR(odom->pose.pose.position.x, origin == "start" ? 0.0 : 2.0, 1e-3);
+    EXPECT_NEAR(odom->pose.pose.position.y, origin == "start" ? 0.0 : 1.5, 1e-3);
   }
 }
 
