@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   ToolSpec spec;
   spec.name = "evaluate";
   spec.usage = kUsage;
-  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, kOdometryUsage);
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, OdometryUsage(23));
   spec.value_options = {"--world", "--model", "--trials", "--starts", "--seed", "--threads", "--time-limit",
                         "--noise", "--dropout", "--lift-at", "--fallback", "--backoff", "--csv", "--summary", "--label",
                         "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv", "--kidnap-at"};

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 #include "bayes_imitation/sim/world.h"
 #include "tool_common.h"
@@ -31,15 +32,33 @@ std::string FindWorldFile(const std::string& name_or_path) {
                    BAYES_IMITATION_SOURCE_DIR + "/worlds");
 }
 
-const char kOdometryUsage[] =
-    R"(  --odometry-origin O    world (default): the odometry reads the true pose at the
-                         start; start: it reads (0, 0, 0) at each run's own start
-                         pose, as RosAria's does where the robot is switched on
-  --odometry-scale-error PCT  translation scale error of the odometry in percent
-                         (2: 1000 mm driven read 1020 mm; default 0)
-  --odometry-drift DEG_PER_M  heading drift of the odometry per metre travelled,
-                         counter-clockwise positive (default 0)
-)";
+std::string OdometryUsage(size_t column) {
+  // Each option with its help lines; the text column is the tool's own.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> options = {
+      {"--odometry-origin O",
+       {"world (default): the odometry reads the true pose at the start;",
+        "start: it reads (0, 0, 0) at each run's own start pose, as",
+        "RosAria's does where the robot is switched on"}},
+      {"--odometry-scale-error PCT",
+       {"translation scale error of the odometry in percent", "(2: 1000 mm driven read 1020 mm; default 0)"}},
+      {"--odometry-drift DEG_PER_M",
+       {"heading drift of the odometry per metre travelled,", "counter-clockwise positive (default 0)"}},
+  };
+  std::string text;
+  for (const auto& [name, lines] : options) {
+    std::string first = "  " + name;
+    if (first.size() + 2 > column) {  // at least two spaces before the text
+      text += first + "\n";
+      first.clear();
+    }
+    for (const std::string& line : lines) {
+      text += first + std::string(column - first.size(), ' ') + line + "\n";
+      first.clear();
+    }
+  }
+  return text;
+}
+
 const std::vector<std::string> kOdometryOptions = {"--odometry-origin", "--odometry-scale-error",
                                                    "--odometry-drift"};
 

@@ -25,7 +25,8 @@ std::vector<double> ParseNumberList(const std::string& option, const std::string
 // The odometry options of teach, evaluate and simulate (one definition, one
 // help text): --odometry-origin start|world, --odometry-scale-error PCT,
 // --odometry-drift DEG_PER_M. Unset: a perfect odometry in the world frame.
-extern const char kOdometryUsage[];
+// Help lines of those options, their text starting at `column`.
+std::string OdometryUsage(size_t column);
 extern const std::vector<std::string> kOdometryOptions;
 sim::OdometryOptions ParseOdometryOptions(const ParsedArgs& args);
 // "start 2% 1deg/m" for summaries; "" for a perfect odometry in the world frame.

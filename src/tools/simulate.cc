@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   tools::ToolSpec spec;
   spec.name = "simulate";
   spec.usage = kUsage;
-  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, tools::kOdometryUsage);
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, tools::OdometryUsage(22));
   spec.value_options = {"--world", "--model", "--script", "--seconds", "--seed", "--log", "--trajectory",
                         "--start", "--start-region", "--noise", "--dropout", "--fallback", "--realtime"};
   spec.value_options.insert(tools::kOdometryOptions.begin(), tools::kOdometryOptions.end());

@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   ToolSpec spec;
   spec.name = "teach";
   spec.usage = std::string(kUsage) + FeatureModelChoices(25) + kUsageTail;
-  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, kOdometryUsage);
+  spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, OdometryUsage(25));
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
                         "--lost-off-route", "--lost-touch", "--feature-model", "--backoff", "--varied-starts"};
