@@ -218,5 +218,32 @@ TEST(EvaluateToolTest, TrialCountBeyondAnIntIsAClearError) {
   EXPECT_NE(output.find("--trials: 1e12 is more than 1000000"), std::string::npos) << output;
 }
 
+// The odometry and kidnap options: exit 2 naming the option; a world without
+// a route: exit 1 naming the file and the field.
+TEST(EvaluateToolTest, OdometryKidnapAndRouteErrorsAreClear) {
+  const auto run = [](const std::string& args) {
+    FILE* pipe = popen((std::string(EVALUATE_BIN) + " " + args + " 2>&1").c_str(), "r");
+    std::string output;
+    std::array<char, 4096> buffer;
+    size_t n = 0;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+    return std::make_pair(WEXITSTATUS(pclose(pipe)), output);
+  };
+  const std::string model = kSource + "/test/core/models/v1_demo.yaml";
+  const std::pair<std::string, std::string> usage[] = {
+      {"--odometry-origin odom", "--odometry-origin: expected start or world, got 'odom'"},
+      {"--odometry-scale-error 100", "--odometry-scale-error must be in (-100, 100) percent"},
+      {"--odometry-drift fast", "--odometry-drift: expected a number, got 'fast'"},
+      {"--kidnap-at -1", "--kidnap-at must not be negative"}};
+  for (const auto& [args, expected] : usage) {
+    const auto [status, output] = run("--world scenario1 --model " + model + " --trials 1 " + args);
+    EXPECT_EQ(status, 2) << args << "\n" << output;
+    EXPECT_NE(output.find(expected), std::string::npos) << output;
+  }
+  const auto [status, output] = run("--world box --model " + model + " --trials 1");
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("box.yaml:0: route: world 'box' has no route"), std::string::npos) << output;
+}
+
 }  // namespace
 }  // namespace bayes_imitation
