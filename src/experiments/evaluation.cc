@@ -132,6 +132,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   bool lifted = false, kidnapped = false;
   std::mt19937_64 kidnap_rng(MixSeed(options.seed ^ kKidnapStream, k));
   LocalisationCounter localisation(options.localisation);
+  double moved_s = 0.0;  // the route arc length where a lift or kidnap put it down
   const bool keep = k < options.keep_trajectories;
   int64_t handled = 0;
   for (;;) {
@@ -146,6 +147,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         if (options.operator_drives) op.TakeOver(t, result.start, {sim.GetVel(), sim.GetRotVel()}, start_s);
         result.moved_at_s = t;
         result.moved_to = result.start;
+        moved_s = tracker->s_mm();
         localisation.Moved(t);
       }
       if (options.kidnap_s && !kidnapped && t >= *options.kidnap_s) {
@@ -157,6 +159,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         if (options.operator_drives) op.TakeOver(t, to, {sim.GetVel(), sim.GetRotVel()}, tracker->s_mm());
         result.moved_at_s = t;
         result.moved_to = to;
+        moved_s = tracker->s_mm();
         localisation.Moved(t);
       }
       const Pose2D pose = sim.TruePose();
@@ -190,6 +193,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
       }
       result.end_cell = cell;
       result.route_progress = (tracker->best_s_mm() - start_s) / route.Length();
+      if (result.moved_at_s) result.progress_after_move = (tracker->best_s_mm() - moved_s) / route.Length();
       if (classifier.Update(sample) != TrialOutcome::kRunning) break;
       if (options.operator_drives) {
         const sim::Twist2D command = op.Command(t, pose);

@@ -145,7 +145,7 @@ int Main(const ParsedArgs& args) {
            "travelled_mm,route_progress,laps,corners,wall_mean_mm,wall_sd_mm,first_off_route_x_mm,"
            "first_off_route_y_mm,first_off_route_cell,decisions,fallback_decisions,end_cell,end_cell_is_goal_cell,"
            "first_obstacle,moved_at_s,moved_to_x_mm,moved_to_y_mm,moved_to_theta_deg,place_steps,localised_share,"
-           "recovery_s\n";
+           "recovery_s,progress_after_move\n";
     for (const auto& r : results) {
       csv << r.trial << "," << Fixed(r.start.x_mm, 1) << "," << Fixed(r.start.y_mm, 1) << ","
           << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << ",\"" << r.detail << "\","
@@ -162,7 +162,8 @@ int Main(const ParsedArgs& args) {
           << "," << (r.moved_to ? Fixed(r.moved_to->y_mm, 1) : "") << ","
           << (r.moved_to ? Fixed(r.moved_to->theta_deg, 2) : "") << "," << r.place_steps << ","
           << (r.place_steps > 0 ? Fixed(static_cast<double>(r.localised_steps) / r.place_steps, 4) : "") << ","
-          << (r.recovery_s ? Fixed(*r.recovery_s, 2) : "") << "\n";
+          << (r.recovery_s ? Fixed(*r.recovery_s, 2) : "") << ","
+          << (r.moved_at_s ? Fixed(r.progress_after_move, 4) : "") << "\n";
     }
   }
   if (auto path = args.Value("--trajectory-csv")) {

@@ -282,6 +282,7 @@ TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
     const sim::PointMm d = route.DirectionAt(on.s_mm);
     EXPECT_LE(std::abs(sim::AngleDiffDeg(r.moved_to->theta_deg, std::atan2(d.y_mm, d.x_mm) * 180.0 / M_PI)), 20.0 + 1e-9);
     EXPECT_GT(clearance.FootprintClearanceMm(*r.moved_to), 0.0);
+    EXPECT_GE(r.progress_after_move, 0.0);  // the best arc length after the put-down never falls behind it
     xs.push_back(r.moved_to->x_mm);
   }
   ASSERT_GE(xs.size(), 2u);

@@ -91,6 +91,9 @@ struct TrialResult {
   // Lift or kidnap: where the robot was put down and when (nullopt: never).
   std::optional<double> moved_at_s;
   std::optional<Pose2D> moved_to;
+  // Route progress from where it was put down to the best arc length reached
+  // after it (route lengths; laps for a loop).
+  double progress_after_move = 0.0;
   // Localisation, for models whose tracker has a place with a world pose:
   // decisions with an estimate, those within the bounds of the true pose,
   // and after a lift or kidnap the seconds until it was back within them.
