@@ -283,6 +283,7 @@ TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
     const sim::PointMm d = route.DirectionAt(on.s_mm);
     EXPECT_LE(std::abs(sim::AngleDiffDeg(r.moved_to->theta_deg, std::atan2(d.y_mm, d.x_mm) * 180.0 / M_PI)), 20.0 + 1e-9);
     EXPECT_GT(clearance.FootprintClearanceMm(*r.moved_to), 0.0);
+    EXPECT_GE(r.progress_after_move, 0.0);  // the best arc length after the put-down never falls behind it
     xs.push_back(r.moved_to->x_mm);
   }
   ASSERT_GE(xs.size(), 2u);
@@ -349,6 +350,32 @@ TEST(EvaluationTest, TaughtModelsCarryTheirSessionsProvenance) {
     EXPECT_EQ(early[i].records, late[i].records);
     EXPECT_EQ(early[i].last_scan_id, late[i].last_scan_id);
   }
+}
+
+// teach --varied-starts: that share of the autonomous runs starts in the
+// start region; 0 (the default) teaches exactly what it taught before.
+TEST(TeachingTest, VariedStartShareStartsThatShareOfTheAutonomousRuns) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {1.5};
+  options.seed = 4;
+  const TeachingSnapshot none = RunTeaching(world, options).back();
+  EXPECT_EQ(none.stats.varied_start_runs, 0);
+  options.varied_start_share = 1.0;
+  const TeachingSnapshot all = RunTeaching(world, options).back();
+  ASSERT_GT(all.stats.autonomous_runs, 0);
+  EXPECT_EQ(all.stats.varied_start_runs, all.stats.autonomous_runs);
+  options.varied_start_share = 0.5;
+  const TeachingSnapshot half = RunTeaching(world, options).back();
+  EXPECT_LE(half.stats.varied_start_runs, half.stats.autonomous_runs);
+  // Starting elsewhere teaches other data.
+  bool differs = false;
+  for (int c = 0; c < none.model.table.CellCount() && !differs; ++c) {
+    differs = none.model.table.At(c).translation_mm_s.n() != all.model.table.At(c).translation_mm_s.n();
+  }
+  EXPECT_TRUE(differs);
+  options.varied_start_share = 1.5;
+  EXPECT_THROW(RunTeaching(world, options), std::invalid_argument);
 }
 
 }  // namespace
