@@ -195,60 +195,6 @@ TEST(EvaluationTest, TeachingLogLearnsTheSameTable) {
   EXPECT_LE(moved, 2 * 45);  // each moved scan counts twice; at most 5 % of the scans move
 }
 
-// teach learns on the path of `learn` (SessionLearner): its models carry
-// the provenance of one session whose segments are the operator's stretches
-// (each demonstration and each takeover), and unlearning it empties them.
-TEST(EvaluationTest, TaughtModelsCarryTheirSessionsProvenance) {
-  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
-  TeachingOptions options;
-  options.budgets_min = {0.5, 1.5};
-  options.seed = 5;
-  options.feature_model = "paper";
-  const std::vector<TeachingSnapshot> snapshots = RunTeaching(world, options);
-  ASSERT_EQ(snapshots.size(), 2u);
-  for (const TeachingSnapshot& snapshot : snapshots) {
-    SCOPED_TRACE(snapshot.budget_min);
-    const Model& model = snapshot.model;
-    EXPECT_TRUE(model.has_provenance);
-    EXPECT_EQ(CheckProvenance(model), "");
-    ASSERT_EQ(model.inputs.size(), 1u);
-    const ModelInput& input = model.inputs[0];
-    EXPECT_EQ(input.session, 1);
-    EXPECT_EQ(model.next_session_id, 2);
-    EXPECT_EQ(input.path, "scripted operator (not logged)");
-    // 10 Hz of operator-driven scans for the budget.
-    EXPECT_EQ(input.records, static_cast<int64_t>(snapshot.budget_min * 600 + 0.5));
-    EXPECT_EQ(input.records, snapshot.stats.operator_samples);
-    EXPECT_EQ(input.skipped_no_cell, snapshot.stats.skipped_no_cell);
-    int stretches = snapshot.stats.demonstrations;
-    for (const auto& [reason, count] : snapshot.stats.takeovers) stretches += count;
-    EXPECT_EQ(static_cast<int>(input.segments.size()), stretches);
-    // The file keeps the record-order totals and the contributions as they are.
-    const std::string path = testing::TempDir() + "/taught_provenance_test.yaml";
-    SaveModel(path, model);
-    const Model reloaded = LoadModel(path);
-    std::remove(path.c_str());
-    EXPECT_EQ(reloaded.contributions.size(), model.contributions.size());
-    for (int cell = 0; cell < model.table.CellCount(); ++cell) {
-      EXPECT_EQ(reloaded.table.At(cell).translation_mm_s.mean(), model.table.At(cell).translation_mm_s.mean());
-      EXPECT_EQ(reloaded.table.At(cell).rotation_deg_s.m2(), model.table.At(cell).rotation_deg_s.m2());
-    }
-    Model unlearned = model;
-    const Removal removal = RemoveContribution(&unlearned, {1, 0});
-    EXPECT_EQ(removal.records, input.records);
-    EXPECT_EQ(unlearned.table.SeenCells(), 0);
-  }
-  // The earlier budget is a prefix of the later one: its segments too, but the last
-  // (still open at the snapshot).
-  const std::vector<ModelSegment>& early = snapshots[0].model.inputs[0].segments;
-  const std::vector<ModelSegment>& late = snapshots[1].model.inputs[0].segments;
-  ASSERT_LE(early.size(), late.size());
-  for (size_t i = 0; i + 1 < early.size(); ++i) {
-    EXPECT_EQ(early[i].records, late[i].records);
-    EXPECT_EQ(early[i].last_scan_id, late[i].last_scan_id);
-  }
-}
-
 // A test model for the evaluation's localisation figures: the paper's cells,
 // and a tracker whose place estimate is the odometry (the truth, with a
 // perfect odometry in the world frame) plus a known offset: 100 mm and 5 deg
@@ -337,6 +283,7 @@ TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
     const sim::PointMm d = route.DirectionAt(on.s_mm);
     EXPECT_LE(std::abs(sim::AngleDiffDeg(r.moved_to->theta_deg, std::atan2(d.y_mm, d.x_mm) * 180.0 / M_PI)), 20.0 + 1e-9);
     EXPECT_GT(clearance.FootprintClearanceMm(*r.moved_to), 0.0);
+    EXPECT_GE(r.progress_after_move, 0.0);  // the best arc length after the put-down never falls behind it
     xs.push_back(r.moved_to->x_mm);
   }
   ASSERT_GE(xs.size(), 2u);
@@ -349,6 +296,86 @@ TEST(EvaluationTest, KidnapPutsTheRobotOnTheRouteHeadingAlongIt) {
       EXPECT_EQ(results[k].moved_to->x_mm, again[k].moved_to->x_mm);
     }
   }
+}
+
+// teach learns on the path of `learn` (SessionLearner): its models carry
+// the provenance of one session whose segments are the operator's stretches
+// (each demonstration and each takeover), and unlearning it empties them.
+TEST(EvaluationTest, TaughtModelsCarryTheirSessionsProvenance) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {0.5, 1.5};
+  options.seed = 5;
+  options.feature_model = "paper";
+  const std::vector<TeachingSnapshot> snapshots = RunTeaching(world, options);
+  ASSERT_EQ(snapshots.size(), 2u);
+  for (const TeachingSnapshot& snapshot : snapshots) {
+    SCOPED_TRACE(snapshot.budget_min);
+    const Model& model = snapshot.model;
+    EXPECT_TRUE(model.has_provenance);
+    EXPECT_EQ(CheckProvenance(model), "");
+    ASSERT_EQ(model.inputs.size(), 1u);
+    const ModelInput& input = model.inputs[0];
+    EXPECT_EQ(input.session, 1);
+    EXPECT_EQ(model.next_session_id, 2);
+    EXPECT_EQ(input.path, "scripted operator (not logged)");
+    // 10 Hz of operator-driven scans for the budget.
+    EXPECT_EQ(input.records, static_cast<int64_t>(snapshot.budget_min * 600 + 0.5));
+    EXPECT_EQ(input.records, snapshot.stats.operator_samples);
+    EXPECT_EQ(input.skipped_no_cell, snapshot.stats.skipped_no_cell);
+    int stretches = snapshot.stats.demonstrations;
+    for (const auto& [reason, count] : snapshot.stats.takeovers) stretches += count;
+    EXPECT_EQ(static_cast<int>(input.segments.size()), stretches);
+    // The file keeps the record-order totals and the contributions as they are.
+    const std::string path = testing::TempDir() + "/taught_provenance_test.yaml";
+    SaveModel(path, model);
+    const Model reloaded = LoadModel(path);
+    std::remove(path.c_str());
+    EXPECT_EQ(reloaded.contributions.size(), model.contributions.size());
+    for (int cell = 0; cell < model.table.CellCount(); ++cell) {
+      EXPECT_EQ(reloaded.table.At(cell).translation_mm_s.mean(), model.table.At(cell).translation_mm_s.mean());
+      EXPECT_EQ(reloaded.table.At(cell).rotation_deg_s.m2(), model.table.At(cell).rotation_deg_s.m2());
+    }
+    Model unlearned = model;
+    const Removal removal = RemoveContribution(&unlearned, {1, 0});
+    EXPECT_EQ(removal.records, input.records);
+    EXPECT_EQ(unlearned.table.SeenCells(), 0);
+  }
+  // The earlier budget is a prefix of the later one: its segments too, but the last
+  // (still open at the snapshot).
+  const std::vector<ModelSegment>& early = snapshots[0].model.inputs[0].segments;
+  const std::vector<ModelSegment>& late = snapshots[1].model.inputs[0].segments;
+  ASSERT_LE(early.size(), late.size());
+  for (size_t i = 0; i + 1 < early.size(); ++i) {
+    EXPECT_EQ(early[i].records, late[i].records);
+    EXPECT_EQ(early[i].last_scan_id, late[i].last_scan_id);
+  }
+}
+
+// teach --varied-starts: that share of the autonomous runs starts in the
+// start region; 0 (the default) teaches exactly what it taught before.
+TEST(TeachingTest, VariedStartShareStartsThatShareOfTheAutonomousRuns) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  TeachingOptions options;
+  options.budgets_min = {1.5};
+  options.seed = 4;
+  const TeachingSnapshot none = RunTeaching(world, options).back();
+  EXPECT_EQ(none.stats.varied_start_runs, 0);
+  options.varied_start_share = 1.0;
+  const TeachingSnapshot all = RunTeaching(world, options).back();
+  ASSERT_GT(all.stats.autonomous_runs, 0);
+  EXPECT_EQ(all.stats.varied_start_runs, all.stats.autonomous_runs);
+  options.varied_start_share = 0.5;
+  const TeachingSnapshot half = RunTeaching(world, options).back();
+  EXPECT_LE(half.stats.varied_start_runs, half.stats.autonomous_runs);
+  // Starting elsewhere teaches other data.
+  bool differs = false;
+  for (int c = 0; c < none.model.table.CellCount() && !differs; ++c) {
+    differs = none.model.table.At(c).translation_mm_s.n() != all.model.table.At(c).translation_mm_s.n();
+  }
+  EXPECT_TRUE(differs);
+  options.varied_start_share = 1.5;
+  EXPECT_THROW(RunTeaching(world, options), std::invalid_argument);
 }
 
 }  // namespace
