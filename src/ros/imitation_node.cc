@@ -90,7 +90,7 @@ class ImitationNode {
     if (step.step.command) Publish(*step.step.command);
     if (step.waiting_for_odometry) ROS_WARN_THROTTLE(1.0, "No odometry on odom yet: stopping");
     if (step.recording_zero_velocities) ROS_WARN_THROTTLE(5.0, "No odometry on odom yet: recording velocities 0");
-    if (step.not_recorded) ROS_WARN_THROTTLE(1.0, "Non-finite velocity: scan not recorded");
+    if (step.not_recorded) ROS_WARN_THROTTLE(1.0, "Non-finite or absurd velocity: scan not recorded");
     if (step.stop_no_cell) ROS_WARN_THROTTLE(1.0, "Scan has no cell (too few valid readings): stopping");
     // After the command went out: the view is not on the scan -> cmd_vel path.
     if (step.explanation) {

@@ -65,6 +65,17 @@ TEST(ImitationRuntimeTest, LearnModeWithoutOdometryRecordsZeroAndSaysSo) {
   EXPECT_EQ(runtime.table().At(*CreateFeatureModel("paper")->Cell(FarScan())).translation_mm_s.mean(), 0.0);
 }
 
+// A velocity `learn` would refuse (beyond any robot: 20 m/s) never reaches
+// the log, so the log stays learnable.
+TEST(ImitationRuntimeTest, LearnModeKeepsAbsurdVelocitiesOutOfTheLog) {
+  TempDir dir;
+  ImitationRuntime runtime(Options(ImitationMode::kLearn, dir));
+  EXPECT_FALSE(runtime.Step(FarScan(), 0.0, 0.0, Pose2D{}, Velocities{100.0, 0.0}).not_recorded);
+  EXPECT_TRUE(runtime.Step(FarScan(), 0.1, 0.1, Pose2D{}, Velocities{20000.0, 0.0}).not_recorded);
+  EXPECT_EQ(runtime.records(), 1);
+  EXPECT_NE(runtime.LearnOnExit(), "");  // the log learns
+}
+
 TEST(ImitationRuntimeTest, RunModeDrivesAndExplainsOnlyChanges) {
   TempDir dir;
   {

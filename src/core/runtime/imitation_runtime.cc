@@ -74,9 +74,9 @@ ImitationStep ImitationRuntime::Step(const Scan& scan, double time_s, double ste
   input.steady_s = steady_s;
   input.odometry = odom_pose;
   if (from_odometry) input.recorded = odom_velocities.value_or(Velocities{});
-  const int64_t skipped = recorder_->skipped_non_finite();
+  const int64_t skipped = recorder_->skipped_bad_velocity();
   result.step = session_->Step(input);
-  result.not_recorded = recorder_->skipped_non_finite() > skipped;
+  result.not_recorded = recorder_->skipped_bad_velocity() > skipped;
   result.stop_no_cell = result.step.driver == Driver::kRobot &&
                         result.step.decision->source == PolicyDecision::Source::kStopNoCell;
   if (explainer_ && result.step.decision) {

@@ -15,12 +15,14 @@ LogRecorder::LogRecorder(const std::string& path, bool overwrite,
     throw std::runtime_error(path + ": log exists; choose another ~log or set ~overwrite_log");
   }
   writer_ = std::make_unique<ScanLogWriter>(path);  // throws naming the path
-  if (live_model) learner_ = std::make_unique<Learner>(std::move(live_model));
+  if (live_model) {
+    learner_ = std::make_unique<SessionLearner>(Model(std::move(live_model)), path, SessionTotals::kRecordOrder);
+  }
 }
 
 void LogRecorder::Record(const RecordedStep& step) {
-  if (!std::isfinite(step.velocities.trans_mm_s) || !std::isfinite(step.velocities.rot_deg_s)) {
-    ++skipped_non_finite_;
+  if (!VelocityProblem(step.velocities.trans_mm_s, step.velocities.rot_deg_s).empty()) {
+    ++skipped_bad_velocity_;
     return;
   }
   ScanLogRecord record;
@@ -35,7 +37,7 @@ void LogRecorder::Record(const RecordedStep& step) {
   writer_->Write(record);
   ++records_;
   if (learner_) {
-    learner_->Add(record.scan, live_context_.Next(record), record.trans_mm_s, record.rot_deg_s);
+    learner_->Add(record, live_context_.Next(record));
   }
 }
 

@@ -44,7 +44,7 @@ struct ImitationStep {
   std::optional<std::string> explanation;  // run mode: when it changed since the last scan
   bool waiting_for_odometry = false;       // run mode, a model that needs odometry has none yet
   bool recording_zero_velocities = false;  // learn mode from odom, none came yet
-  bool not_recorded = false;               // a non-finite velocity kept the scan out of the log
+  bool not_recorded = false;               // a non-finite or absurd velocity kept the scan out of the log
   bool stop_no_cell = false;               // the robot drives and the scan has no cell
 };
 

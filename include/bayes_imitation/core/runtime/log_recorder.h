@@ -8,7 +8,7 @@
 
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
-#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/learning/session_learner.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/io/scan_log.h"
 
@@ -18,8 +18,9 @@ namespace bayes_imitation {
 // corrections logs): scan ids from 1, times from the first record, odometry
 // as robotGlobal, each record flushed (Ctrl-C or a crash loses nothing
 // written). Optionally learns each record live into a table (rviz shows its
-// statistics) with the context the log itself gives (LogContext), so the
-// table equals what `learn` makes of the file.
+// statistics) on the one learning path (SessionLearner, record order) with
+// the context the log itself gives (LogContext), so the table holds what
+// `learn` makes of the file (up to rounding: `learn` merges per segment).
 class LogRecorder : public StepRecorderInterface {
  public:
   // Throws std::runtime_error naming the path when the file exists, is not
@@ -28,11 +29,12 @@ class LogRecorder : public StepRecorderInterface {
   LogRecorder(const std::string& path, bool overwrite,
               std::shared_ptr<const FeatureModelInterface> live_model = nullptr);
 
-  // Records with non-finite velocities are not written (counted).
+  // Records whose velocities are non-finite or beyond any robot (the limits
+  // `learn` refuses, VelocityProblem) are not written (counted).
   void Record(const RecordedStep& step) override;
 
   int64_t records() const { return records_; }
-  int64_t skipped_non_finite() const { return skipped_non_finite_; }
+  int64_t skipped_bad_velocity() const { return skipped_bad_velocity_; }
   // The live table; null without a live model.
   const CellTable* live_table() const { return learner_ ? &learner_->table() : nullptr; }
   const std::string& path() const { return path_; }
@@ -40,11 +42,11 @@ class LogRecorder : public StepRecorderInterface {
  private:
   std::string path_;
   std::unique_ptr<ScanLogWriter> writer_;
-  std::unique_ptr<Learner> learner_;
+  std::unique_ptr<SessionLearner> learner_;
   LogContext live_context_;
   std::optional<double> first_s_;
   int64_t records_ = 0;
-  int64_t skipped_non_finite_ = 0;
+  int64_t skipped_bad_velocity_ = 0;
 };
 
 }  // namespace bayes_imitation
