@@ -33,20 +33,18 @@ int main(int argc, char** argv) {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
 
-  std::string model_name;
-  std::shared_ptr<const bayes_imitation::FeatureModelInterface> model;
-  try {
+  std::string model_name;  // as given (an alias stays an alias in the log)
+  const auto read = bayes_imitation::ReadNodeOptions("cell_node", [&] {
     const bayes_imitation::ParamReader params(private_node);
     model_name = params.String("feature_model", "paper");
     try {
-      model = bayes_imitation::CreateFeatureModel(model_name);
+      return bayes_imitation::CreateFeatureModel(model_name);
     } catch (const bayes_imitation::UnknownFeatureModelError& e) {
       params.Fail("feature_model", e.what());
     }
-  } catch (const bayes_imitation::ParameterError& e) {
-    ROS_FATAL("cell_node: %s", e.what());
-    return bayes_imitation::kBadParameterExit;
-  }
+  });
+  if (!read) return bayes_imitation::kBadParameterExit;
+  const std::shared_ptr<const bayes_imitation::FeatureModelInterface> model = *read;
   ROS_INFO("cell_node: feature_model=%s (%d cells)", model_name.c_str(), model->CellCount());
 
   ros::Publisher cell_pub = node.advertise<std_msgs::Int32>("cell", 10);

@@ -164,15 +164,13 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, RequestStop);
   // Kept for the whole run: when the last NodeHandle dies roscpp shuts down, and rosconsole with it.
   ros::NodeHandle private_node_handle("~");
-  ImitationOptions options;
+  const auto read = ReadNodeOptions("imitation_node", [&] { return ReadImitationOptions(private_node_handle); });
+  if (!read) return kBadParameterExit;
+  const ImitationOptions& options = *read;
+  ROS_INFO_STREAM("imitation_node options:\n" << ToString(options));
   std::unique_ptr<ImitationNode> node;
   try {
-    options = ReadImitationOptions(private_node_handle);
-    ROS_INFO_STREAM("imitation_node options:\n" << ToString(options));
     node = std::make_unique<ImitationNode>(options, ros::NodeHandle());
-  } catch (const ParameterError& e) {
-    ROS_FATAL("imitation_node: %s", e.what());
-    return kBadParameterExit;
   } catch (const std::exception& e) {
     ROS_FATAL("imitation_node: %s", e.what());
     return 1;

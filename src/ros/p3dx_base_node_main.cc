@@ -38,14 +38,11 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "p3dx_base_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  bayes_imitation::P3dxNodeOptions options;
   bayes_imitation::arcos::ArcosParams params;
-  try {
-    options = bayes_imitation::ReadP3dxNodeOptions(pnh, DefaultRobotFile(), &params);
-  } catch (const bayes_imitation::ParameterError& e) {
-    ROS_FATAL("p3dx_base_node: %s", e.what());
-    return bayes_imitation::kBadParameterExit;
-  }
+  const auto read = bayes_imitation::ReadNodeOptions(
+      "p3dx_base_node", [&] { return bayes_imitation::ReadP3dxNodeOptions(pnh, DefaultRobotFile(), &params); });
+  if (!read) return bayes_imitation::kBadParameterExit;
+  const bayes_imitation::P3dxNodeOptions& options = *read;
   const auto& d = options.driver;
   ROS_INFO(
       "p3dx_base_node: port %s, baud %d, cmd_vel_timeout %.2f, robot_file %s (max %.0f mm/s, "

@@ -22,15 +22,11 @@ int main(int argc, char** argv) {
   if (bayes_imitation::PrintUsageIfAsked(argc, argv, kUsage)) return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh;
-  bayes_imitation::SimNodeOptions options;
+  const auto options =
+      bayes_imitation::ReadNodeOptions("sim_node", [] { return bayes_imitation::ReadSimNodeOptions(ros::NodeHandle("~")); });
+  if (!options) return bayes_imitation::kBadParameterExit;
   try {
-    options = bayes_imitation::ReadSimNodeOptions(ros::NodeHandle("~"));
-  } catch (const bayes_imitation::ParameterError& e) {
-    ROS_FATAL("sim_node: %s", e.what());
-    return bayes_imitation::kBadParameterExit;
-  }
-  try {
-    bayes_imitation::SimNode node(nh, options);
+    bayes_imitation::SimNode node(nh, *options);
     node.Run();
   } catch (const std::exception& e) {
     // World and robot errors name the file, line and field.

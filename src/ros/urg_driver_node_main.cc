@@ -27,13 +27,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "urg_driver_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  bayes_imitation::UrgNodeOptions options;
-  try {
-    options = bayes_imitation::ReadUrgNodeOptions(pnh);
-  } catch (const bayes_imitation::ParameterError& e) {
-    ROS_FATAL("urg_driver_node: %s", e.what());
-    return bayes_imitation::kBadParameterExit;
-  }
+  const auto read = bayes_imitation::ReadNodeOptions("urg_driver_node", [&] { return bayes_imitation::ReadUrgNodeOptions(pnh); });
+  if (!read) return bayes_imitation::kBadParameterExit;
+  const bayes_imitation::UrgNodeOptions& options = *read;
   const auto& d = options.driver;
   ROS_INFO(
       "urg_driver_node: serial_port %s, serial_baud %d, frame_id %s, angle_min %.4f, "

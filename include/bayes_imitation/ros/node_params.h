@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <ros/console.h>
 #include <ros/node_handle.h>
 
 namespace bayes_imitation {
@@ -62,6 +63,19 @@ class ParamReader {
 
   ros::NodeHandle nh_;
 };
+
+// A node's options as `read` gives them (it throws ParameterError), or
+// nullopt after logging "NODE: message" (ROS_FATAL); the node then exits with
+// kBadParameterExit. One way for every node's main().
+template <typename Read>
+auto ReadNodeOptions(const char* node, Read read) -> std::optional<decltype(read())> {
+  try {
+    return read();
+  } catch (const ParameterError& e) {
+    ROS_FATAL("%s: %s", node, e.what());
+    return std::nullopt;
+  }
+}
 
 }  // namespace bayes_imitation
 
