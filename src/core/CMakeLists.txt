@@ -13,8 +13,16 @@ add_library(bayes_imitation_core SHARED
   features/mixture_feature_model.cc
   features/paper_feature_model.cc
   features/phase_feature_model.cc
+  features/place_feature_model.cc
   features/scan_resampling.cc
   features/side_weighted_feature_model.cc
+  # localisation/: where the robot is in a map learned from the teaching
+  # (likelihood field, particle filter, map builder, run-time localiser)
+  localisation/likelihood_field.cc
+  localisation/particle_filter.cc
+  localisation/place_localiser.cc
+  localisation/place_map.cc
+  localisation/place_mapper.cc
   # learning/: the CPT (Welford accumulators per cell), learning and provenance
   learning/cell_table.cc
   learning/learn_from_source.cc

@@ -82,7 +82,8 @@ class TeachingSession {
       policy_options.fallback = options_.fallback;
       policy_options.backoff_min_samples = options_.backoff_min_samples;
       policy_options.seed = MixSeed(options_.seed, 1000003 + episode);
-      policy = std::make_unique<Policy>(features_, learner_->table(), policy_options);
+      // The feature model with what it learned so far beside the CPT (a map).
+      policy = std::make_unique<Policy>(learner_->features(), learner_->table(), policy_options);
       ++stats_.autonomous_runs;
     } else {
       ++stats_.demonstrations;
@@ -115,6 +116,7 @@ class TeachingSession {
         const double t = sim.time_s();
         episode_end_s_ = t;
         const Pose2D pose = sim.TruePose();
+        true_pose_ = pose;
         tracker.Update(pose);
         if (!operator_driving) {
           stats_.autonomous_s += scan_period_s;
@@ -190,11 +192,12 @@ class TeachingSession {
       log_->Write(record);
     }
     if (!learner_->Add(record.scan, step.context, record.trans_mm_s, record.rot_deg_s)) ++stats_.skipped_no_cell;
+    learner_->ObserveTruth(true_pose_);  // the simulator knows where the taught frame lies in the world
     ++stats_.operator_samples;
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;
     const size_t next = snapshots_.size();
     if (next < options_.budgets_min.size() && stats_.operator_s >= options_.budgets_min[next] * 60.0 - 1e-9) {
-      TeachingSnapshot snapshot{options_.budgets_min[next], Model(features_), {}};
+      TeachingSnapshot snapshot{options_.budgets_min[next], Model(learner_->features()), {}};
       snapshot.model.table = learner_->table();
       ModelInput input;
       input.path = options_.log_path.empty() ? "scripted operator (not logged)" : options_.log_path;
@@ -218,6 +221,7 @@ class TeachingSession {
   int64_t logged_ = 0;
   double session_time_s_ = 0.0;
   double episode_end_s_ = 0.0;
+  Pose2D true_pose_;  // of the scan being handled
 };
 
 }  // namespace

@@ -199,8 +199,8 @@ TEST_F(ModelFileTest, ValidationNamesLineAndField) {
   struct Case {
     std::string prefix, replacement, field, message;
   } cases[] = {
-      {"format_version:", "format_version: 4", "format_version", "unsupported version 4"},
-      {"format_version:", "format_version: 0", "format_version", "this build reads 1..3"},
+      {"format_version:", "format_version: 5", "format_version", "unsupported version 5"},
+      {"format_version:", "format_version: 0", "format_version", "this build reads 1..4"},
       {"format_version:", "format_version: x", "format_version", "not an integer"},
       {"  name: paper", "  name: fancy", "feature_model.name", "unknown feature model 'fancy'"},
       {"  cell_count:", "  cell_count: 179", "feature_model.cell_count", "179 cells"},

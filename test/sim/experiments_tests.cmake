@@ -2,6 +2,7 @@
 set(_experiments_tests
   clearance_test
   evaluation_test
+  place_localisation_test
   route_test
   scripted_operator_test
   trial_monitor_test

@@ -3,6 +3,7 @@
 #include "bayes_imitation/core/features/feature_model.h"
 
 #include <cstdlib>
+#include <stdexcept>
 #include <utility>
 
 #include "bayes_imitation/core/learning/cell_table.h"
@@ -29,6 +30,11 @@ class StatelessTracker : public CellTrackerInterface {
 std::unique_ptr<CellTrackerInterface> FeatureModelInterface::NewTracker(const CellTable& table) const {
   (void)table;
   return std::make_unique<StatelessTracker>(*this);
+}
+
+std::shared_ptr<const FeatureModelInterface> FeatureModelInterface::WithLearnedText(const std::string& text) const {
+  (void)text;
+  throw std::invalid_argument("feature model '" + Name() + "' learns nothing beside its cells");
 }
 
 bool FeatureModelInterface::NearerCell(int cell, int x, int y) const {

@@ -123,7 +123,7 @@ Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable tab
   } else {
     used_cell_ = ResolveFallback(*model_, table_, options_.fallback);
   }
-  tracker_ = model_->NewTracker(table_);
+  tracker_ = model_->NewTracker(table_, options_.seed);
 }
 
 std::optional<int> Policy::CellUsedFor(int cell) const {

@@ -47,9 +47,10 @@ std::string EmitModel(const Model& model) {
   out.SetDoublePrecision(17);  // "%.17g": a load gives back the same bits
   out << YAML::Comment("bayes_imitation model: the learned CPT (docs/models.md)");
   out << YAML::BeginMap;
-  const bool sparse = model.table.CellCount() > kDenseCellLimit;
+  const std::string learned = model.features().LearnedText();
+  const bool sparse = model.table.CellCount() > kDenseCellLimit || !learned.empty();
   out << YAML::Key << "format_version" << YAML::Value
-      << (sparse ? kModelFormatVersion : kDenseModelFormatVersion);
+      << (!learned.empty() ? kModelFormatVersion : sparse ? kSparseModelFormatVersion : kDenseModelFormatVersion);
   out << YAML::Key << "feature_model" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << model.feature_model_name();
   out << YAML::Key << "cell_count" << YAML::Value << model.table.CellCount();
@@ -57,7 +58,9 @@ std::string EmitModel(const Model& model) {
   for (const auto& [name, value] : model.features().Parameters()) {
     out << YAML::Key << name << YAML::Value << value;
   }
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap;
+  if (!learned.empty()) out << YAML::Key << "learned" << YAML::Value << YAML::Literal << learned;
+  out << YAML::EndMap;
   out << YAML::Key << "units" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "translation" << YAML::Value << kTranslationUnit;
   out << YAML::Key << "rotation" << YAML::Value << kRotationUnit;
@@ -250,7 +253,11 @@ class ModelReader {
     }
     const YAML::Node feature = Require(root, "feature_model", "");
     ExpectMap(feature, "feature_model");
-    CheckKeys(feature, "feature_model.", {"name", "cell_count", "parameters"});
+    if (version >= 4) {
+      CheckKeys(feature, "feature_model.", {"name", "cell_count", "parameters", "learned"});
+    } else {
+      CheckKeys(feature, "feature_model.", {"name", "cell_count", "parameters"});
+    }
     const YAML::Node name_node = Require(feature, "name", "feature_model.");
     const std::string name = String(name_node, "feature_model.name");
     // A registered name or alias (files of older builds may hold "side").
@@ -267,6 +274,14 @@ class ModelReader {
                std::to_string(model.features().CellCount()));
     }
     ReadParameters(Require(feature, "parameters", "feature_model."), model.features());
+    if (const YAML::Node learned = feature["learned"]) {
+      const std::string text = String(learned, "feature_model.learned");
+      try {
+        model.SetLearnedFeatures(model.features().WithLearnedText(text));
+      } catch (const std::invalid_argument& e) {
+        Fail(learned, "feature_model.learned", e.what());
+      }
+    }
 
     const YAML::Node units = Require(root, "units", "");
     ExpectMap(units, "units");

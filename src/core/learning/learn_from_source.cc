@@ -90,6 +90,9 @@ const ModelInput& LearnSession(RecordSourceInterface* source, Model* model,
   ScanLogRecord record;
   int64_t records = 0;
   LogContext context(options.gap_s);
+  // Models that learn beside the CPT (place: a map) go on from what the
+  // model learned so far.
+  const std::unique_ptr<FeatureLearnerInterface> feature_learner = feature_model.NewFeatureLearner();
   while (source->Next(&record)) {
     // Sources other than the log reader (a rosbag, a node) may pass anything.
     const std::string problem = VelocityProblem(record.trans_mm_s, record.rot_deg_s);
@@ -110,7 +113,8 @@ const ModelInput& LearnSession(RecordSourceInterface* source, Model* model,
     segment.end_s = record.time_s;
     ++segment.records;
     const std::optional<int> cell =
-        LearningCell(feature_model, record.scan, step_context, {record.trans_mm_s, record.rot_deg_s});
+        LearningCell(feature_model, feature_learner.get(), record.scan, step_context,
+                     {record.trans_mm_s, record.rot_deg_s});
     if (cell) {
       CellStats& stats = segment_cells[static_cast<size_t>(*cell)];
       ContributionRange& range = segment_ranges[static_cast<size_t>(*cell)];
@@ -147,6 +151,7 @@ const ModelInput& LearnSession(RecordSourceInterface* source, Model* model,
                      std::tie(b.cell, b.session, b.segment);
             });
   RecomputeTotals(&updated, touched);
+  if (feature_learner) updated.SetLearnedFeatures(feature_learner->Learned());
   updated.next_session_id = input.session + 1;
   updated.inputs.push_back(std::move(input));
   *model = std::move(updated);

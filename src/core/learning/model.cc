@@ -18,6 +18,13 @@ const std::shared_ptr<const FeatureModelInterface>& Checked(const std::shared_pt
 Model::Model(std::shared_ptr<const FeatureModelInterface> features)
     : table(Checked(features)->CellCount()), features_(std::move(features)) {}
 
+void Model::SetLearnedFeatures(std::shared_ptr<const FeatureModelInterface> features) {
+  if (!features || !SameFeatureModel(*features, *features_)) {
+    throw std::invalid_argument("the learned feature model is not the model's own '" + features_->Name() + "'");
+  }
+  features_ = std::move(features);
+}
+
 Model Model::Named(const std::string& name) { return Model(CreateFeatureModel(name)); }
 
 }  // namespace bayes_imitation

@@ -1,6 +1,7 @@
 #ifndef BAYES_IMITATION_CORE_FEATURES_FEATURE_MODEL_H_
 #define BAYES_IMITATION_CORE_FEATURES_FEATURE_MODEL_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@ namespace bayes_imitation {
 class CellTable;
 class CellTrackerInterface;
 class ConeViewInterface;
+class FeatureLearnerInterface;
 
 // A fixed constant that defines a model's cells (e.g. the paper's 6 cones).
 // The model file writes a model's parameters under feature_model.parameters
@@ -79,6 +81,28 @@ class FeatureModelInterface {
   // Models with a hidden state (phase) return one that filters it using the
   // learned `table` (which must outlive the tracker).
   virtual std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const;
+  // The same with a seed for trackers that draw random numbers (a particle
+  // filter); the policy passes its own, so a run is reproducible per seed.
+  // Default: NewTracker(table).
+  virtual std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table, uint64_t seed) const {
+    (void)seed;
+    return NewTracker(table);
+  }
+
+  // --- Models that learn more than the CPT from the taught steps (place:
+  // --- a map of the taught world). A model is still one immutable object:
+  // --- what it learned lives in a new instance that Learned() returns.
+
+  // A learning pass over taught steps, in order; nullptr (the default) when
+  // the cell of a taught step is Cell(scan, context).
+  virtual std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const { return nullptr; }
+  // What the model learned beside the CPT, as text for the model file; ""
+  // (the default) when nothing.
+  virtual std::string LearnedText() const { return ""; }
+  // The same model with the state of a LearnedText() read back. Throws
+  // std::invalid_argument naming the problem (the default: this model
+  // learns nothing beside the CPT).
+  virtual std::shared_ptr<const FeatureModelInterface> WithLearnedText(const std::string& text) const;
 
   // The constants the model file writes and checks on load. Default: none.
   virtual std::vector<FeatureModelParameter> Parameters() const { return {}; }
@@ -106,6 +130,22 @@ class CellTrackerInterface {
   // A localising model's belief about the robot's place after the last
   // Update; nullopt for models that do not localise.
   virtual std::optional<PlaceEstimate> Place() const { return std::nullopt; }
+};
+
+// One learning pass of a model that learns beside the CPT (NewFeatureLearner).
+class FeatureLearnerInterface {
+ public:
+  virtual ~FeatureLearnerInterface() = default;
+  // The cell of the next taught step (the first cell of a mixture's group),
+  // or nullopt; the pass may learn from the step.
+  virtual std::optional<int> Cell(const Scan& scan, const StepContext& context) = 0;
+  // The true world pose of the step just passed to Cell, where it is known
+  // (simulator teaching): lets the model record where its learned frame lies
+  // in the world. Default: ignored.
+  virtual void ObserveTruth(const Pose2D& world_pose) { (void)world_pose; }
+  // The feature model with what was learned so far: same name, cells and
+  // parameters as the one that started the pass.
+  virtual std::shared_ptr<const FeatureModelInterface> Learned() const = 0;
 };
 
 // Whether two instances are the same model: same registered name, cell

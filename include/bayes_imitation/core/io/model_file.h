@@ -18,7 +18,10 @@ namespace bayes_imitation {
 // ascending order): written for models of more than kDenseCellLimit cells
 // (config's 23040), so their files hold what was taught, not every cell. A
 // paper model is still written as version 2, cell by cell.
-constexpr int kModelFormatVersion = 3;
+constexpr int kModelFormatVersion = 4;
+// Version 4 only adds feature_model.learned (what a model such as place
+// learns beside the CPT); files without it are still written as 3 (or 2).
+constexpr int kSparseModelFormatVersion = 3;
 constexpr int kDenseModelFormatVersion = 2;
 constexpr int kOldestModelFormatVersion = 1;
 constexpr int kDenseCellLimit = 1024;

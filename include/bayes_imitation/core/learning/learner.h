@@ -14,6 +14,10 @@ namespace bayes_imitation {
 // of its velocities for a mixture model; nullopt when the scan has no cell.
 std::optional<int> LearningCell(const FeatureModelInterface& model, const Scan& scan,
                                 const StepContext& context, const Velocities& taught);
+// The same for a model that learns beside the CPT: the cell comes from its
+// learning pass `learner` (NewFeatureLearner), which may learn from the step.
+std::optional<int> LearningCell(const FeatureModelInterface& model, FeatureLearnerInterface* learner,
+                                const Scan& scan, const StepContext& context, const Velocities& taught);
 
 // Learning phase of the paper: each (scan, velocities) sample goes into the
 // accumulators of the scan's cell. Works with any feature model.
@@ -31,7 +35,14 @@ class Learner {
   // mixture model to the component its velocities belong to.
   bool Add(const Scan& scan, const StepContext& context, double trans_mm_s, double rot_deg_s);
 
+  // The true world pose of the sample just added (simulator teaching), for
+  // models that record where their learned frame lies in the world.
+  void ObserveTruth(const Pose2D& world_pose);
+
   const FeatureModelInterface& model() const { return *model_; }
+  // The feature model with what it learned beside the CPT so far (the place
+  // model's map); the one given for models that learn nothing else.
+  std::shared_ptr<const FeatureModelInterface> features() const;
   const CellTable& table() const { return table_; }
   // Samples that went into the table.
   int64_t added() const { return added_; }
@@ -40,6 +51,7 @@ class Learner {
 
  private:
   std::shared_ptr<const FeatureModelInterface> model_;
+  std::unique_ptr<FeatureLearnerInterface> feature_learner_;  // null: the cell is model_->Cell
   CellTable table_;
   int64_t added_ = 0;
   int64_t skipped_no_cell_ = 0;

@@ -70,6 +70,11 @@ class Model {
 
   const FeatureModelInterface& features() const { return *features_; }
   const std::shared_ptr<const FeatureModelInterface>& shared_features() const { return features_; }
+  // Replaces the feature model by the same model with more learned beside
+  // the CPT (FeatureLearnerInterface::Learned, a model file's learned
+  // section). Throws std::invalid_argument when `features` is null or not
+  // SameFeatureModel as the current one.
+  void SetLearnedFeatures(std::shared_ptr<const FeatureModelInterface> features);
   // The registered name of its feature model, as model files store it.
   std::string feature_model_name() const { return features_->Name(); }
 

@@ -1,0 +1,89 @@
+#ifndef BAYES_IMITATION_CORE_LOCALISATION_PLACE_MAPPER_H_
+#define BAYES_IMITATION_CORE_LOCALISATION_PLACE_MAPPER_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/localisation/particle_filter.h"
+#include "bayes_imitation/core/localisation/place_map.h"
+
+namespace bayes_imitation {
+namespace localisation {
+
+// Builds the map of the taught world from the taught steps, in order
+// (docs/models.md, "place"). The first taught step fixes the taught frame:
+// its odometry frame. Every step is localised in the map so far by a
+// particle filter on the odometry increments and added to it, so the map
+// corrects the odometry's drift as it grows. A new run (its run clock
+// starts again), whose odometry may start anywhere, is localised first from
+// three priors: where the last run's odometry says it is, where taught runs
+// began, and the taught poses; its steps get no place, and add nothing to
+// the map, until the filter has converged.
+class PlaceMapper {
+ public:
+  // Convergence of a new run: the mode cluster this tight, this heavy, and
+  // the scan this well explained (mean per-beam likelihood).
+  static constexpr double kConvergedMm = 80.0;
+  static constexpr double kConvergedDeg = 5.0;
+  static constexpr double kConvergedWeight = 0.8;
+  static constexpr double kConvergedLikelihood = 0.8;
+  static constexpr int kMinLocalisingSteps = 5;
+  // While localising the cloud is roughened by this much per scan.
+  static constexpr double kRoughenMm = 15.0;
+  static constexpr double kRoughenDeg = 1.5;
+  // A localised run adds its scans to the map only after this many steps
+  // and only scans the map already explains this well (a wrong place would
+  // otherwise write itself into the map and then match it), except the
+  // first run, which makes the map.
+  static constexpr int kSettleSteps = 20;
+  static constexpr double kInsertLikelihood = 0.7;
+  // Lost while tracking: the scan explained this badly this many steps running.
+  static constexpr double kLostLikelihood = 0.15;
+  static constexpr int kLostSteps = 10;
+
+  // `laser_x_mm`: the laser's position forward of the base's centre.
+  explicit PlaceMapper(PlaceMap initial = PlaceMap(), double laser_x_mm = 0.0, uint64_t seed = 1);
+  PlaceMapper(const PlaceMapper&) = delete;
+  PlaceMapper& operator=(const PlaceMapper&) = delete;
+
+  // One taught step: its place in the taught frame, or nullopt (no odometry,
+  // or its run is not localised yet).
+  std::optional<Pose2D> Observe(const Scan& scan, const StepContext& context);
+  // The true world pose of the step just observed (simulator teaching):
+  // fixes the map's anchor (world = anchor o place) at the first localised step.
+  void ObserveTruth(const Pose2D& world_pose);
+
+  const PlaceMap& map() const { return *map_; }
+  // Changes whenever the map does.
+  int64_t version() const { return version_; }
+  bool tracking() const { return tracking_; }
+  const ParticleFilter& filter() const { return filter_; }
+
+ private:
+  void StartLocalising(const Pose2D& odometry, bool run_start);
+  void Insert(const Scan& scan, const Pose2D& pose);
+
+  std::unique_ptr<PlaceMap> map_;  // on the heap: the filter points into it
+  ParticleFilter filter_;
+  std::optional<Pose2D> last_odometry_;
+  std::optional<Pose2D> last_place_;  // of the last localised step
+  std::optional<double> last_run_time_s_;
+  bool tracking_ = false;
+  bool placed_last_ = false;
+  bool localising_run_start_ = false;
+  int localising_steps_ = 0;
+  int tracked_steps_ = 0;
+  bool first_run_ = false;
+  int bad_steps_ = 0;
+  int64_t version_ = 0;
+  double laser_x_mm_;
+};
+
+}  // namespace localisation
+}  // namespace bayes_imitation
+
+#endif  // BAYES_IMITATION_CORE_LOCALISATION_PLACE_MAPPER_H_

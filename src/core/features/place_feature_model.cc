@@ -1,0 +1,181 @@
+#include "bayes_imitation/core/features/place_feature_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/localisation/place_localiser.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
+#include "bayes_imitation/core/localisation/pose_math.h"
+
+namespace bayes_imitation {
+namespace {
+
+using localisation::PlaceMap;
+
+localisation::FilterOptions RunFilterOptions() {
+  localisation::FilterOptions o;
+  o.laser_x_mm = PlaceFeatureModel::kLaserXMm;
+  return o;
+}
+
+// Tracks the place of one run and turns each step into a cell.
+class PlaceTracker : public CellTrackerInterface {
+ public:
+  PlaceTracker(std::shared_ptr<const PlaceMap> map, uint64_t seed)
+      : localiser_(std::move(map), RunFilterOptions(), seed) {}
+
+  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
+    // The filter sees every scan, also those without a paper cell.
+    const std::optional<localisation::FilterEstimate> e = localiser_.Update(scan, context.odometry);
+    estimate_ = e;
+    if (!e) return std::nullopt;
+    const std::optional<int> paper = paper_.Cell(scan);
+    if (!paper) return std::nullopt;
+    return PlaceFeatureModel::PlaceCell(localiser_.map(), e->pose, *paper);
+  }
+
+  std::string Describe() const override {
+    if (!estimate_) return "place unknown";
+    std::ostringstream out;
+    out.precision(0);
+    out << std::fixed << "place (" << estimate_->pose.x_mm << ", " << estimate_->pose.y_mm << " mm, "
+        << estimate_->pose.theta_deg << " deg) +-" << estimate_->spread_mm << " mm "
+        << estimate_->spread_deg << " deg";
+    return out.str();
+  }
+
+  std::optional<PlaceEstimate> Place() const override {
+    if (!estimate_) return std::nullopt;
+    PlaceEstimate p;
+    p.pose = estimate_->pose;
+    p.spread_mm = estimate_->spread_mm;
+    p.spread_deg = estimate_->spread_deg;
+    if (localiser_.map().anchor) p.world = localisation::Compose(*localiser_.map().anchor, p.pose);
+    return p;
+  }
+
+ private:
+  PaperFeatureModel paper_;
+  localisation::PlaceLocaliser localiser_;
+  std::optional<localisation::FilterEstimate> estimate_;
+};
+
+// One learning pass: localises each taught step in the map it builds.
+class PlaceLearner : public FeatureLearnerInterface {
+ public:
+  explicit PlaceLearner(const PlaceMap& start) : mapper_(start, PlaceFeatureModel::kLaserXMm) {}
+
+  std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
+    const std::optional<Pose2D> place = mapper_.Observe(scan, context);
+    if (!place) return std::nullopt;
+    const std::optional<int> paper = paper_.Cell(scan);
+    if (!paper) return std::nullopt;
+    return PlaceFeatureModel::PlaceCell(mapper_.map(), *place, *paper);
+  }
+
+  void ObserveTruth(const Pose2D& world_pose) override { mapper_.ObserveTruth(world_pose); }
+
+  std::shared_ptr<const FeatureModelInterface> Learned() const override {
+    // A new instance (with a copy of the map) only when the map changed.
+    if (!learned_ || learned_version_ != mapper_.version()) {
+      learned_ = std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(mapper_.map()));
+      learned_version_ = mapper_.version();
+    }
+    return learned_;
+  }
+
+ private:
+  PaperFeatureModel paper_;
+  localisation::PlaceMapper mapper_;
+  mutable std::shared_ptr<const FeatureModelInterface> learned_;
+  mutable int64_t learned_version_ = -1;
+};
+
+}  // namespace
+
+PlaceFeatureModel::PlaceFeatureModel() : map_(std::make_shared<PlaceMap>()) {}
+
+PlaceFeatureModel::PlaceFeatureModel(std::shared_ptr<const PlaceMap> map) : map_(std::move(map)) {
+  if (!map_) throw std::invalid_argument("place feature model needs a map");
+}
+
+int PlaceFeatureModel::HeadingBin(double relative_deg) {
+  const double rel = localisation::NormalizeDeg(relative_deg);
+  const long k = std::lround(rel / kHeadingBinDeg);
+  return static_cast<int>(std::clamp(k, -2L, 2L)) + 2;
+}
+
+std::optional<int> PlaceFeatureModel::PlaceCell(const PlaceMap& map, const Pose2D& place, int paper_cell) {
+  const int node = map.NearestNode(place);
+  if (node < 0) return std::nullopt;
+  const int h = HeadingBin(place.theta_deg - map.nodes[static_cast<size_t>(node)].theta_deg);
+  return kPlaceBins * paper_cell + kHeadings * node + h;
+}
+
+std::optional<int> PlaceFeatureModel::Cell(const Scan& scan) const {
+  (void)scan;
+  return std::nullopt;
+}
+
+std::optional<int> PlaceFeatureModel::Cell(const Scan& scan, const StepContext& context) const {
+  (void)scan;
+  (void)context;
+  return std::nullopt;
+}
+
+std::string PlaceFeatureModel::DescribeCell(int cell) const {
+  std::ostringstream out;
+  if (cell < 0 || cell >= kCells) {
+    out << "invalid cell " << cell;
+    return out.str();
+  }
+  static const char* const kHeadingNames[kHeadings] = {"<= -60", "-60..-20", "-20..20", "20..60", ">= 60"};
+  const int bin = cell % kPlaceBins, node = bin / kHeadings, h = bin % kHeadings;
+  out << paper_->DescribeCell(CoarseCell(cell)) << " | place node " << node;
+  if (node < static_cast<int>(map_->nodes.size())) {
+    const Pose2D& n = map_->nodes[static_cast<size_t>(node)];
+    out.precision(0);
+    out << std::fixed << " at (" << n.x_mm << ", " << n.y_mm << " mm, " << n.theta_deg << " deg)";
+  }
+  out << ", heading " << kHeadingNames[h];
+  return out.str();
+}
+
+std::unique_ptr<CellTrackerInterface> PlaceFeatureModel::NewTracker(const CellTable& table) const {
+  return NewTracker(table, 0);
+}
+
+std::unique_ptr<CellTrackerInterface> PlaceFeatureModel::NewTracker(const CellTable& table, uint64_t seed) const {
+  (void)table;
+  // Apart from the policy's own generator, which draws from the same seed.
+  return std::make_unique<PlaceTracker>(map_, seed ^ 0x9e3779b97f4a7c15ULL);
+}
+
+std::unique_ptr<FeatureLearnerInterface> PlaceFeatureModel::NewFeatureLearner() const {
+  return std::make_unique<PlaceLearner>(*map_);
+}
+
+std::string PlaceFeatureModel::LearnedText() const {
+  if (map_->nodes.empty() && map_->field.empty()) return "";
+  return map_->ToText();
+}
+
+std::shared_ptr<const FeatureModelInterface> PlaceFeatureModel::WithLearnedText(const std::string& text) const {
+  return std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(PlaceMap::FromText(text)));
+}
+
+std::vector<FeatureModelParameter> PlaceFeatureModel::Parameters() const {
+  return {{"nodes", kNodes},
+          {"relative_headings", kHeadings},
+          {"heading_bin_deg", kHeadingBinDeg},
+          {"laser_x_mm", kLaserXMm}};
+}
+
+BAYES_IMITATION_REGISTER_FEATURE_MODEL(PlaceFeatureModel, "place", 7,
+                                       "the paper's cell x the place in a map learned from the laser = 115200 cells")
+
+}  // namespace bayes_imitation

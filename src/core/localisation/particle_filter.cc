@@ -1,0 +1,180 @@
+#include "bayes_imitation/core/localisation/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "bayes_imitation/core/localisation/pose_math.h"
+
+namespace bayes_imitation {
+namespace localisation {
+namespace {
+
+bool UsableRange(double r) { return std::isfinite(r) && r >= kMinValidRangeMm && r < kMaxRangeMm; }
+
+}  // namespace
+
+ParticleFilter::ParticleFilter(const LikelihoodField* field, const FilterOptions& options, uint64_t seed)
+    : field_(field), options_(options), rng_(seed) {
+  if (!field) throw std::invalid_argument("particle filter needs a map");
+  if (options.particles < 1 || options.beam_step < 1 || !(options.beam_temperature > 0)) {
+    throw std::invalid_argument("particle filter: particles, beam step and temperature must be positive");
+  }
+  for (int b = 0; b < kScanBeams; b += options.beam_step) {
+    beams_.push_back(b);
+    beam_cos_.push_back(std::cos(DegToRad(BeamAngleDeg(b))));
+    beam_sin_.push_back(std::sin(DegToRad(BeamAngleDeg(b))));
+  }
+  laser_x_mm_ = options.laser_x_mm;
+  particles_.assign(static_cast<size_t>(options.particles), Particle{Pose2D(), 1.0 / options.particles});
+}
+
+void ParticleFilter::Reset(const std::vector<Pose2D>& poses, bool jitter) {
+  if (poses.empty()) throw std::invalid_argument("particle filter: reset needs at least one pose");
+  const double w = 1.0 / static_cast<double>(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    Pose2D p = poses[i % poses.size()];
+    if (jitter) p = Move(p, Pose2D(), options_.prior_sd_mm * normal_(rng_), options_.prior_sd_mm * normal_(rng_),
+                         options_.prior_sd_deg * normal_(rng_));
+    particles_[i] = Particle{p, w};
+  }
+  w_slow_ = w_fast_ = 0.0;
+}
+
+Pose2D ParticleFilter::Move(const Pose2D& pose, const Pose2D& increment, double nx_mm, double ny_mm,
+                            double nt_deg) {
+  return Compose(pose, Pose2D{increment.x_mm + nx_mm, increment.y_mm + ny_mm, increment.theta_deg + nt_deg});
+}
+
+void ParticleFilter::Predict(const Pose2D& increment) {
+  const double l = std::hypot(increment.x_mm, increment.y_mm);
+  const double sd_xy = options_.min_xy_mm + options_.trans_noise * l;
+  const double sd_t = options_.min_deg + options_.rot_noise * std::fabs(increment.theta_deg) +
+                      options_.drift_noise_deg_per_mm * l;
+  for (Particle& p : particles_) {
+    p.pose = Move(p.pose, increment, sd_xy * normal_(rng_), sd_xy * normal_(rng_), sd_t * normal_(rng_));
+  }
+}
+
+double ParticleFilter::ScanLogWeight(const Pose2D& pose, const Scan& scan) const {
+  const double c = std::cos(DegToRad(pose.theta_deg)), s = std::sin(DegToRad(pose.theta_deg));
+  double sum = 0.0;
+  for (size_t k = 0; k < beams_.size(); ++k) {
+    const double r = scan.ranges_mm[static_cast<size_t>(beams_[k])];
+    if (!UsableRange(r)) continue;  // no echo, or an error code: no end point to score
+    const double bx = laser_x_mm_ + r * beam_cos_[k], by = r * beam_sin_[k];
+    sum += field_->LogLikelihood(pose.x_mm + c * bx - s * by, pose.y_mm + s * bx + c * by);
+  }
+  return sum / options_.beam_temperature;
+}
+
+void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors) {
+  int usable = 0;
+  for (int b : beams_) usable += UsableRange(scan.ranges_mm[static_cast<size_t>(b)]) ? 1 : 0;
+  if (usable == 0) return;  // nothing to weigh by
+  std::vector<double> log_w(particles_.size());
+  double max_log = -1e300, likelihood = 0.0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    log_w[i] = ScanLogWeight(particles_[i].pose, scan);
+    max_log = std::max(max_log, log_w[i]);
+    // exp(mean log p) per beam, averaged with the prior weights.
+    likelihood += particles_[i].weight * std::exp(log_w[i] * options_.beam_temperature / usable);
+  }
+  double total = 0.0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    particles_[i].weight *= std::exp(log_w[i] - max_log);
+    total += particles_[i].weight;
+  }
+  for (Particle& p : particles_) p.weight = total > 0 ? p.weight / total : 1.0 / particles_.size();
+  last_likelihood_ = likelihood;
+  if (w_slow_ == 0.0) {
+    w_slow_ = std::max(likelihood, options_.expected_likelihood);
+    w_fast_ = likelihood;
+  } else {
+    w_slow_ += options_.alpha_slow * (likelihood - w_slow_);
+    w_fast_ += options_.alpha_fast * (likelihood - w_fast_);
+  }
+  const double inject =
+      options_.recovery && !priors.empty() && w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
+  double sum_sq = 0.0;
+  for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
+  const double n_eff = 1.0 / sum_sq;
+  if (n_eff < 0.5 * static_cast<double>(particles_.size()) || inject > 0.0) Resample(priors, inject);
+}
+
+void ParticleFilter::Roughen(double sd_mm, double sd_deg) {
+  for (Particle& p : particles_) p.pose = Jitter(p.pose, sd_mm, sd_deg);
+}
+
+std::vector<int> ParticleFilter::LowVarianceSelect(const std::vector<double>& weights, double r) {
+  const size_t n = weights.size();
+  std::vector<int> out;
+  out.reserve(n);
+  if (n == 0) return out;
+  double c = weights[0];
+  size_t i = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double u = r + static_cast<double>(k) / static_cast<double>(n);
+    while (u > c && i + 1 < n) c += weights[++i];
+    out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+Pose2D ParticleFilter::DrawPrior(const std::vector<Pose2D>& priors) {
+  const size_t k = std::min(priors.size() - 1, static_cast<size_t>(uniform_(rng_) * priors.size()));
+  return Move(priors[k], Pose2D(), options_.prior_sd_mm * normal_(rng_), options_.prior_sd_mm * normal_(rng_),
+              options_.prior_sd_deg * normal_(rng_));
+}
+
+void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_probability) {
+  const size_t n = particles_.size();
+  std::vector<double> w(n);
+  for (size_t i = 0; i < n; ++i) w[i] = particles_[i].weight;
+  const std::vector<int> pick = LowVarianceSelect(w, uniform_(rng_) / static_cast<double>(n));
+  std::vector<Particle> next(n);
+  for (size_t k = 0; k < n; ++k) {
+    const bool inject = inject_probability > 0.0 && uniform_(rng_) < inject_probability;
+    next[k] = Particle{inject ? DrawPrior(priors) : particles_[static_cast<size_t>(pick[k])].pose, 1.0 / n};
+  }
+  particles_.swap(next);
+}
+
+FilterEstimate ParticleFilter::Estimate() const {
+  size_t best = 0;
+  for (size_t i = 1; i < particles_.size(); ++i) {
+    if (particles_[i].weight > particles_[best].weight) best = i;
+  }
+  const Pose2D mode = particles_[best].pose;
+  double w = 0, x = 0, y = 0, cs = 0, sn = 0;
+  for (const Particle& p : particles_) {
+    if (std::hypot(p.pose.x_mm - mode.x_mm, p.pose.y_mm - mode.y_mm) > options_.cluster_mm ||
+        std::fabs(NormalizeDeg(p.pose.theta_deg - mode.theta_deg)) > options_.cluster_deg) {
+      continue;
+    }
+    w += p.weight;
+    x += p.weight * p.pose.x_mm;
+    y += p.weight * p.pose.y_mm;
+    cs += p.weight * std::cos(DegToRad(p.pose.theta_deg));
+    sn += p.weight * std::sin(DegToRad(p.pose.theta_deg));
+  }
+  FilterEstimate e;
+  e.pose = {x / w, y / w, RadToDeg(std::atan2(sn, cs))};
+  double vxy = 0, vt = 0;
+  for (const Particle& p : particles_) {
+    const double dt = NormalizeDeg(p.pose.theta_deg - e.pose.theta_deg);
+    if (std::hypot(p.pose.x_mm - mode.x_mm, p.pose.y_mm - mode.y_mm) > options_.cluster_mm ||
+        std::fabs(NormalizeDeg(p.pose.theta_deg - mode.theta_deg)) > options_.cluster_deg) {
+      continue;
+    }
+    vxy += p.weight * (std::pow(p.pose.x_mm - e.pose.x_mm, 2) + std::pow(p.pose.y_mm - e.pose.y_mm, 2));
+    vt += p.weight * dt * dt;
+  }
+  e.spread_mm = std::sqrt(vxy / w);
+  e.spread_deg = std::sqrt(vt / w);
+  e.cluster_weight = w;
+  return e;
+}
+
+}  // namespace localisation
+}  // namespace bayes_imitation

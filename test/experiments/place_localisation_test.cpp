@@ -1,0 +1,186 @@
+// Closed-loop tests of the place model's localisation in the simulator, with
+// the odometry corrupted here as a real robot's is (zero at the run's start,
+// 2 % scale error, 1 deg/m heading drift): the map built from demonstrations
+// and the run-time filter must follow the truth.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/localisation/place_localiser.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
+#include "bayes_imitation/core/localisation/pose_math.h"
+#include "bayes_imitation/core/features/place_feature_model.h"
+#include "bayes_imitation/experiments/clearance.h"
+#include "bayes_imitation/experiments/route.h"
+#include "bayes_imitation/experiments/scripted_operator.h"
+#include "bayes_imitation/experiments/trial_monitor.h"
+#include "bayes_imitation/sim/simulator.h"
+#include "bayes_imitation/sim/world.h"
+
+namespace bayes_imitation {
+namespace experiments {
+namespace {
+
+using localisation::Between;
+using localisation::Compose;
+using localisation::NormalizeDeg;
+
+const std::string kSource = BAYES_IMITATION_SOURCE_DIR;
+
+// Odometry as RosAria's: zero at the run's start, the true increments with
+// a scale error and a heading drift per metre.
+class CorruptedOdometry {
+ public:
+  CorruptedOdometry(const Pose2D& start, double scale, double drift_deg_per_m)
+      : last_true_(start), scale_(scale), drift_(drift_deg_per_m) {}
+  Pose2D Update(const Pose2D& true_pose) {
+    const Pose2D inc = Between(last_true_, true_pose);
+    last_true_ = true_pose;
+    const double l = std::hypot(inc.x_mm, inc.y_mm);
+    odometry_ = Compose(odometry_, Pose2D{inc.x_mm * scale_, inc.y_mm * scale_, inc.theta_deg + drift_ * l / 1000.0});
+    return odometry_;
+  }
+  // Tells nothing of a kidnap: the next increment starts from here.
+  void Teleported(const Pose2D& true_pose) { last_true_ = true_pose; }
+
+ private:
+  Pose2D last_true_;
+  Pose2D odometry_;
+  double scale_, drift_;
+};
+
+struct Errors {
+  int steps = 0, placed = 0, within = 0;
+  void Add(const Pose2D& truth, const std::optional<Pose2D>& world) {
+    ++steps;
+    if (!world) return;
+    ++placed;
+    const double e = std::hypot(world->x_mm - truth.x_mm, world->y_mm - truth.y_mm);
+    const double h = std::fabs(NormalizeDeg(world->theta_deg - truth.theta_deg));
+    if (e <= 150.0 && h <= 10.0) ++within;
+  }
+  double share() const { return placed ? static_cast<double>(within) / placed : 0.0; }
+};
+
+// One operator drive along the world's route from `start`; `step` gets
+// (scan, context with the corrupted odometry, true pose) for every scan.
+template <typename StepFn>
+void Drive(const sim::WorldSpec& world, const Pose2D& start, uint64_t seed, StepFn step,
+           double kidnap_at_s = -1.0, Pose2D kidnap_to = Pose2D()) {
+  sim::SimOptions options;
+  options.seed = seed;
+  sim::Simulator sim(world, options);
+  ASSERT_TRUE(sim.PlaceRobot(start));
+  const Route route = RouteForWorld(world);
+  const ClearanceMap clearance(world);
+  OperatorOptions op_options;
+  op_options.seed = seed + 7;
+  ScriptedOperator op(route, world.goal, &clearance, op_options);
+  auto tracker = std::make_unique<RouteTracker>(route, start);
+  op.TakeOver(0.0, start, {0.0, 0.0}, tracker->s_mm());
+  CorruptedOdometry odometry(start, 1.02, 1.0);
+  int64_t handled = 0;
+  double run_start = -1.0;
+  bool kidnapped = false;
+  while (sim.time_s() < 120.0 && !op.Done()) {
+    sim.Step();
+    if (sim.scan_count() == handled) continue;
+    handled = sim.scan_count();
+    if (!kidnapped && kidnap_at_s >= 0 && sim.time_s() >= kidnap_at_s) {
+      kidnapped = true;
+      if (sim.PlaceRobot(kidnap_to)) {
+        odometry.Teleported(kidnap_to);
+        tracker = std::make_unique<RouteTracker>(route, kidnap_to);
+        op.TakeOver(sim.time_s(), kidnap_to, {0.0, 0.0});
+      }
+      continue;
+    }
+    const Pose2D truth = sim.TruePose();
+    tracker->Update(truth);
+    if (run_start < 0) run_start = sim.time_s();
+    StepContext context;
+    context.odometry = odometry.Update(truth);
+    context.run_time_s = sim.time_s() - run_start;
+    step(*sim.LatestScan(), context, truth, sim.time_s());
+    const sim::Twist2D command = op.Command(sim.time_s(), truth);
+    sim.SetVel(command.trans_mm_s);
+    sim.SetRotVel(command.rot_deg_s);
+  }
+}
+
+Pose2D VariedStart(const sim::WorldSpec& world, uint64_t seed) {
+  sim::Simulator sim(world, sim::SimOptions());
+  std::mt19937_64 rng(seed);
+  return *sim.SampleStartPose(world.start_regions.front(), &rng);
+}
+
+// Builds a map from `runs` demonstrations (the first from q0, the others from
+// varied starts); returns the map and the mapping errors.
+localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors) {
+  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm);
+  for (int run = 0; run < runs; ++run) {
+    const Pose2D start = run == 0 ? world.start_poses.front().second : VariedStart(world, 100 + run);
+    Drive(world, start, 10 + run, [&](const Scan& scan, const StepContext& context, const Pose2D& truth, double) {
+      const std::optional<Pose2D> place = mapper.Observe(scan, context);
+      mapper.ObserveTruth(truth);
+      std::optional<Pose2D> world_pose;
+      if (place && mapper.map().anchor) world_pose = Compose(*mapper.map().anchor, *place);
+      errors->Add(truth, world_pose);
+      if (std::getenv("PLACE_DEBUG") && (errors->steps % 10 == 0 || !world_pose)) {
+        std::printf("run %d t %.1f truth %.0f %.0f %.1f est %s %.0f %.0f %.1f lik %.2f\n", run, context.run_time_s,
+                    truth.x_mm, truth.y_mm, truth.theta_deg, world_pose ? "" : "none", world_pose ? world_pose->x_mm : 0,
+                    world_pose ? world_pose->y_mm : 0, world_pose ? world_pose->theta_deg : 0, mapper.filter().last_likelihood());
+      }
+    });
+  }
+  return mapper.map();
+}
+
+TEST(PlaceLocalisationTest, MapFromDemonstrationsWithCorruptedOdometryFollowsTheTruth) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Errors errors;
+  const localisation::PlaceMap map = BuildMap(world, 3, &errors);
+  std::printf("mapping: %d steps, %d placed, %.1f %% of them within 150 mm and 10 deg; %zu nodes, %zu cells\n",
+              errors.steps, errors.placed, 100.0 * errors.share(), map.nodes.size(), map.field.occupied_cells().size());
+  EXPECT_GE(errors.placed, 0.9 * errors.steps);
+  EXPECT_GE(errors.share(), 0.95);
+}
+
+TEST(PlaceLocalisationTest, RunTimeFilterFollowsTheTruthAndRecoversFromAKidnap) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Errors mapping;
+  auto map = std::make_shared<const localisation::PlaceMap>(BuildMap(world, 3, &mapping));
+  localisation::FilterOptions options;
+  options.laser_x_mm = PlaceFeatureModel::kLaserXMm;
+  for (int trial = 0; trial < 3; ++trial) {
+    localisation::PlaceLocaliser localiser(map, options, trial);
+    Errors after_start, after_kidnap;
+    const double kidnap_at = 12.0;
+    const Pose2D kidnap_to{2550.0, 300.0, 0.0};  // on the route under the first obstacle, heading along it
+    Drive(
+        world, VariedStart(world, 500 + trial), 50 + trial,
+        [&](const Scan& scan, const StepContext& context, const Pose2D& truth, double t) {
+          const auto e = localiser.Update(scan, context.odometry);
+          std::optional<Pose2D> w;
+          if (e) w = Compose(*map->anchor, e->pose);
+          if (t >= 3.0 && t < kidnap_at) after_start.Add(truth, w);
+          if (t >= kidnap_at + 3.0) after_kidnap.Add(truth, w);
+        },
+        kidnap_at, kidnap_to);
+    std::printf("trial %d: %.1f %% within 150 mm / 10 deg from 3 s; %.1f %% from 3 s after the kidnap\n", trial,
+                100.0 * after_start.share(), 100.0 * after_kidnap.share());
+    EXPECT_GE(after_start.share(), 0.95);
+    EXPECT_GE(after_kidnap.share(), 0.90);
+  }
+}
+
+}  // namespace
+}  // namespace experiments
+}  // namespace bayes_imitation
