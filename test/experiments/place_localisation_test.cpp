@@ -172,6 +172,12 @@ TEST(PlaceLocalisationTest, RunTimeFilterFollowsTheTruthAndRecoversFromAKidnap) 
           if (e) w = Compose(*map->anchor, e->pose);
           if (t >= 3.0 && t < kidnap_at) after_start.Add(truth, w);
           if (t >= kidnap_at + 3.0) after_kidnap.Add(truth, w);
+          if (std::getenv("PLACE_DEBUG") && e && static_cast<int>(t * 10) % 5 == 0) {
+            std::printf("trial %d t %.1f truth %.0f %.0f %.1f est %.0f %.0f %.1f sd %.0f %.1f lik %.2f slow %.2f fast %.2f\n",
+                        trial, t, truth.x_mm, truth.y_mm, truth.theta_deg, w->x_mm, w->y_mm, w->theta_deg,
+                        e->spread_mm, e->spread_deg, localiser.filter().last_likelihood(), localiser.filter().w_slow(),
+                        localiser.filter().w_fast());
+          }
         },
         kidnap_at, kidnap_to);
     std::printf("trial %d: %.1f %% within 150 mm / 10 deg from 3 s; %.1f %% from 3 s after the kidnap\n", trial,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <stdexcept>
 
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -95,7 +97,9 @@ void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors
     w_fast_ += options_.alpha_fast * (likelihood - w_fast_);
   }
   const double inject =
-      options_.recovery && !priors.empty() && w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
+      options_.recovery && !priors.empty() && w_slow_ > 0
+          ? std::min(options_.max_inject, std::max(0.0, 1.0 - w_fast_ / w_slow_))
+          : 0.0;
   double sum_sq = 0.0;
   for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
   const double n_eff = 1.0 / sum_sq;
@@ -141,11 +145,36 @@ void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_p
 }
 
 FilterEstimate ParticleFilter::Estimate() const {
-  size_t best = 0;
-  for (size_t i = 1; i < particles_.size(); ++i) {
-    if (particles_[i].weight > particles_[best].weight) best = i;
+  // The mode: the heaviest histogram cell (a sorted key list: no hashing,
+  // deterministic), then its weighted mean.
+  std::vector<std::pair<int64_t, double>> cells(particles_.size());
+  const auto key_of = [&](const Pose2D& p) {
+    const int64_t i = static_cast<int64_t>(std::floor(p.x_mm / options_.cluster_mm)) & 0xfffff;
+    const int64_t j = static_cast<int64_t>(std::floor(p.y_mm / options_.cluster_mm)) & 0xfffff;
+    const int64_t k = static_cast<int64_t>(std::floor((NormalizeDeg(p.theta_deg) + 180.0) / options_.cluster_deg));
+    return (i << 28) | (j << 8) | k;
+  };
+  for (size_t n = 0; n < particles_.size(); ++n) cells[n] = {key_of(particles_[n].pose), particles_[n].weight};
+  std::sort(cells.begin(), cells.end());
+  int64_t best_key = cells[0].first;
+  double best_w = -1.0;
+  for (size_t a = 0; a < cells.size();) {
+    size_t b = a;
+    double w = 0.0;
+    while (b < cells.size() && cells[b].first == cells[a].first) w += cells[b++].second;
+    if (w > best_w) best_w = w, best_key = cells[a].first;
+    a = b;
   }
-  const Pose2D mode = particles_[best].pose;
+  double mw = 0, mx = 0, my = 0, mc = 0, ms = 0;
+  for (const Particle& p : particles_) {
+    if (key_of(p.pose) != best_key) continue;
+    mw += p.weight;
+    mx += p.weight * p.pose.x_mm;
+    my += p.weight * p.pose.y_mm;
+    mc += p.weight * std::cos(DegToRad(p.pose.theta_deg));
+    ms += p.weight * std::sin(DegToRad(p.pose.theta_deg));
+  }
+  const Pose2D mode{mx / mw, my / mw, RadToDeg(std::atan2(ms, mc))};
   double w = 0, x = 0, y = 0, cs = 0, sn = 0;
   for (const Particle& p : particles_) {
     if (std::hypot(p.pose.x_mm - mode.x_mm, p.pose.y_mm - mode.y_mm) > options_.cluster_mm ||

@@ -37,11 +37,15 @@ struct FilterOptions {
   // The scan likelihood of a good match: w_slow starts here, so a cloud
   // that starts in the wrong place is surprised from its first scan.
   double expected_likelihood = 0.8;
+  // At most this share of the particles is injected per scan, so a cloud
+  // that is converging keeps most of itself.
+  double max_inject = 0.25;
   // Spread of a particle drawn from a prior pose.
   double prior_sd_mm = 150.0;
   double prior_sd_deg = 15.0;
   // The estimate is the weighted mean of the particles within this of the
-  // heaviest one (the mode), not of a possibly two-headed cloud.
+  // mode, not of a possibly two-headed cloud; the mode is the heaviest cell
+  // of a histogram of the particles in cells of this size.
   double cluster_mm = 300.0;
   double cluster_deg = 30.0;
 };

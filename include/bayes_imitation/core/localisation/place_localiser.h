@@ -23,7 +23,7 @@ class PlaceLocaliser {
  public:
   static constexpr double kStartShare = 0.7;  // of the first cloud, around the taught starts
   static constexpr double kStartSdMm = 300.0;
-  static constexpr double kStartSdDeg = 30.0;
+  static constexpr double kStartSdDeg = 45.0;
 
   // Throws std::invalid_argument for a null map.
   PlaceLocaliser(std::shared_ptr<const PlaceMap> map, const FilterOptions& options, uint64_t seed);
