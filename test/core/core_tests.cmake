@@ -6,6 +6,7 @@ foreach(unit
     feature_model_registry
     learn_from_source
     learner
+    localisation
     model_file
     paper_feature_model
     policy

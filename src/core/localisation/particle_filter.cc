@@ -70,6 +70,13 @@ double ParticleFilter::ScanLogWeight(const Pose2D& pose, const Scan& scan) const
   return sum / options_.beam_temperature;
 }
 
+double ParticleFilter::PoseLikelihood(const Pose2D& pose, const Scan& scan) const {
+  int usable = 0;
+  for (int b : beams_) usable += UsableRange(scan.ranges_mm[static_cast<size_t>(b)]) ? 1 : 0;
+  if (usable == 0) return 0.0;
+  return std::exp(ScanLogWeight(pose, scan) * options_.beam_temperature / usable);
+}
+
 void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors) {
   int usable = 0;
   for (int b : beams_) usable += UsableRange(scan.ranges_mm[static_cast<size_t>(b)]) ? 1 : 0;

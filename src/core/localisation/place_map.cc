@@ -17,12 +17,14 @@ class LineReader {
   explicit LineReader(const std::string& text) : in_(text) {}
   std::istringstream Next(const std::string& what) {
     std::string line;
-    if (!std::getline(in_, line)) Fail("missing " + what);
+    if (!std::getline(in_, line)) {
+      throw std::invalid_argument("place map line " + std::to_string(line_ + 1) + ": missing " + what);
+    }
     ++line_;
     return std::istringstream(line);
   }
   [[noreturn]] void Fail(const std::string& message) const {
-    throw std::invalid_argument("place map line " + std::to_string(line_ + 1) + ": " + message);
+    throw std::invalid_argument("place map line " + std::to_string(line_) + ": " + message);
   }
   template <typename T>
   T Read(std::istringstream& in, const std::string& what) {

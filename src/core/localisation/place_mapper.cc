@@ -1,5 +1,6 @@
 #include "bayes_imitation/core/localisation/place_mapper.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -96,7 +97,11 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
     StartLocalising(odometry, true);
   } else {
     filter_.Predict(Between(*last_odometry_, odometry));
-    if (!tracking_) filter_.Roughen(kRoughenMm, kRoughenDeg);
+    if (!tracking_) {  // by a quarter of the cloud's spread: wide while searching, fine when nearly there
+      const FilterEstimate before = filter_.Estimate();
+      filter_.Roughen(std::clamp(0.25 * before.spread_mm, 2.0, kRoughenMm),
+                      std::clamp(0.25 * before.spread_deg, 0.2, kRoughenDeg));
+    }
   }
   last_odometry_ = odometry;
   // While localising, amcl's recovery may re-seed from the priors.
@@ -111,7 +116,7 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
     ++localising_steps_;
     const bool converged = localising_steps_ >= kMinLocalisingSteps && e.spread_mm < kConvergedMm &&
                            e.spread_deg < kConvergedDeg && e.cluster_weight > kConvergedWeight &&
-                           filter_.last_likelihood() > kConvergedLikelihood;
+                           filter_.PoseLikelihood(e.pose, scan) > kConvergedLikelihood;
     if (!converged) return std::nullopt;
     tracking_ = true;
     tracked_steps_ = 0;

@@ -96,6 +96,9 @@ class ParticleFilter {
   // Low-variance (systematic) resampling: N indices for normalised weights,
   // the k-th pointer at r + k / N with r in [0, 1/N).
   static std::vector<int> LowVarianceSelect(const std::vector<double>& weights, double r);
+  // exp(mean over the usable beams of log p) at `pose`: how well one pose
+  // explains the scan (about 1 on the map, 0.05 off it); 0 without beams.
+  double PoseLikelihood(const Pose2D& pose, const Scan& scan) const;
   // sum_b log p(beam b's end point at `pose`) / T over the filter's beams.
   double ScanLogWeight(const Pose2D& pose, const Scan& scan) const;
 

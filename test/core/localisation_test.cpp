@@ -1,0 +1,298 @@
+// The place model's localisation against hand computation (docs/models.md,
+// "place"): one filter step (motion of one particle, one likelihood-field
+// weight, resampling counts), the map's text, the place cell, and the map
+// built from scans of a box world ray-cast here.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bayes_imitation/core/features/place_feature_model.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/learning/model.h"
+#include "bayes_imitation/core/localisation/likelihood_field.h"
+#include "bayes_imitation/core/localisation/particle_filter.h"
+#include "bayes_imitation/core/localisation/place_map.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
+#include "bayes_imitation/core/localisation/pose_math.h"
+
+namespace bayes_imitation {
+namespace localisation {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+GridGeometry SmallGrid() {
+  GridGeometry g;
+  g.resolution_mm = 50.0;
+  g.origin_x_mm = 0.0;
+  g.origin_y_mm = 0.0;
+  g.width = 40;
+  g.height = 20;
+  return g;
+}
+
+Scan EmptyScan() {
+  Scan scan;
+  scan.ranges_mm.fill(kNaN);
+  return scan;
+}
+
+TEST(LocalisationTest, MotionUpdateOfOneParticle) {
+  // At (1000, 2000) facing north (90 deg), the odometry says 100 mm forward
+  // and 10 deg left; noise (10, -5) mm and 1 deg in the particle's frame:
+  // x = 1000 + cos 90 * 110 - sin 90 * (-5) = 1005, y = 2000 + sin 90 * 110 + cos 90 * (-5) = 2110,
+  // theta = 90 + 10 + 1 = 101.
+  const Pose2D p = ParticleFilter::Move({1000.0, 2000.0, 90.0}, {100.0, 0.0, 10.0}, 10.0, -5.0, 1.0);
+  EXPECT_NEAR(p.x_mm, 1005.0, 1e-9);
+  EXPECT_NEAR(p.y_mm, 2110.0, 1e-9);
+  EXPECT_NEAR(p.theta_deg, 101.0, 1e-9);
+  // The increment between two odometry readings, seen from the first, moves
+  // a particle the same way whatever the odometry's origin.
+  const Pose2D a{500.0, -300.0, 30.0}, b{586.6025, -250.0, 40.0};  // 100 mm along 30 deg, 10 deg left
+  const Pose2D inc = Between(a, b);
+  EXPECT_NEAR(inc.x_mm, 100.0, 1e-3);
+  EXPECT_NEAR(inc.y_mm, 0.0, 1e-3);
+  EXPECT_NEAR(inc.theta_deg, 10.0, 1e-9);
+}
+
+TEST(LocalisationTest, LikelihoodFieldByHand) {
+  LikelihoodField field(SmallGrid(), LikelihoodField::Options());
+  EXPECT_TRUE(field.AddHit(1110.0, 120.0));   // cell (22, 2), centre (1125, 125)
+  EXPECT_FALSE(field.AddHit(1140.0, 140.0));  // the same cell
+  EXPECT_FALSE(field.AddHit(-1.0, 0.0));      // outside
+  EXPECT_DOUBLE_EQ(field.DistanceMm(1125.0, 125.0), 0.0);
+  EXPECT_DOUBLE_EQ(field.DistanceMm(1225.0, 125.0), 100.0);                 // two cells east
+  EXPECT_NEAR(field.DistanceMm(1175.0, 175.0), 50.0 * std::sqrt(2.0), 1e-4);  // one diagonal
+  EXPECT_DOUBLE_EQ(field.DistanceMm(25.0, 25.0), 500.0);                    // truncated
+  // log p(d) = log(exp(-d^2 / (2 * 60^2)) + 0.05): d = 0: log 1.05 = 0.048790;
+  // d = 100: log(exp(-1.388889) + 0.05) = log(0.299355) = -1.206134; far: log 0.05 = -2.995732.
+  EXPECT_NEAR(field.LogLikelihood(1125.0, 125.0), 0.0487902, 1e-6);
+  EXPECT_NEAR(field.LogLikelihood(1225.0, 125.0), -1.2061344, 1e-6);
+  EXPECT_NEAR(field.LogLikelihood(25.0, 25.0), -2.9957323, 1e-6);
+  EXPECT_NEAR(field.LogLikelihood(-500.0, 25.0), -2.9957323, 1e-6);  // off the grid
+}
+
+TEST(LocalisationTest, OneBeamWeightByHand) {
+  LikelihoodField field(SmallGrid(), LikelihoodField::Options());
+  field.AddHit(1125.0, 125.0);
+  FilterOptions options;
+  options.laser_x_mm = 100.0;
+  ParticleFilter filter(&field, options, 1);
+  // Beam 80 points straight ahead; from (0, 125, 0) with the laser 100 mm
+  // forward, a 1000 mm reading ends at (1100, 125): the hit's cell, d = 0.
+  Scan scan = EmptyScan();
+  scan.ranges_mm[80] = 1000.0;
+  EXPECT_NEAR(filter.ScanLogWeight({0.0, 125.0, 0.0}, scan), 0.0487902 / 4.0, 1e-6);  // / T = 4
+  // 100 mm further it ends two cells east: d = 100.
+  scan.ranges_mm[80] = 1100.0;
+  EXPECT_NEAR(filter.ScanLogWeight({0.0, 125.0, 0.0}, scan), -1.2061344 / 4.0, 1e-6);
+  // Readings that are no echo (max range), errors or NaN score nothing.
+  scan.ranges_mm[80] = kMaxRangeMm;
+  scan.ranges_mm[85] = 5.0;
+  EXPECT_DOUBLE_EQ(filter.ScanLogWeight({0.0, 125.0, 0.0}, scan), 0.0);
+}
+
+TEST(LocalisationTest, LowVarianceResamplingCounts) {
+  // Weights 0.1 0.2 0.3 0.4 (cumulative 0.1 0.3 0.6 1.0); pointers at
+  // 0.12, 0.37, 0.62, 0.87 pick 1, 2, 3, 3.
+  EXPECT_EQ(ParticleFilter::LowVarianceSelect({0.1, 0.2, 0.3, 0.4}, 0.12), (std::vector<int>{1, 2, 3, 3}));
+  // r = 0.02: 0.02, 0.27, 0.52, 0.77 pick 0, 1, 2, 3: each count within one of N w.
+  EXPECT_EQ(ParticleFilter::LowVarianceSelect({0.1, 0.2, 0.3, 0.4}, 0.02), (std::vector<int>{0, 1, 2, 3}));
+  // A particle of weight 1 takes every pointer.
+  EXPECT_EQ(ParticleFilter::LowVarianceSelect({0.0, 1.0, 0.0}, 0.2), (std::vector<int>{1, 1, 1}));
+}
+
+TEST(LocalisationTest, SensorUpdatePrefersTheParticleThatExplainsTheScan) {
+  LikelihoodField field(SmallGrid(), LikelihoodField::Options());
+  for (double y = 25.0; y < 1000.0; y += 50.0) field.AddHit(1125.0, y);  // a wall at x = 1100..1150
+  FilterOptions options;
+  options.particles = 2;
+  options.recovery = false;
+  ParticleFilter filter(&field, options, 1);
+  filter.Reset({{0.0, 500.0, 0.0}, {400.0, 500.0, 0.0}}, false);
+  Scan scan = EmptyScan();
+  for (int b = 0; b < kScanBeams; b += 5) {
+    const double a = DegToRad(BeamAngleDeg(b));
+    if (std::fabs(a) < 0.3) scan.ranges_mm[static_cast<size_t>(b)] = 1125.0 / std::cos(a);  // the wall from x = 0
+  }
+  filter.Correct(scan, {});
+  // The first ends every beam on the wall (log p = log 1.05), the second
+  // 400 mm past it (log p = log 0.05): over the 7 beams within 17 deg its
+  // weight is exp(7 (log 0.05 - log 1.05) / 4) = 0.0049 of the first's, so
+  // the estimate is the first.
+  const FilterEstimate e = filter.Estimate();
+  EXPECT_NEAR(e.pose.x_mm, 0.0, 1.0);
+  EXPECT_NEAR(e.pose.y_mm, 500.0, 1.0);
+}
+
+TEST(LocalisationTest, PlaceCellByHand) {
+  PlaceMap map;
+  map.nodes = {{0.0, 0.0, 0.0}, {1000.0, 0.0, 90.0}};
+  // (900, 50, 100): node 1 at |dxy| 111.8 + 10 * 10 = 211.8 (node 0: 901.4 + 1000);
+  // heading 10 deg from node 1's: bin 2; paper cell 7: 640 * 7 + 5 * 1 + 2 = 4487.
+  EXPECT_EQ(map.NearestNode({900.0, 50.0, 100.0}), 1);
+  EXPECT_EQ(PlaceFeatureModel::PlaceCell(map, {900.0, 50.0, 100.0}, 7), 4487);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(0.0), 2);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(19.9), 2);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(20.0), 3);  // halves away from zero
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(-20.0), 1);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(61.0), 4);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(-100.0), 0);
+  EXPECT_EQ(PlaceFeatureModel::HeadingBin(350.0), 2);  // -10
+  EXPECT_FALSE(PlaceFeatureModel::PlaceCell(PlaceMap(), {0.0, 0.0, 0.0}, 7));
+  // Nodes: a pose 300 mm from node 0 with its heading adds none; 60 deg off adds one.
+  EXPECT_FALSE(map.MaybeAddNode({300.0, 0.0, 10.0}));
+  EXPECT_TRUE(map.MaybeAddNode({300.0, 0.0, 70.0}));
+  EXPECT_EQ(map.nodes.size(), 3u);
+}
+
+TEST(LocalisationTest, MapTextRoundTripAndErrors) {
+  PlaceMap map;
+  map.field = LikelihoodField(SmallGrid(), LikelihoodField::Options());
+  map.field.AddHit(1125.0, 125.0);
+  map.field.AddHit(25.0, 975.0);
+  map.nodes = {{10.5, -20.25, 90.0}};
+  map.starts = {{0.0, 0.0, -90.0}};
+  map.anchor = Pose2D{400.0, 1700.0, -90.0};
+  const PlaceMap back = PlaceMap::FromText(map.ToText());
+  EXPECT_EQ(back.ToText(), map.ToText());
+  EXPECT_EQ(back.field.occupied_cells(), map.field.occupied_cells());
+  EXPECT_DOUBLE_EQ(back.field.DistanceMm(1225.0, 125.0), 100.0);  // the field is rebuilt from the hits
+  ASSERT_TRUE(back.anchor);
+  EXPECT_DOUBLE_EQ(back.anchor->y_mm, 1700.0);
+  // Bad text names its line.
+  std::string text = map.ToText();
+  const std::string bad = text.replace(text.find("nodes 1"), 7, "nodes 999");
+  try {
+    PlaceMap::FromText(bad);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line 6: nodes count must be 0..128"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(PlaceMap::FromText("place_map 2\n"), std::invalid_argument);
+  EXPECT_THROW(PlaceMap::FromText(""), std::invalid_argument);
+}
+
+// A 4 m x 2 m box with a 400 mm pillar off its centre (so it has no 180-degree
+// twin), ray-cast by hand: the distance to the first wall along each beam.
+struct Segment {
+  double x0, y0, x1, y1;
+};
+const std::vector<Segment>& BoxWorld() {
+  static const std::vector<Segment> walls = {
+      {0, 0, 4000, 0}, {4000, 0, 4000, 2000}, {4000, 2000, 0, 2000}, {0, 2000, 0, 0},
+      {2600, 1200, 3000, 1200}, {3000, 1200, 3000, 1600}, {3000, 1600, 2600, 1600}, {2600, 1600, 2600, 1200}};
+  return walls;
+}
+Scan CastScan(const Pose2D& robot, double laser_x_mm) {
+  Scan scan = EmptyScan();
+  const double c = std::cos(DegToRad(robot.theta_deg)), s = std::sin(DegToRad(robot.theta_deg));
+  const double ox = robot.x_mm + c * laser_x_mm, oy = robot.y_mm + s * laser_x_mm;
+  for (int b = 0; b < kScanBeams; ++b) {
+    const double a = DegToRad(robot.theta_deg + BeamAngleDeg(b));
+    const double dx = std::cos(a), dy = std::sin(a);
+    double best = kMaxRangeMm;
+    for (const Segment& w : BoxWorld()) {
+      // o + t d = p0 + u (p1 - p0)
+      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
+      const double den = dx * ey - dy * ex;
+      if (std::fabs(den) < 1e-12) continue;
+      const double t = ((w.x0 - ox) * ey - (w.y0 - oy) * ex) / den;
+      const double u = ((w.x0 - ox) * dy - (w.y0 - oy) * dx) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    scan.ranges_mm[static_cast<size_t>(b)] = best;
+  }
+  return scan;
+}
+
+TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) {
+  PlaceMapper mapper(PlaceMap(), 100.0);
+  // Run 1: along y = 500 from x = 500 to 3500, then a turn on the spot; its
+  // odometry starts at zero, so the taught frame is its start pose.
+  const Pose2D start1{500.0, 500.0, 0.0};
+  double t = 0.0;
+  std::vector<Pose2D> path;
+  for (double x = 500.0; x <= 3500.0; x += 30.0) path.push_back({x, 500.0, 0.0});
+  for (double a = 0.0; a <= 90.0; a += 5.0) path.push_back({3500.0, 500.0, a});
+  for (const Pose2D& truth : path) {
+    StepContext context;
+    context.odometry = Between(start1, truth);
+    context.run_time_s = t;
+    t += 0.1;
+    const std::optional<Pose2D> place = mapper.Observe(CastScan(truth, 100.0), context);
+    ASSERT_TRUE(place);
+    mapper.ObserveTruth(truth);
+  }
+  // Every wall point the laser saw is in the map: the field is ~0 on the
+  // south wall, the east wall and the pillar's south face, 500 at the box's free centre-west.
+  const PlaceMap& map = mapper.map();
+  ASSERT_TRUE(map.anchor);
+  const auto field_at = [&](double wx, double wy) {  // world -> taught frame
+    const Pose2D p = Compose(Inverse(*map.anchor), Pose2D{wx, wy, 0.0});
+    return map.field.DistanceMm(p.x_mm, p.y_mm);
+  };
+  EXPECT_LT(field_at(2000.0, 0.0), 60.0);
+  EXPECT_LT(field_at(4000.0, 1000.0), 60.0);
+  EXPECT_LT(field_at(2800.0, 1200.0), 60.0);
+  EXPECT_GE(field_at(1500.0, 1000.0), 400.0);
+  EXPECT_NEAR(map.anchor->x_mm, 500.0, 1e-6);  // the taught frame is run 1's start
+
+  // Run 2 starts 200 mm north of run 1's start, turned 20 deg, with its own
+  // odometry at zero: it is localised from the taught starts, then placed
+  // in the taught frame within 50 mm and 3 deg.
+  const Pose2D start2{500.0, 700.0, 20.0};
+  int placed = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose2D truth = Compose(start2, Pose2D{15.0 * k, 0.0, 0.0});
+    StepContext context;
+    context.odometry = Between(start2, truth);
+    context.run_time_s = 0.1 * k;
+    const std::optional<Pose2D> place = mapper.Observe(CastScan(truth, 100.0), context);
+    if (!place) continue;
+    ++placed;
+    const Pose2D world = Compose(*map.anchor, *place);
+    EXPECT_NEAR(world.x_mm, truth.x_mm, 50.0) << k;
+    EXPECT_NEAR(world.y_mm, truth.y_mm, 50.0) << k;
+    EXPECT_NEAR(NormalizeDeg(world.theta_deg - truth.theta_deg), 0.0, 3.0) << k;
+  }
+  EXPECT_GE(placed, 40);
+}
+
+TEST(LocalisationTest, TheLearnedMapRidesInTheModelFile) {
+  auto features = std::make_shared<const PlaceFeatureModel>();
+  Learner learner(features);
+  PlaceMapper check(PlaceMap(), PlaceFeatureModel::kLaserXMm);
+  const Pose2D start{500.0, 500.0, 0.0};
+  for (int k = 0; k < 50; ++k) {
+    const Pose2D truth{500.0 + 30.0 * k, 500.0, 0.0};
+    StepContext context;
+    context.odometry = Between(start, truth);
+    context.run_time_s = 0.1 * k;
+    learner.Add(CastScan(truth, PlaceFeatureModel::kLaserXMm), context, 300.0, 0.0);
+    learner.ObserveTruth(truth);
+  }
+  EXPECT_GT(learner.added(), 40);
+  Model model(learner.features());
+  model.table = learner.table();
+  ASSERT_FALSE(model.features().LearnedText().empty());
+  const std::string path = ::testing::TempDir() + "/place_model.yaml";
+  SaveModel(path, model);
+  const Model back = LoadModel(path);
+  EXPECT_EQ(back.feature_model_name(), "place");
+  EXPECT_EQ(back.features().LearnedText(), model.features().LearnedText());
+  for (int c = 0; c < model.table.CellCount(); ++c) {
+    ASSERT_EQ(back.table.At(c).translation_mm_s.n(), model.table.At(c).translation_mm_s.n());
+  }
+  // An unlearned place model (and any other model) has no learned section.
+  EXPECT_TRUE(PlaceFeatureModel().LearnedText().empty());
+}
+
+}  // namespace
+}  // namespace localisation
+}  // namespace bayes_imitation
