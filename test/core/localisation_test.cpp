@@ -83,7 +83,7 @@ TEST(LocalisationTest, OneBeamWeightByHand) {
   FilterOptions options;
   options.laser_x_mm = 100.0;
   ParticleFilter filter(&field, options, 1);
-  // Beam 80 points straight ahead; from (0, 125, 0) with the laser 100 mm
+  // Beam 80 points straight ahead (the filter's beams are 80 +- 6 k); from (0, 125, 0) with the laser 100 mm
   // forward, a 1000 mm reading ends at (1100, 125): the hit's cell, d = 0.
   Scan scan = EmptyScan();
   scan.ranges_mm[80] = 1000.0;
@@ -93,7 +93,7 @@ TEST(LocalisationTest, OneBeamWeightByHand) {
   EXPECT_NEAR(filter.ScanLogWeight({0.0, 125.0, 0.0}, scan), -1.2061344 / 4.0, 1e-6);
   // Readings that are no echo (max range), errors or NaN score nothing.
   scan.ranges_mm[80] = kMaxRangeMm;
-  scan.ranges_mm[85] = 5.0;
+  scan.ranges_mm[86] = 5.0;
   EXPECT_DOUBLE_EQ(filter.ScanLogWeight({0.0, 125.0, 0.0}, scan), 0.0);
 }
 
@@ -116,15 +116,15 @@ TEST(LocalisationTest, SensorUpdatePrefersTheParticleThatExplainsTheScan) {
   ParticleFilter filter(&field, options, 1);
   filter.Reset({{0.0, 500.0, 0.0}, {400.0, 500.0, 0.0}}, false);
   Scan scan = EmptyScan();
-  for (int b = 0; b < kScanBeams; b += 5) {
+  for (int b = 2; b < kScanBeams; b += 6) {
     const double a = DegToRad(BeamAngleDeg(b));
     if (std::fabs(a) < 0.3) scan.ranges_mm[static_cast<size_t>(b)] = 1125.0 / std::cos(a);  // the wall from x = 0
   }
   filter.Correct(scan, {});
   // The first ends every beam on the wall (log p = log 1.05), the second
-  // 400 mm past it (log p = log 0.05): over the 7 beams within 17 deg its
-  // weight is exp(7 (log 0.05 - log 1.05) / 4) = 0.0049 of the first's, so
-  // the estimate is the first.
+  // 400 mm past it (log p = log 0.05): over the 5 beams within 17 deg
+  // (68, 74, 80, 86, 92) its weight is exp(5 (log 0.05 - log 1.05) / 4) =
+  // 0.022 of the first's, so the estimate is the first.
   const FilterEstimate e = filter.Estimate();
   EXPECT_NEAR(e.pose.x_mm, 0.0, 1.0);
   EXPECT_NEAR(e.pose.y_mm, 500.0, 1.0);

@@ -16,6 +16,7 @@ LikelihoodField::LikelihoodField(const GridGeometry& geometry, const Options& op
   if (!(options.max_distance_mm > 0) || !(options.sigma_mm > 0) || !(options.z_rand > 0)) {
     throw std::invalid_argument("likelihood field: max distance, sigma and z_rand must be > 0");
   }
+  inverse_resolution_ = 1.0 / geometry.resolution_mm;
   const size_t cells = static_cast<size_t>(geometry.width) * static_cast<size_t>(geometry.height);
   occupied_.assign(cells, 0);
   distance_mm_.assign(cells, static_cast<float>(options.max_distance_mm));

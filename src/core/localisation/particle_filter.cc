@@ -22,7 +22,8 @@ ParticleFilter::ParticleFilter(const LikelihoodField* field, const FilterOptions
   if (options.particles < 1 || options.beam_step < 1 || !(options.beam_temperature > 0)) {
     throw std::invalid_argument("particle filter: particles, beam step and temperature must be positive");
   }
-  for (int b = 0; b < kScanBeams; b += options.beam_step) {
+  // Symmetric about the straight-ahead beam, which is always one of them.
+  for (int b = (kScanBeams / 2) % options.beam_step; b < kScanBeams; b += options.beam_step) {
     beams_.push_back(b);
     beam_cos_.push_back(std::cos(DegToRad(BeamAngleDeg(b))));
     beam_sin_.push_back(std::sin(DegToRad(BeamAngleDeg(b))));
@@ -58,33 +59,44 @@ void ParticleFilter::Predict(const Pose2D& increment) {
   }
 }
 
-double ParticleFilter::ScanLogWeight(const Pose2D& pose, const Scan& scan) const {
-  const double c = std::cos(DegToRad(pose.theta_deg)), s = std::sin(DegToRad(pose.theta_deg));
-  double sum = 0.0;
+std::vector<ParticleFilter::BeamPoint> ParticleFilter::BeamPoints(const Scan& scan) const {
+  std::vector<BeamPoint> points;
+  points.reserve(beams_.size());
   for (size_t k = 0; k < beams_.size(); ++k) {
     const double r = scan.ranges_mm[static_cast<size_t>(beams_[k])];
     if (!UsableRange(r)) continue;  // no echo, or an error code: no end point to score
-    const double bx = laser_x_mm_ + r * beam_cos_[k], by = r * beam_sin_[k];
-    sum += field_->LogLikelihood(pose.x_mm + c * bx - s * by, pose.y_mm + s * bx + c * by);
+    points.push_back({laser_x_mm_ + r * beam_cos_[k], r * beam_sin_[k]});
+  }
+  return points;
+}
+
+double ParticleFilter::LogWeight(const Pose2D& pose, const std::vector<BeamPoint>& points) const {
+  const double c = std::cos(DegToRad(pose.theta_deg)), s = std::sin(DegToRad(pose.theta_deg));
+  double sum = 0.0;
+  for (const BeamPoint& b : points) {
+    sum += field_->LogLikelihood(pose.x_mm + c * b.x - s * b.y, pose.y_mm + s * b.x + c * b.y);
   }
   return sum / options_.beam_temperature;
 }
 
+double ParticleFilter::ScanLogWeight(const Pose2D& pose, const Scan& scan) const {
+  return LogWeight(pose, BeamPoints(scan));
+}
+
 double ParticleFilter::PoseLikelihood(const Pose2D& pose, const Scan& scan) const {
-  int usable = 0;
-  for (int b : beams_) usable += UsableRange(scan.ranges_mm[static_cast<size_t>(b)]) ? 1 : 0;
-  if (usable == 0) return 0.0;
-  return std::exp(ScanLogWeight(pose, scan) * options_.beam_temperature / usable);
+  const std::vector<BeamPoint> points = BeamPoints(scan);
+  if (points.empty()) return 0.0;
+  return std::exp(LogWeight(pose, points) * options_.beam_temperature / static_cast<double>(points.size()));
 }
 
 void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors) {
-  int usable = 0;
-  for (int b : beams_) usable += UsableRange(scan.ranges_mm[static_cast<size_t>(b)]) ? 1 : 0;
-  if (usable == 0) return;  // nothing to weigh by
+  const std::vector<BeamPoint> points = BeamPoints(scan);
+  const double usable = static_cast<double>(points.size());
+  if (points.empty()) return;  // nothing to weigh by
   std::vector<double> log_w(particles_.size());
   double max_log = -1e300, likelihood = 0.0;
   for (size_t i = 0; i < particles_.size(); ++i) {
-    log_w[i] = ScanLogWeight(particles_[i].pose, scan);
+    log_w[i] = LogWeight(particles_[i].pose, points);
     max_log = std::max(max_log, log_w[i]);
     // exp(mean log p) per beam, averaged with the prior weights.
     likelihood += particles_[i].weight * std::exp(log_w[i] * options_.beam_temperature / usable);

@@ -47,9 +47,14 @@ class LikelihoodField {
   // The truncated distance at (x, y); max_distance_mm outside the grid.
   double DistanceMm(double x_mm, double y_mm) const;
   // log p(d) at (x, y); log p(max_distance_mm) outside the grid.
+  // Inline: the filter calls it for every particle and beam.
   float LogLikelihood(double x_mm, double y_mm) const {
-    const int c = CellOf(x_mm, y_mm);
-    return c < 0 ? far_log_p_ : log_p_[static_cast<size_t>(c)];
+    const double fi = (x_mm - geometry_.origin_x_mm) * inverse_resolution_;
+    const double fj = (y_mm - geometry_.origin_y_mm) * inverse_resolution_;
+    // Truncation is floor for the non-negative values inside; false for NaN.
+    if (!(fi >= 0.0 && fj >= 0.0 && fi < geometry_.width && fj < geometry_.height)) return far_log_p_;
+    return log_p_[static_cast<size_t>(static_cast<int>(fj)) * static_cast<size_t>(geometry_.width) +
+                  static_cast<size_t>(static_cast<int>(fi))];
   }
   // log p(d) of a distance, for tests and the far value.
   double LogLikelihoodOfDistance(double d_mm) const;
@@ -70,6 +75,7 @@ class LikelihoodField {
   std::vector<float> distance_mm_;
   std::vector<float> log_p_;
   float far_log_p_ = 0.0f;
+  double inverse_resolution_ = 0.02;
 };
 
 }  // namespace localisation

@@ -16,8 +16,8 @@ struct FilterOptions {
   // The laser's position on the robot (forward of the base's centre, mm):
   // the scan is taken there, the odometry moves the centre.
   double laser_x_mm = 0.0;
-  int particles = 300;
-  int beam_step = 5;  // every 5th of the 161 beams: 33 beams
+  int particles = 200;
+  int beam_step = 6;  // every 6th of the 161 beams from the middle one: 27 beams
   // log w = sum over beams of log p / T: neighbouring beams are not
   // independent, so the plain product would be far too confident.
   double beam_temperature = 4.0;
@@ -112,6 +112,12 @@ class ParticleFilter {
 
  private:
   void Resample(const std::vector<Pose2D>& priors, double inject_probability);
+  // The usable beams' end points in the robot frame (mm), once per scan.
+  struct BeamPoint {
+    double x, y;
+  };
+  std::vector<BeamPoint> BeamPoints(const Scan& scan) const;
+  double LogWeight(const Pose2D& pose, const std::vector<BeamPoint>& points) const;
   Pose2D DrawPrior(const std::vector<Pose2D>& priors);
 
   const LikelihoodField* field_;

@@ -31,7 +31,7 @@ class PlaceMapper {
   static constexpr double kConvergedDeg = 5.0;
   static constexpr double kConvergedWeight = 0.8;
   static constexpr double kConvergedLikelihood = 0.8;
-  static constexpr int kMinLocalisingSteps = 5;
+  static constexpr int kMinLocalisingSteps = 10;
   // While localising the cloud is roughened by this much per scan.
   static constexpr double kRoughenMm = 15.0;
   static constexpr double kRoughenDeg = 1.5;
