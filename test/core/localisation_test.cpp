@@ -261,7 +261,7 @@ TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) 
     EXPECT_NEAR(world.y_mm, truth.y_mm, 50.0) << k;
     EXPECT_NEAR(NormalizeDeg(world.theta_deg - truth.theta_deg), 0.0, 3.0) << k;
   }
-  EXPECT_GE(placed, 40);
+  EXPECT_GE(placed, 25);  // placed from the 20th step at the earliest (10 steps, then held 10)
 }
 
 TEST(LocalisationTest, TheLearnedMapRidesInTheModelFile) {

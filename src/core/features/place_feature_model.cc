@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -44,7 +46,8 @@ class PlaceTracker : public CellTrackerInterface {
     out.precision(0);
     out << std::fixed << "place (" << estimate_->pose.x_mm << ", " << estimate_->pose.y_mm << " mm, "
         << estimate_->pose.theta_deg << " deg) +-" << estimate_->spread_mm << " mm "
-        << estimate_->spread_deg << " deg";
+        << estimate_->spread_deg << " deg, scan likelihood " << std::setprecision(2)
+        << localiser_.filter().last_likelihood();
     return out.str();
   }
 
@@ -97,6 +100,11 @@ class PlaceLearner : public FeatureLearnerInterface {
 
 }  // namespace
 
+namespace {
+const char* const kHeadingNames[PlaceFeatureModel::kHeadings] = {"<= -60", "-60..-20", "-20..20", "20..60",
+                                                                   ">= 60"};
+}  // namespace
+
 PlaceFeatureModel::PlaceFeatureModel() : map_(std::make_shared<PlaceMap>()) {}
 
 PlaceFeatureModel::PlaceFeatureModel(std::shared_ptr<const PlaceMap> map) : map_(std::move(map)) {
@@ -133,7 +141,6 @@ std::string PlaceFeatureModel::DescribeCell(int cell) const {
     out << "invalid cell " << cell;
     return out.str();
   }
-  static const char* const kHeadingNames[kHeadings] = {"<= -60", "-60..-20", "-20..20", "20..60", ">= 60"};
   const int bin = cell % kPlaceBins, node = bin / kHeadings, h = bin % kHeadings;
   out << paper_->DescribeCell(CoarseCell(cell)) << " | place node " << node;
   if (node < static_cast<int>(map_->nodes.size())) {

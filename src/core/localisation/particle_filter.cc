@@ -89,7 +89,8 @@ double ParticleFilter::PoseLikelihood(const Pose2D& pose, const Scan& scan) cons
   return std::exp(LogWeight(pose, points) * options_.beam_temperature / static_cast<double>(points.size()));
 }
 
-void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors) {
+void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors, double prior_sd_mm,
+                             double prior_sd_deg) {
   const std::vector<BeamPoint> points = BeamPoints(scan);
   const double usable = static_cast<double>(points.size());
   if (points.empty()) return;  // nothing to weigh by
@@ -122,7 +123,9 @@ void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors
   double sum_sq = 0.0;
   for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
   const double n_eff = 1.0 / sum_sq;
-  if (n_eff < 0.5 * static_cast<double>(particles_.size()) || inject > 0.0) Resample(priors, inject);
+  if (n_eff < 0.5 * static_cast<double>(particles_.size()) || inject > 0.0) {
+    Resample(priors, inject, prior_sd_mm, prior_sd_deg);
+  }
 }
 
 void ParticleFilter::Roughen(double sd_mm, double sd_deg) {
@@ -144,13 +147,13 @@ std::vector<int> ParticleFilter::LowVarianceSelect(const std::vector<double>& we
   return out;
 }
 
-Pose2D ParticleFilter::DrawPrior(const std::vector<Pose2D>& priors) {
+Pose2D ParticleFilter::DrawPrior(const std::vector<Pose2D>& priors, double sd_mm, double sd_deg) {
   const size_t k = std::min(priors.size() - 1, static_cast<size_t>(uniform_(rng_) * priors.size()));
-  return Move(priors[k], Pose2D(), options_.prior_sd_mm * normal_(rng_), options_.prior_sd_mm * normal_(rng_),
-              options_.prior_sd_deg * normal_(rng_));
+  return Move(priors[k], Pose2D(), sd_mm * normal_(rng_), sd_mm * normal_(rng_), sd_deg * normal_(rng_));
 }
 
-void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_probability) {
+void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_probability, double sd_mm,
+                              double sd_deg) {
   const size_t n = particles_.size();
   std::vector<double> w(n);
   for (size_t i = 0; i < n; ++i) w[i] = particles_[i].weight;
@@ -158,7 +161,7 @@ void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_p
   std::vector<Particle> next(n);
   for (size_t k = 0; k < n; ++k) {
     const bool inject = inject_probability > 0.0 && uniform_(rng_) < inject_probability;
-    next[k] = Particle{inject ? DrawPrior(priors) : particles_[static_cast<size_t>(pick[k])].pose, 1.0 / n};
+    next[k] = Particle{inject ? DrawPrior(priors, sd_mm, sd_deg) : particles_[static_cast<size_t>(pick[k])].pose, 1.0 / n};
   }
   particles_.swap(next);
 }

@@ -40,7 +40,12 @@ std::optional<FilterEstimate> PlaceLocaliser::Update(const Scan& scan, const std
     filter_.Predict(Between(*last_odometry_, *odometry));
   }
   last_odometry_ = *odometry;
-  filter_.Correct(scan, map_->nodes);
+  const bool starting = ++scans_ <= kStartScans && !map_->starts.empty();
+  if (starting) {
+    filter_.Correct(scan, map_->starts, kStartSdMm, kStartSdDeg);
+  } else {
+    filter_.Correct(scan, map_->nodes);
+  }
   return filter_.Estimate();
 }
 

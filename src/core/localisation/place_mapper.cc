@@ -56,6 +56,7 @@ void PlaceMapper::StartLocalising(const Pose2D& odometry, bool run_start) {
   filter_.Reset(poses, false);
   tracking_ = false;
   localising_steps_ = 0;
+  converged_steps_ = 0;
 }
 
 void PlaceMapper::Insert(const Scan& scan, const Pose2D& pose) {
@@ -94,7 +95,9 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   }
   if (new_run || !last_odometry_) {
     first_run_ = false;
-    StartLocalising(odometry, true);
+    // Only a run whose first taught step is its real start (a demonstration,
+    // not an operator's takeover in the middle of a run) is a taught start.
+    StartLocalising(odometry, context.run_time_s < kStartWithinS);
   } else {
     filter_.Predict(Between(*last_odometry_, odometry));
     if (!tracking_) {  // by a quarter of the cloud's spread: wide while searching, fine when nearly there
@@ -117,7 +120,10 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
     const bool converged = localising_steps_ >= kMinLocalisingSteps && e.spread_mm < kConvergedMm &&
                            e.spread_deg < kConvergedDeg && e.cluster_weight > kConvergedWeight &&
                            filter_.PoseLikelihood(e.pose, scan) > kConvergedLikelihood;
-    if (!converged) return std::nullopt;
+    // Held while the cloud is still roughened: a direction the scans do not
+    // pin (along a corridor) spreads out again and breaks it.
+    converged_steps_ = converged ? converged_steps_ + 1 : 0;
+    if (converged_steps_ < kConvergedSteps) return std::nullopt;
     tracking_ = true;
     tracked_steps_ = 0;
     bad_steps_ = 0;

@@ -19,7 +19,8 @@ namespace bayes_imitation {
 // bin is the nearest taught pose (node, at most 128) and the heading
 // relative to that node's taught heading in 40-degree bins (+-20 degrees
 // around 0, +-20..60, beyond): cell = 640 P + 5 node + h, 180 x 640 = 115200
-// cells; backs off to the paper cell, which every level keeps. Learning
+// cells; backs off to the paper cell, which every level keeps (a level
+// without it collided in 80-100 % of an earlier prototype's runs). Learning
 // builds the map (localisation::PlaceMapper); running tracks the place with
 // a particle filter on the odometry increments (PlaceTracker), so the
 // odometry's origin never matters.

@@ -79,7 +79,11 @@ class ParticleFilter {
   void Predict(const Pose2D& increment);
   // Sensor update and, when the cloud is degenerate or recovery asks for
   // it, resampling with injection from `priors` (may be empty).
-  void Correct(const Scan& scan, const std::vector<Pose2D>& priors);
+  void Correct(const Scan& scan, const std::vector<Pose2D>& priors) {
+    Correct(scan, priors, options_.prior_sd_mm, options_.prior_sd_deg);
+  }
+  // The same with the spread of a particle drawn from a prior given.
+  void Correct(const Scan& scan, const std::vector<Pose2D>& priors, double prior_sd_mm, double prior_sd_deg);
   FilterEstimate Estimate() const;
   // Spreads every particle by Gaussian noise (while localising: lets a
   // converged cloud still move to a better place).
@@ -111,14 +115,14 @@ class ParticleFilter {
   double w_fast() const { return w_fast_; }
 
  private:
-  void Resample(const std::vector<Pose2D>& priors, double inject_probability);
+  void Resample(const std::vector<Pose2D>& priors, double inject_probability, double sd_mm, double sd_deg);
   // The usable beams' end points in the robot frame (mm), once per scan.
   struct BeamPoint {
     double x, y;
   };
   std::vector<BeamPoint> BeamPoints(const Scan& scan) const;
   double LogWeight(const Pose2D& pose, const std::vector<BeamPoint>& points) const;
-  Pose2D DrawPrior(const std::vector<Pose2D>& priors);
+  Pose2D DrawPrior(const std::vector<Pose2D>& priors, double sd_mm, double sd_deg);
 
   const LikelihoodField* field_;
   FilterOptions options_;

@@ -21,7 +21,10 @@ namespace localisation {
 // in a point-symmetric world a uniform injection lets the 180-degree twin win.
 class PlaceLocaliser {
  public:
-  static constexpr double kStartShare = 0.7;  // of the first cloud, around the taught starts
+  static constexpr double kStartShare = 1.0;
+  // For the first scans of a run recovery also draws from the taught starts
+  // only: the start prior is what tells a pose from its twin.
+  static constexpr int kStartScans = 30;  // of the first cloud, around the taught starts
   static constexpr double kStartSdMm = 300.0;
   static constexpr double kStartSdDeg = 45.0;
 
@@ -39,6 +42,7 @@ class PlaceLocaliser {
   std::shared_ptr<const PlaceMap> map_;
   ParticleFilter filter_;
   std::optional<Pose2D> last_odometry_;
+  int scans_ = 0;
 };
 
 }  // namespace localisation

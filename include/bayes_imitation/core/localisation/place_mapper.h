@@ -32,6 +32,7 @@ class PlaceMapper {
   static constexpr double kConvergedWeight = 0.8;
   static constexpr double kConvergedLikelihood = 0.8;
   static constexpr int kMinLocalisingSteps = 10;
+  static constexpr int kConvergedSteps = 10;  // the criteria above held this many steps running
   // While localising the cloud is roughened by this much per scan.
   static constexpr double kRoughenMm = 15.0;
   static constexpr double kRoughenDeg = 1.5;
@@ -39,10 +40,13 @@ class PlaceMapper {
   // and only scans the map already explains this well (a wrong place would
   // otherwise write itself into the map and then match it), except the
   // first run, which makes the map.
-  static constexpr int kSettleSteps = 20;
-  static constexpr double kInsertLikelihood = 0.7;
+  static constexpr int kSettleSteps = 50;
+  static constexpr double kInsertLikelihood = 0.9;
+  // A run's place counts as a taught start when its first taught step came
+  // this soon after the run began (not a takeover in its middle).
+  static constexpr double kStartWithinS = 1.0;
   // Lost while tracking: the scan explained this badly this many steps running.
-  static constexpr double kLostLikelihood = 0.15;
+  static constexpr double kLostLikelihood = 0.4;
   static constexpr int kLostSteps = 10;
 
   // `laser_x_mm`: the laser's position forward of the base's centre.
@@ -77,6 +81,7 @@ class PlaceMapper {
   bool localising_run_start_ = false;
   int localising_steps_ = 0;
   int tracked_steps_ = 0;
+  int converged_steps_ = 0;
   bool first_run_ = false;
   int bad_steps_ = 0;
   int64_t version_ = 0;
