@@ -103,16 +103,13 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
   }
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
                                              "phase", "place"}));
-  // docs/models.md: memory, config, mixture and phase back off to paper, place to (node, paper);
-  // config and place need odometry.
+  // docs/models.md: memory, config, mixture, phase and place back off to paper; config and place need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
     const bool refines =
         name == "memory" || name == "config" || name == "mixture" || name == "phase" || name == "place";
-    EXPECT_EQ(line.find(name == "place" ? "; backs off to place_node" : "; backs off to paper") != std::string::npos,
-              refines)
-        << line;
+    EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
     EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config" || name == "place") << line;
   }
   const std::string help = Exec(LEARN_EXE, "--help").out;

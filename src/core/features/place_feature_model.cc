@@ -105,52 +105,10 @@ const char* const kHeadingNames[PlaceFeatureModel::kHeadings] = {"<= -60", "-60.
                                                                    ">= 60"};
 }  // namespace
 
-PlaceFeatureModel::PlaceFeatureModel()
-    : map_(std::make_shared<PlaceMap>()), node_(std::make_shared<PlaceNodeFeatureModel>(*map_)) {}
+PlaceFeatureModel::PlaceFeatureModel() : map_(std::make_shared<PlaceMap>()) {}
 
 PlaceFeatureModel::PlaceFeatureModel(std::shared_ptr<const PlaceMap> map) : map_(std::move(map)) {
   if (!map_) throw std::invalid_argument("place feature model needs a map");
-  node_ = std::make_shared<PlaceNodeFeatureModel>(*map_);
-}
-
-std::shared_ptr<const FeatureModelInterface> PlaceFeatureModel::Coarse() const { return node_; }
-
-PlaceNodeFeatureModel::PlaceNodeFeatureModel(const PlaceMap& map)
-    : node_distance_(static_cast<size_t>(PlaceFeatureModel::kNodes * PlaceFeatureModel::kNodes), 1e30f) {
-  const size_t n = map.nodes.size();
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t j = 0; j < n; ++j) {
-      const Pose2D &a = map.nodes[i], &b = map.nodes[j];
-      node_distance_[i * PlaceFeatureModel::kNodes + j] = static_cast<float>(
-          std::hypot(a.x_mm - b.x_mm, a.y_mm - b.y_mm) +
-          PlaceMap::kHeadingWeightMmPerDeg * std::fabs(localisation::NormalizeDeg(a.theta_deg - b.theta_deg)));
-    }
-  }
-}
-
-std::optional<int> PlaceNodeFeatureModel::Cell(const Scan& scan) const {
-  (void)scan;
-  return std::nullopt;  // needs the place
-}
-
-std::string PlaceNodeFeatureModel::DescribeCell(int cell) const {
-  if (cell < 0 || cell >= kCells) return "invalid cell " + std::to_string(cell);
-  return paper_->DescribeCell(cell / PlaceFeatureModel::kNodes) + " | place node " +
-         std::to_string(cell % PlaceFeatureModel::kNodes);
-}
-
-bool PlaceNodeFeatureModel::NearerCell(int cell, int x, int y) const {
-  constexpr int k = PlaceFeatureModel::kNodes;
-  const int pc = cell / k, px = x / k, py = y / k;
-  const int nc = cell % k, nx = x % k, ny = y % k;
-  const auto distance = [&](int a) { return node_distance_[static_cast<size_t>(nc * k + a)]; };
-  // The order key: (other paper cell?, [same paper: node distance], [else:
-  // other node?, the paper's order, node distance], index): a strict total order.
-  if ((px == pc) != (py == pc)) return px == pc;
-  if (px == pc) return std::make_pair(distance(nx), x) < std::make_pair(distance(ny), y);
-  if ((nx == nc) != (ny == nc)) return nx == nc;
-  if (px != py) return paper_->NearerCell(pc, px, py);
-  return std::make_pair(distance(nx), x) < std::make_pair(distance(ny), y);
 }
 
 int PlaceFeatureModel::HeadingBin(double relative_deg) {

@@ -48,23 +48,8 @@ namespace {
 // seen cell that comes first: a minimum over the seen cells instead of a sort
 // of all cells per unseen cell (those sorts were half the CPU time of an
 // evaluation, whose every trial builds a Policy; same result by construction).
-// With `lazy`, unseen cells are left kUnresolved (-2) and `seen_out` gets
-// the seen cells: the caller resolves a cell the first time a scan needs it,
-// with the same rule (ResolveOne), so the result is the same; a coarse model
-// of many cells (place: 23040) then costs only the cells a run visits.
-constexpr int kUnresolved = -2;
-
-int ResolveOne(const FeatureModelInterface& model, const std::vector<int>& seen, int c) {
-  int best = seen.front();
-  for (int candidate : seen) {
-    if (model.NearerCell(c, candidate, best)) best = candidate;
-  }
-  return best;
-}
-
 std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellTable& table,
-                                 FallbackMode fallback, bool lazy = false,
-                                 std::vector<int>* seen_out = nullptr) {
+                                 FallbackMode fallback) {
   std::vector<int> used(static_cast<size_t>(table.CellCount()), -1);
   std::vector<int> seen;
   for (int c = 0; c < table.CellCount(); ++c) {
@@ -76,9 +61,12 @@ std::vector<int> ResolveFallback(const FeatureModelInterface& model, const CellT
   if (fallback != FallbackMode::kNearest || seen.empty()) return used;
   for (int c = 0; c < table.CellCount(); ++c) {
     if (used[c] >= 0) continue;
-    used[c] = lazy ? kUnresolved : ResolveOne(model, seen, c);
+    int best = seen.front();
+    for (int candidate : seen) {
+      if (model.NearerCell(c, candidate, best)) best = candidate;
+    }
+    used[c] = best;
   }
-  if (seen_out) *seen_out = std::move(seen);
   return used;
 }
 
@@ -131,7 +119,7 @@ Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable tab
   if (coarse_) {
     const CellTable coarse_table = CoarseTable(*model_, table_);
     coarse_gaussians_ = gaussians_of(coarse_table);
-    coarse_used_ = ResolveFallback(*coarse_, coarse_table, options_.fallback, /*lazy=*/true, &coarse_seen_);
+    coarse_used_ = ResolveFallback(*coarse_, coarse_table, options_.fallback);
   } else {
     used_cell_ = ResolveFallback(*model_, table_, options_.fallback);
   }
@@ -201,8 +189,7 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
       return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
     }
     const int coarse_cell = model_->CoarseCell(cell);
-    int& used = coarse_used_[static_cast<size_t>(coarse_cell)];
-    if (used == kUnresolved) used = ResolveOne(*coarse_, coarse_seen_, coarse_cell);
+    const int used = coarse_used_[static_cast<size_t>(coarse_cell)];
     if (used < 0) {
       decision.source = PolicyDecision::Source::kStopUnseenCell;
       return decision;

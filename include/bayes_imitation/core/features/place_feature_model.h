@@ -19,16 +19,11 @@ namespace bayes_imitation {
 // bin is the nearest taught pose (node, at most 128) and the heading
 // relative to that node's taught heading in 40-degree bins (+-20 degrees
 // around 0, +-20..60, beyond): cell = 640 P + 5 node + h, 180 x 640 = 115200
-// cells; backs off to (node, paper cell) = 128 P + node, 23040 cells (what
-// the teacher did at this place seeing this, whatever the heading), a level
-// that keeps the paper cell (levels without it collided in 80-100 % of an
-// earlier prototype's runs); an unseen one uses the same paper cell at the
-// nearest node where it was taught. Learning
+// cells; backs off to the paper cell, which every level keeps (a level
+// without it collided in 80-100 % of an earlier prototype's runs). Learning
 // builds the map (localisation::PlaceMapper); running tracks the place with
 // a particle filter on the odometry increments (PlaceTracker), so the
 // odometry's origin never matters.
-class PlaceNodeFeatureModel;
-
 class PlaceFeatureModel : public FeatureModelInterface {
  public:
   static constexpr int kNodes = localisation::PlaceMap::kMaxNodes;  // 128
@@ -61,9 +56,8 @@ class PlaceFeatureModel : public FeatureModelInterface {
   // e.g. "D=3 A=15 (cones 3,0) | place node 7 at (1200, -300 mm, -90 deg), heading -20..20".
   std::string DescribeCell(int cell) const override;
 
-  std::shared_ptr<const FeatureModelInterface> Coarse() const override;
-  // 128 P + node.
-  int CoarseCell(int cell) const override { return kNodes * (cell / kPlaceBins) + cell % kPlaceBins / kHeadings; }
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return paper_; }
+  int CoarseCell(int cell) const override { return cell / kPlaceBins; }
   bool NeedsOdometry() const override { return true; }
 
   std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const override;
@@ -79,30 +73,6 @@ class PlaceFeatureModel : public FeatureModelInterface {
  private:
   std::shared_ptr<const PaperFeatureModel> paper_ = std::make_shared<PaperFeatureModel>();
   std::shared_ptr<const localisation::PlaceMap> map_;
-  std::shared_ptr<const PlaceNodeFeatureModel> node_;
-};
-
-// The place model's coarse level: the paper cell x the nearest taught pose,
-// cell = 128 P + node (23040 cells). Its nearest fallback for an unseen cell
-// keeps the paper cell at the nearest node (by the nodes' distance,
-// |dxy| + 10 mm/deg |dtheta|), then the same node with the paper's order.
-class PlaceNodeFeatureModel : public FeatureModelInterface {
- public:
-  static constexpr int kCells = PaperFeatureModel::kCells * PlaceFeatureModel::kNodes;
-
-  explicit PlaceNodeFeatureModel(const localisation::PlaceMap& map);
-  std::string Name() const override { return "place_node"; }
-  int CellCount() const override { return kCells; }
-  std::optional<int> Cell(const Scan& scan) const override;
-  // e.g. "D=3 A=15 (cones 3,0) | place node 7".
-  std::string DescribeCell(int cell) const override;
-  bool NearerCell(int cell, int x, int y) const override;
-  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return paper_; }
-  int CoarseCell(int cell) const override { return cell / PlaceFeatureModel::kNodes; }
-
- private:
-  std::shared_ptr<const PaperFeatureModel> paper_ = std::make_shared<PaperFeatureModel>();
-  std::vector<float> node_distance_;  // kNodes x kNodes; nodes not in the map are far from all
 };
 
 }  // namespace bayes_imitation

@@ -105,8 +105,7 @@ class Policy {
   PolicyOptions options_;
   std::vector<int> used_cell_;  // per cell: seen cell used, -1 = stop (no coarse model)
   std::vector<CellGaussians> gaussians_;
-  std::vector<int> coarse_used_;  // per coarse cell: seen coarse cell used, -1 = stop, -2 = not resolved yet
-  std::vector<int> coarse_seen_;  // the seen coarse cells, for resolving on first use
+  std::vector<int> coarse_used_;  // per coarse cell: seen coarse cell used, -1 = stop
   std::vector<CellGaussians> coarse_gaussians_;
   std::unique_ptr<CellTrackerInterface> tracker_;
   std::mt19937_64 rng_;
