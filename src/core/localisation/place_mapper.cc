@@ -28,6 +28,7 @@ PlaceMapper::PlaceMapper(PlaceMap initial, double laser_x_mm, uint64_t seed)
 
 void PlaceMapper::StartLocalising(const Pose2D& odometry, bool run_start) {
   localising_run_start_ = run_start;
+  run_first_odometry_ = odometry;
   // A third of the particles per prior; the priors that exist share them.
   std::vector<std::vector<Pose2D>> sources;
   std::vector<std::pair<double, double>> spreads;  // sd mm, sd deg
@@ -127,7 +128,9 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
     tracking_ = true;
     tracked_steps_ = 0;
     bad_steps_ = 0;
-    if (localising_run_start_) map_->MaybeAddStart(e.pose);
+    // The start is where the run began, not where its place converged:
+    // carried back by the odometry increment since (a second or two).
+    if (localising_run_start_) map_->MaybeAddStart(Compose(e.pose, Between(odometry, run_first_odometry_)));
   }
   bad_steps_ = filter_.last_likelihood() < kLostLikelihood ? bad_steps_ + 1 : 0;
   if (bad_steps_ >= kLostSteps) {  // lost: localise again from here

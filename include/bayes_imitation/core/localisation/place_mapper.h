@@ -75,6 +75,7 @@ class PlaceMapper {
   ParticleFilter filter_;
   std::optional<Pose2D> last_odometry_;
   std::optional<Pose2D> last_place_;  // of the last localised step
+  Pose2D run_first_odometry_;         // the odometry where localising began
   std::optional<double> last_run_time_s_;
   bool tracking_ = false;
   bool placed_last_ = false;
