@@ -139,7 +139,9 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   }
   ++tracked_steps_;
   const bool settled = first_run_ || (tracked_steps_ > kSettleSteps && filter_.last_likelihood() > kInsertLikelihood);
-  if (settled && e.spread_mm < 1.25 * kConvergedMm && e.spread_deg < 1.25 * kConvergedDeg) Insert(scan, e.pose);
+  const bool tight = first_run_ ? e.spread_mm < 1.25 * kConvergedMm && e.spread_deg < 1.25 * kConvergedDeg
+                                : e.spread_mm < kInsertSpreadMm && e.spread_deg < kInsertSpreadDeg;
+  if (settled && tight) Insert(scan, e.pose);
   if (map_->MaybeAddNode(e.pose)) ++version_;
   last_place_ = e.pose;
   placed_last_ = true;

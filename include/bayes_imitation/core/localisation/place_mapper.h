@@ -41,7 +41,9 @@ class PlaceMapper {
   // otherwise write itself into the map and then match it), except the
   // first run, which makes the map.
   static constexpr int kSettleSteps = 50;
-  static constexpr double kInsertLikelihood = 0.9;
+  static constexpr double kInsertLikelihood = 0.3;
+  static constexpr double kInsertSpreadMm = 60.0;
+  static constexpr double kInsertSpreadDeg = 4.0;
   // A run's place counts as a taught start when its first taught step came
   // this soon after the run began (not a takeover in its middle).
   static constexpr double kStartWithinS = 1.0;
