@@ -1,7 +1,7 @@
 #ifndef BAYES_IMITATION_CORE_IO_ROBOT_PARAMS_H_
 #define BAYES_IMITATION_CORE_IO_ROBOT_PARAMS_H_
 
-#include <stdexcept>
+#include <cstdint>
 #include <string>
 
 #include "bayes_imitation/core/io/file_line_error.h"
@@ -53,10 +53,12 @@ struct RobotParams {
   LaserParams laser;
 };
 
-// A robot file that cannot be read; what() is "FILE:LINE: FIELD: message".
+// A robot file that cannot be read; what() is "FILE:LINE: FIELD: message"
+// (the core's one input error, FileLineError).
 class RobotParamsError : public FileLineError {
  public:
   using FileLineError::FileLineError;
+  explicit RobotParamsError(const FileLineError& e) : FileLineError(e) {}
 };
 
 // Reads a robot file (robots/p3dx.yaml). Every field is required, unknown keys
