@@ -14,6 +14,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/learning/model.h"
+#include "bayes_imitation/core/learning/session_learner.h"
 #include "bayes_imitation/core/localisation/likelihood_field.h"
 #include "bayes_imitation/core/localisation/particle_filter.h"
 #include "bayes_imitation/core/localisation/place_map.h"
@@ -289,6 +290,24 @@ TEST(LocalisationTest, TheLearnedMapRidesInTheModelFile) {
   for (int c = 0; c < model.table.CellCount(); ++c) {
     ASSERT_EQ(back.table.At(c).translation_mm_s.n(), model.table.At(c).translation_mm_s.n());
   }
+  // The one learning path (SessionLearner, used by learn and teach) builds the same map from the same steps.
+  SessionLearner session(Model(features), "box");
+  for (int k = 0; k < 50; ++k) {
+    const Pose2D truth{500.0 + 30.0 * k, 500.0, 0.0};
+    ScanLogRecord record;
+    record.scan_id = k + 1;
+    record.time_s = 0.1 * k;
+    record.trans_mm_s = 300.0;
+    record.scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
+    StepContext context;
+    context.odometry = Between(start, truth);
+    context.run_time_s = 0.1 * k;
+    session.Add(record, context);
+  }
+  const Model learned = std::move(session).Finish();
+  EXPECT_NE(learned.features().LearnedText().find("nodes "), std::string::npos);
+  EXPECT_EQ(PlaceMap::FromText(learned.features().LearnedText()).field.occupied_cells(),
+            PlaceMap::FromText(model.features().LearnedText()).field.occupied_cells());
   // An unlearned place model (and any other model) has no learned section.
   EXPECT_TRUE(PlaceFeatureModel().LearnedText().empty());
 }
