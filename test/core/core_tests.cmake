@@ -7,6 +7,7 @@ foreach(unit
     imitation_runtime
     learn_from_source
     learner
+    localisation
     model_file
     paper_feature_model
     policy

@@ -31,7 +31,10 @@ SessionLearner::SessionLearner(const Model& model, std::string path, SessionTota
       segments_(options.gap_s),
       live_(model.table),
       segment_cells_(static_cast<size_t>(model.table.CellCount())),
-      segment_ranges_(segment_cells_.size()) {
+      segment_ranges_(segment_cells_.size()),
+      // Models that learn beside the CPT (place: a map) go on from what the
+      // model learned so far.
+      feature_learner_(model.features().NewFeatureLearner()) {
   EnsureProvenance(&model_);
   input_.session = NextSessionId(model_);
   if (input_.session >= kMaxSessionId) {  // the file's next_session would be too large
@@ -61,7 +64,8 @@ bool SessionLearner::Add(const ScanLogRecord& record, const StepContext& context
   ++segment_.records;
   ++records_;
   const std::optional<int> cell =
-      LearningCell(model_.features(), record.scan, context, {record.trans_mm_s, record.rot_deg_s});
+      LearningCell(model_.features(), feature_learner_.get(), record.scan, context,
+                   {record.trans_mm_s, record.rot_deg_s});
   if (!cell) {
     ++segment_.skipped_no_cell;
     ++input_.skipped_no_cell;
@@ -102,6 +106,14 @@ void SessionLearner::CloseSegment() {
   segment_ = ModelSegment();
 }
 
+void SessionLearner::ObserveTruth(const Pose2D& world_pose) {
+  if (feature_learner_) feature_learner_->ObserveTruth(world_pose);
+}
+
+std::shared_ptr<const FeatureModelInterface> SessionLearner::features() const {
+  return feature_learner_ ? feature_learner_->Learned() : model_.shared_features();
+}
+
 Model SessionLearner::Snapshot(uint64_t bytes, int64_t skipped_bad) const {
   SessionLearner copy = *this;
   return std::move(copy).Finish(bytes, skipped_bad);
@@ -128,6 +140,7 @@ Model SessionLearner::Finish(uint64_t bytes, int64_t skipped_bad) && {
   } else {
     RecomputeTotals(&model_, touched);
   }
+  if (feature_learner_) model_.SetLearnedFeatures(feature_learner_->Learned());
   model_.next_session_id = input_.session + 1;
   model_.inputs.push_back(std::move(input_));
   return std::move(model_);

@@ -2,9 +2,12 @@
 #define BAYES_IMITATION_CORE_LEARNING_SESSION_LEARNER_H_
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/step_context.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/learning/model.h"
@@ -57,6 +60,14 @@ class SessionLearner {
   // id for non-finite or absurd velocities, learning nothing.
   bool Add(const ScanLogRecord& record, const StepContext& context);
 
+  // The true world pose of the record just added (simulator teaching), for
+  // models that record where their learned frame lies in the world.
+  void ObserveTruth(const Pose2D& world_pose);
+  // The feature model with what it learned beside the CPT so far (the place
+  // model's map; the model's own for others): what a policy driving from
+  // table() during the session needs.
+  std::shared_ptr<const FeatureModelInterface> features() const;
+
   // kRecordOrder: the model's table with every sample so far added in record
   // order. kMergedContributions: the model's table before the session.
   const CellTable& table() const { return live_; }
@@ -86,6 +97,9 @@ class SessionLearner {
   std::vector<int> segment_touched_;
   std::vector<CellContribution> added_;  // of the closed segments
   int64_t records_ = 0;
+  // The learning pass of a model that learns beside the CPT (null for the
+  // others); shared by Snapshot's copies, which only read what it learned.
+  std::shared_ptr<FeatureLearnerInterface> feature_learner_;
 };
 
 }  // namespace bayes_imitation
