@@ -9,11 +9,13 @@ add_library(bayes_imitation_core SHARED
   features/feature_model_registry.cc
   features/cones_feature_model.cc
   features/config_feature_model.cc
+  features/config_side_feature_model.cc
   features/memory_feature_model.cc
   features/mixture_feature_model.cc
   features/paper_feature_model.cc
   features/phase_feature_model.cc
   features/place_feature_model.cc
+  features/place_side_feature_model.cc
   features/scan_resampling.cc
   features/side_weighted_feature_model.cc
   # localisation/: where the robot is in a map learned from the teaching

@@ -78,15 +78,19 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
     names.push_back(line.substr(0, space));
   }
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
-                                             "phase", "place"}));
-  // docs/models.md: memory, config, mixture, phase and place back off to paper; config and place need odometry.
+                                             "phase", "place", "config_side", "place_side"}));
+  // docs/models.md: memory, config, mixture, phase and place back off to paper, config_side and place_side
+  // to side_weighted; config, place, config_side and place_side need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
     const bool refines =
         name == "memory" || name == "config" || name == "mixture" || name == "phase" || name == "place";
     EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
-    EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config" || name == "place") << line;
+    const bool wall = name == "config_side" || name == "place_side";
+    EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, wall) << line;
+    EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config" || name == "place" || wall)
+        << line;
   }
   const std::string help = Exec(LEARN_EXE, "--help").out;
   for (const std::string& name : names) EXPECT_NE(help.find("  " + name), std::string::npos) << name;
@@ -103,7 +107,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted (alias side), cones, memory, "
-                         "config, mixture, phase, place)"),
+                         "config, mixture, phase, place, config_side, place_side)"),
             std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);
