@@ -1,8 +1,6 @@
 // The learn, inspect, cells, merge, unlearn and explain executables: exit
 // codes, messages, exact CSV headers, merge == learning on the concatenated
 // logs, un-teaching a session, the coverage plot.
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,7 +16,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/io/scan_log.h"
-#include "core_test_util.h"
+#include "tool_test_fixture.h"
 
 #ifndef LEARN_EXE
 #error "LEARN_EXE, INSPECT_EXE, CELLS_EXE, MERGE_EXE, UNLEARN_EXE, EXPLAIN_EXE must be defined"
@@ -27,31 +25,11 @@
 namespace bayes_imitation {
 namespace {
 
-using testing_util::FarScan;
-using testing_util::ReadText;
-using testing_util::TempDir;
-using testing_util::WriteText;
+using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
-
-class ToolsTest : public ::testing::Test {
+class ToolsTest : public ToolTest {
  protected:
-  ToolRun Exec(const std::string& exe, const std::string& args) {
-    const std::string err_path = dir_.File("stderr.txt");
-    const std::string command = std::string(exe) + " " + args + " 2>" + err_path;
-    ToolRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = ReadText(err_path);
-    return run;
-  }
+  ToolRun Exec(const std::string& exe, const std::string& args) { return Shell(std::string(exe) + " " + args); }
 
   // A log of `count` records spread over four cells with random velocities.
   std::string MakeLog(const std::string& name, int first_id, int count, uint64_t seed) {
@@ -75,8 +53,6 @@ class ToolsTest : public ::testing::Test {
       writer->Write(r);
     }
   }
-
-  TempDir dir_;
 };
 
 TEST_F(ToolsTest, HelpExitsZero) {

@@ -23,7 +23,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/learning/welford.h"
-#include "core_test_util.h"
+#include "tool_test_fixture.h"
 
 #ifndef LEARN_EXE
 #error "LEARN_EXE, INSPECT_EXE, MERGE_EXE, EXPLAIN_EXE must be defined"
@@ -32,32 +32,10 @@
 namespace bayes_imitation {
 namespace {
 
-using testing_util::FarScan;
-using testing_util::ReadText;
-using testing_util::TempDir;
-using testing_util::WriteText;
+using namespace testing_util;  // FarScan, TempDir, ReadText, ...
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
-
-class ToolSafetyTest : public ::testing::Test {
+class ToolSafetyTest : public ToolTest {
  protected:
-  // Runs `command` through sh (so tests may set ulimit or traps first).
-  ToolRun Shell(const std::string& command) {
-    const std::string err_path = dir_.File("stderr.txt");
-    ToolRun run;
-    FILE* pipe = ::popen(("(" + command + ") 2>" + err_path).c_str(), "r");
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = ReadText(err_path);
-    return run;
-  }
-
   std::string MakeLog(const std::string& name, int count, double trans_mm_s = 300.0) {
     const std::string path = dir_.File(name);
     ScanLogWriter writer(path);
@@ -76,8 +54,6 @@ class ToolSafetyTest : public ::testing::Test {
     }
     return names;
   }
-
-  TempDir dir_;
 };
 
 // --- item 2: learn never destroys its input --------------------------------
