@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <optional>
 #include <sstream>
 
@@ -80,14 +79,7 @@ bool ArcosEmulator::WaitFor(double seconds) {
 void ArcosEmulator::InjectFault(ArcosFault fault, double amount) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const int count = std::max(1, static_cast<int>(std::lround(amount)));
-    switch (fault) {
-      case ArcosFault::kBadChecksum: bad_checksum_ += count; break;
-      case ArcosFault::kTruncated: truncated_ += count; break;
-      case ArcosFault::kGarbage: garbage_ += count; break;
-      case ArcosFault::kSilence: silence_s_ = std::max(amount, 0.0); break;
-      case ArcosFault::kDisconnect: disconnect_s_ = std::max(amount, 0.01); break;
-    }
+    faults_.Add(fault, amount);
   }
   wake_.notify_all();
 }
@@ -95,15 +87,9 @@ void ArcosEmulator::InjectFault(ArcosFault fault, double amount) {
 bool ArcosEmulator::ApplyControlCommand(const std::string& line, std::string* message) {
   const std::optional<serial::FaultCommand> command = serial::ParseFaultCommand(line, message);
   if (!command) return false;
-  static const std::map<serial::LinkFault, ArcosFault> kFaults = {
-      {serial::LinkFault::kBadChecksum, ArcosFault::kBadChecksum},
-      {serial::LinkFault::kTruncated, ArcosFault::kTruncated},
-      {serial::LinkFault::kGarbage, ArcosFault::kGarbage},
-      {serial::LinkFault::kSilence, ArcosFault::kSilence},
-      {serial::LinkFault::kDisconnect, ArcosFault::kDisconnect}};
   double amount = command->amount;
   if (command->fault == serial::LinkFault::kGarbage && !command->amount_given) amount = 16;
-  InjectFault(kFaults.at(command->fault), amount);
+  InjectFault(command->fault, amount);
   *message = "injected " + command->word + " " + std::to_string(amount);
   return true;
 }
@@ -288,15 +274,13 @@ void ArcosEmulator::SendSip(Clock::time_point) {
   int garbage = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (bad_checksum_ > 0) {
-      --bad_checksum_;
+    const std::optional<ArcosFault> fault = faults_.TakePacketFault();
+    if (fault == ArcosFault::kBadChecksum) {
       packet.back() = static_cast<char>(packet.back() ^ 0x5A);
-    } else if (truncated_ > 0) {
-      --truncated_;
+    } else if (fault == ArcosFault::kTruncated) {
       packet.resize(packet.size() / 2);
     }
-    garbage = garbage_;
-    garbage_ = 0;
+    garbage = faults_.TakeGarbage();
     ++counters_.sips;
   }
   std::string out;
@@ -311,8 +295,7 @@ void ArcosEmulator::Run() {
     double disconnect_s = 0.0, silence_s = 0.0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      std::swap(disconnect_s, disconnect_s_);
-      std::swap(silence_s, silence_s_);
+      faults_.TakeOutages(&disconnect_s, &silence_s);
     }
     if (disconnect_s > 0.0) {
       // Unplugged: the robot keeps its state (still open: nobody said CLOSE)

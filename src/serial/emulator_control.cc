@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -60,6 +61,36 @@ std::optional<FaultCommand> ParseFaultCommand(const std::string& line, std::stri
     return std::nullopt;
   }
   return command;
+}
+
+void PendingFaults::Add(LinkFault fault, double amount) {
+  const int count = std::max(1, static_cast<int>(std::lround(amount)));
+  switch (fault) {
+    case LinkFault::kBadChecksum: bad_checksum += count; break;
+    case LinkFault::kTruncated: truncated += count; break;
+    case LinkFault::kGarbage: garbage += count; break;
+    case LinkFault::kSilence: silence_s = std::max(amount, 0.0); break;
+    case LinkFault::kDisconnect: disconnect_s = std::max(amount, 0.01); break;
+  }
+}
+
+std::optional<LinkFault> PendingFaults::TakePacketFault() {
+  if (bad_checksum > 0) {
+    --bad_checksum;
+    return LinkFault::kBadChecksum;
+  }
+  if (truncated > 0) {
+    --truncated;
+    return LinkFault::kTruncated;
+  }
+  return std::nullopt;
+}
+
+int PendingFaults::TakeGarbage() { return std::exchange(garbage, 0); }
+
+void PendingFaults::TakeOutages(double* disconnect, double* silence) {
+  *disconnect = std::exchange(disconnect_s, 0.0);
+  *silence = std::exchange(silence_s, 0.0);
 }
 
 void InstallStopSignals() {

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -125,14 +124,7 @@ bool UrgEmulator::WaitFor(double seconds) {
 void UrgEmulator::InjectFault(UrgFault fault, double amount) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const int count = std::max(1, static_cast<int>(std::lround(amount)));
-    switch (fault) {
-      case UrgFault::kBadChecksum: bad_checksum_scans_ += count; break;
-      case UrgFault::kTruncatedLine: truncated_scans_ += count; break;
-      case UrgFault::kGarbage: garbage_lines_ += count; break;
-      case UrgFault::kSilence: silence_s_ = std::max(amount, 0.0); break;
-      case UrgFault::kDisconnect: disconnect_s_ = std::max(amount, 0.01); break;
-    }
+    faults_.Add(fault, amount);
   }
   wake_.notify_all();
 }
@@ -140,15 +132,8 @@ void UrgEmulator::InjectFault(UrgFault fault, double amount) {
 bool UrgEmulator::ApplyControlCommand(const std::string& line, std::string* message) {
   const std::optional<serial::FaultCommand> command = serial::ParseFaultCommand(line, message);
   if (!command) return false;
-  static const std::map<serial::LinkFault, UrgFault> kFaults = {
-      {serial::LinkFault::kBadChecksum, UrgFault::kBadChecksum},
-      {serial::LinkFault::kTruncated, UrgFault::kTruncatedLine},
-      {serial::LinkFault::kGarbage, UrgFault::kGarbage},
-      {serial::LinkFault::kSilence, UrgFault::kSilence},
-      {serial::LinkFault::kDisconnect, UrgFault::kDisconnect}};
-  double amount = command->amount;
-  InjectFault(kFaults.at(command->fault), amount);
-  *message = "injected " + command->word + " " + std::to_string(amount);
+  InjectFault(command->fault, command->amount);
+  *message = "injected " + command->word + " " + std::to_string(command->amount);
   return true;
 }
 
@@ -316,16 +301,14 @@ void UrgEmulator::SendScan(Clock::time_point now) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const size_t middle = lines.size() / 2 + 1 < lines.size() ? lines.size() / 2 + 1 : 0;
-    if (bad_checksum_scans_ > 0) {
-      --bad_checksum_scans_;
+    const std::optional<UrgFault> fault = faults_.TakePacketFault();
+    if (fault == UrgFault::kBadChecksum) {
       char& sum = lines[middle].back();
       sum = sum == '0' ? '1' : static_cast<char>(sum - 1);
-    } else if (truncated_scans_ > 0) {
-      --truncated_scans_;
+    } else if (fault == UrgFault::kTruncated) {
       lines[middle].resize(lines[middle].size() / 2);
     }
-    garbage = garbage_lines_;
-    garbage_lines_ = 0;
+    garbage = faults_.TakeGarbage();
   }
   std::string out;
   for (int i = 0; i < garbage; ++i) out += "\x01\x7f#garbage~{|}\n";
@@ -343,8 +326,7 @@ void UrgEmulator::Run() {
     double silence_s = 0.0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      std::swap(disconnect_s, disconnect_s_);
-      std::swap(silence_s, silence_s_);
+      faults_.TakeOutages(&disconnect_s, &silence_s);
     }
     if (disconnect_s > 0.0) {
       CloseDevice();

@@ -155,7 +155,7 @@ TEST_F(UrgDriverTest, BadChecksumDropsTheScanAndCountsIt) {
 TEST_F(UrgDriverTest, TruncatedLineAndGarbageAreDropped) {
   StartAll();
   ASSERT_TRUE(MoreScans(3));
-  emulator_->InjectFault(UrgFault::kTruncatedLine, 1);
+  emulator_->InjectFault(UrgFault::kTruncated, 1);
   ASSERT_TRUE(WaitUntil([&] {
     const UrgDiagnostics d = driver_->Diagnostics();
     return d.dropped_checksum + d.dropped_malformed == 1;

@@ -228,7 +228,7 @@ TEST_F(UrgSessionTest, TruncatedLineAndGarbageDropOneScanEach) {
   ASSERT_TRUE(session_->StartScanning(FullRequest(true)).ok());
   RawScan scan;
   ASSERT_TRUE(session_->ReadScan(&scan).ok());
-  emulator_->InjectFault(UrgFault::kTruncatedLine, 1);
+  emulator_->InjectFault(UrgFault::kTruncated, 1);
   emulator_->InjectFault(UrgFault::kGarbage, 2);
   int dropped = 0;
   for (int i = 0; i < 6; ++i) {

@@ -1,6 +1,6 @@
 # URG driver tests: codec (pure), clock sync, and session/driver/emulator over
 # real pseudo-terminals.
-foreach(urg_test scip_codec clock_sync serial_port urg_emulator urg_session urg_driver)
+foreach(urg_test scip_codec clock_sync serial_port emulator_control urg_emulator urg_session urg_driver)
   catkin_add_gtest(${urg_test}_test ${PROJECT_SOURCE_DIR}/test/urg/${urg_test}_test.cpp)
   if(TARGET ${urg_test}_test)
     target_link_libraries(${urg_test}_test bayes_imitation_urg_emulator bayes_imitation_urg GTest::gtest_main)

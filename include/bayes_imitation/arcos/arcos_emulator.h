@@ -14,6 +14,7 @@
 #include "bayes_imitation/arcos/arcos_params.h"
 #include "bayes_imitation/arcos/robot_world.h"
 #include "bayes_imitation/core/io/robot_params.h"
+#include "bayes_imitation/serial/emulator_control.h"
 #include "bayes_imitation/serial/pseudo_terminal.h"
 
 namespace bayes_imitation {
@@ -40,14 +41,12 @@ struct ArcosEmulatorOptions {
   std::function<void(const Command& command)> on_command;
 };
 
-// Faults injected on command (like urg_emulator's).
-enum class ArcosFault {
-  kBadChecksum,  // the next N SIPs carry a wrong checksum
-  kTruncated,    // the next N SIPs are cut in half
-  kGarbage,      // N garbage bytes before the next SIP
-  kSilence,      // no SIPs, all input lost, for N seconds
-  kDisconnect,   // the device disappears for N seconds; the robot stays open
-};
+// Faults injected on command, as urg_emulator's (serial/emulator_control.h):
+// kBadChecksum, kTruncated: the next N SIPs carry a wrong checksum / are cut
+// in half; kGarbage: N garbage bytes before the next SIP; kSilence: no SIPs,
+// all input lost, for N seconds; kDisconnect: the device disappears for N
+// seconds, the robot stays open.
+using ArcosFault = serial::LinkFault;
 
 // What the emulated firmware has done, for tests and the control output.
 struct ArcosEmulatorCounters {
@@ -113,9 +112,8 @@ class ArcosEmulator {
   std::condition_variable wake_;
   ArcosEmulatorCounters counters_;
   std::string slave_path_;
-  int bad_checksum_ = 0, truncated_ = 0, garbage_ = 0;
+  serial::PendingFaults faults_;
   int64_t decode_errors_ = 0;
-  double silence_s_ = 0.0, disconnect_s_ = 0.0;
 
   // Firmware state (emulator thread only).
   PacketFramer framer_;

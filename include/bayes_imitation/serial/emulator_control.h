@@ -32,6 +32,27 @@ struct FaultCommand {
 // not a command.
 std::optional<FaultCommand> ParseFaultCommand(const std::string& line, std::string* message);
 
+// The faults an emulator still has to inject (its mutex guards them): the
+// packets (scans, SIPs) to spoil, the garbage before the next one, and the
+// silence and unplugging still to come.
+struct PendingFaults {
+  int bad_checksum = 0;
+  int truncated = 0;
+  int garbage = 0;  // lines or bytes, as the device sends garbage
+  double silence_s = 0.0;
+  double disconnect_s = 0.0;
+
+  // One injected fault: `amount` packets (rounded, at least 1) or seconds.
+  void Add(LinkFault fault, double amount);
+  // The fault of the next packet (a bad checksum before a truncation; none:
+  // nullopt), taken off the count.
+  std::optional<LinkFault> TakePacketFault();
+  // The garbage due before the next packet, then none.
+  int TakeGarbage();
+  // The unplugging and silence due now, then none.
+  void TakeOutages(double* disconnect_s, double* silence_s);
+};
+
 // SIGINT and SIGTERM end ControlChannels::Run; SIGPIPE is ignored (a reader
 // of a device may go away). Call before starting an emulator.
 void InstallStopSignals();

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "bayes_imitation/serial/emulator_control.h"
 #include "bayes_imitation/serial/pseudo_terminal.h"
 #include "bayes_imitation/urg/scip_codec.h"
 
@@ -34,14 +35,13 @@ struct UrgEmulatorOptions {
   std::function<std::vector<uint32_t>()> scene_source;
 };
 
-// Faults the emulator injects on command.
-enum class UrgFault {
-  kBadChecksum,   // the next N scans carry a data line with a wrong checksum
-  kTruncatedLine,  // the next N scans carry a data line cut in half
-  kGarbage,       // N lines of garbage (with an empty line) before the next scan
-  kSilence,       // no replies and no scans for N seconds; commands are lost
-  kDisconnect,    // the device disappears for N seconds, then a new one appears
-};
+// Faults the emulator injects on command (serial/emulator_control.h):
+// kBadChecksum, kTruncated: the next N scans carry a data line with a wrong
+// checksum / cut in half; kGarbage: N lines of garbage (with an empty line)
+// before the next scan; kSilence: no replies and no scans for N seconds,
+// commands are lost; kDisconnect: the device disappears for N seconds, then
+// a new one appears.
+using UrgFault = serial::LinkFault;
 
 // A Hokuyo URG-04LX on a pseudo-terminal (posix_openpt) that answers SCIP 2.0
 // (VV, PP, II, BM, QT, RS, MD/MS, GD/GS, TM0/1/2, SS, SCIP2.0) with scans of a
@@ -110,11 +110,7 @@ class UrgEmulator {
   std::atomic<int64_t> devices_created_{0};
 
   // Pending faults (guarded by mutex_).
-  int bad_checksum_scans_ = 0;
-  int truncated_scans_ = 0;
-  int garbage_lines_ = 0;
-  double silence_s_ = 0.0;
-  double disconnect_s_ = 0.0;
+  serial::PendingFaults faults_;
 
   // Sensor state (emulator thread only).
   bool scip2_ = true;
