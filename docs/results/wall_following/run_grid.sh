@@ -2,7 +2,7 @@
 # The grid of docs/results/wall_following/README.md: for each odometry (RosAria-style,
 # default), world, model and teaching seed, teach once (budgets 20 and 40 min, half the
 # autonomous runs from the varied start region) and evaluate both snapshots on 100 varied
-# starts with the same odometry. Usage: run_grid.sh OUT_DIR (from the repository root, after
+# starts with the same odometry. Usage: bash docs/results/wall_following/run_grid.sh OUT_DIR (from the repository root, after
 # scripts/setup). Single-threaded and nice'd: the machine is shared.
 set -u
 B=build/bayes_imitation/devel/lib/bayes_imitation
