@@ -10,7 +10,7 @@
   <arg name="log" default="" doc="scan log to write; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="model" default="" doc="learn this model from the log on exit; empty: do not learn"/>
-  <arg name="feature_model" default="config" doc="feature model learned (docs/models.md; `rosrun bayes_imitation learn --list-models` lists them); config, the default, needs odom"/>
+  <arg name="feature_model" default="" doc="feature model learned (docs/models.md; `rosrun bayes_imitation learn --list-models` lists them); empty: the package's default. config needs odom in the taught frame (odometry_origin world), place only its increments (odometry_origin start works)"/>
   <arg name="rviz" default="true"/>
   <arg name="start" default="" doc="start pose name of the world; empty: its first"/>
   <arg name="robot" default="p3dx" doc="robots/NAME.yaml and urdf/NAME.urdf (p3dx or p3dx_aria)"/>

@@ -14,7 +14,8 @@
   <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
   <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
   <arg name="mode" default="run" doc="run or learn"/>
-  <arg name="feature_model" default="paper" doc="learn mode: the feature model (docs/models.md); paper here, because config needs odometry whose origin is the arena's lower-left corner, not where the base driver first connects"/>
+  <arg name="feature_model" default="" doc="learn mode: the feature model (docs/models.md); empty: the package's default. The base's odometry starts at zero where the driver first connects (RosAria's does): place uses only its increments and works with it, the laser-only models (paper, side_weighted, ...) need none, config needs the same switch-on pose for teaching and every run"/>
+  <arg name="place_frame" default="odom" doc="frame of the place markers (a localising model such as place): odom, because a robot switched on where teaching began has its taught frame at the odometry's origin"/>
   <arg name="log" default="" doc="learn: the log; run: corrections; empty: a new imitation_*_TIME.log in ROS_HOME (~/.ros)"/>
   <arg name="overwrite_log" default="false" doc="allow replacing an existing log"/>
   <arg name="robot" default="p3dx_aria" doc="robots/NAME.yaml and urdf/NAME.urdf of the real P3DX"/>
@@ -58,6 +59,7 @@
     <param name="overwrite_log" value="$(arg overwrite_log)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_file" value="$(find bayes_imitation)/robots/$(arg robot).yaml"/>
+    <param name="place_frame" value="$(arg place_frame)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

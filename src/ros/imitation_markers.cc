@@ -115,6 +115,7 @@ ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view) {
   input.command_trans_mm_s = view.command.trans_mm_s;
   input.command_rot_deg_s = view.command.rot_deg_s;
   if (view.policy) input.place = view.policy->Place();
+  input.place_frame = view.place_frame;
   return input;
 }
 

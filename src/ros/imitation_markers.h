@@ -77,6 +77,7 @@ struct ImitationMarkerView {
   Velocities command;                  // in force
   const std::string& text_frame;       // "" = base_link
   double text_x_m, text_y_m, text_z_m;
+  const std::string& place_frame;  // a localising model's place markers
 };
 ImitationMarkerInput MarkerInputOf(const ImitationMarkerView& view);
 inline visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerView& view) {

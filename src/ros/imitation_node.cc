@@ -101,7 +101,8 @@ class ImitationNode {
     if (!options_.publish_markers || markers_.getNumSubscribers() == 0) return;
     markers_.publish(BuildImitationMarkers(ImitationMarkerView{
         *msg, scan, runtime_.features(), runtime_.table(), step.step, runtime_.session().policy(), runtime_.explainer(),
-        runtime_.session().in_force(), options_.text_frame, options_.text_x_m, options_.text_y_m, options_.text_z_m}));
+        runtime_.session().in_force(), options_.text_frame, options_.text_x_m, options_.text_y_m, options_.text_z_m,
+        options_.place_frame}));
   }
 
   void HandleWatchdog(const ros::WallTimerEvent&) {

@@ -39,6 +39,7 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   o.learn_on_exit = p.Bool("learn_on_exit", false);
   o.model_path = p.String("model", "");
   o.feature_model = p.String("feature_model", kDefaultFeatureModel);
+  if (o.feature_model.empty()) o.feature_model = kDefaultFeatureModel;  // launch files' "" = the default
   if (!FeatureModelRegistry::Instance().Find(o.feature_model)) {
     p.Fail("feature_model",
            "unknown model '" + o.feature_model + "' (known: " + FeatureModelRegistry::Instance().NamesText() + ")");
@@ -83,6 +84,8 @@ ImitationOptions ReadImitationOptions(const ros::NodeHandle& nh) {
   options.text_x_m = p.Number("text_x", 0.0);
   options.text_y_m = p.Number("text_y", 0.0);
   options.text_z_m = p.Number("text_z", 0.8);
+  options.place_frame = p.String("place_frame", "map");
+  if (options.place_frame.empty()) p.Fail("place_frame", "must name a frame (map or odom)");
   return options;
 }
 
@@ -90,7 +93,7 @@ std::string ToString(const ImitationOptions& o) {
   std::ostringstream out;
   out << ToString(o.runtime) << "\nwatchdog_rate: " << o.watchdog_rate_hz << " Hz, publish_markers: "
       << o.publish_markers << "\ntext: frame " << (o.text_frame.empty() ? "base_link" : o.text_frame) << " at ("
-      << o.text_x_m << ", " << o.text_y_m << ", " << o.text_z_m << ") m";
+      << o.text_x_m << ", " << o.text_y_m << ", " << o.text_z_m << ") m, place markers in " << o.place_frame;
   return out.str();
 }
 

@@ -17,6 +17,10 @@ struct ImitationOptions {
   bool publish_markers = true;
   std::string text_frame;  // "" = base_link
   double text_x_m = 0.0, text_y_m = 0.0, text_z_m = 0.8;
+  // Frame of a localising model's place markers: map (the simulator's world,
+  // where a model taught in it knows its taught frame lies) or odom (a robot
+  // switched on where teaching began: its taught frame is the odometry's origin).
+  std::string place_frame = "map";
 };
 
 // Reads them from the private node handle, ROS units (m/s, rad/s) into the

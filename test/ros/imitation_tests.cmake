@@ -45,3 +45,13 @@ target_link_libraries(imitation_frozen_clock_test bayes_imitation_core ${catkin_
 target_compile_definitions(imitation_frozen_clock_test PRIVATE
   IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>" SIM_NODE_PATH="$<TARGET_FILE:sim_node>")
 add_dependencies(imitation_frozen_clock_test imitation_node sim_node)
+
+# The place model in run mode (markers against the simulator's truth) and in
+# learn mode (learn_on_exit writes its map), with a model taught at test time.
+add_rostest_gtest(imitation_place_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_place.test
+  ${PROJECT_SOURCE_DIR}/test/ros/imitation_place_test.cpp)
+target_include_directories(imitation_place_test PRIVATE ${PROJECT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
+target_link_libraries(imitation_place_test bayes_imitation_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_compile_definitions(imitation_place_test PRIVATE IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>"
+  SIM_NODE_PATH="$<TARGET_FILE:sim_node>" TEACH_PATH="$<TARGET_FILE:teach>")
+add_dependencies(imitation_place_test imitation_node sim_node teach)
