@@ -3,8 +3,10 @@
 // odometry zero at the start, 2 % scale error, 1 deg/m drift), then sim_node
 // with the same odometry and imitation_node in run mode: the robot drives and
 // the place markers (namespace place, frame map) stand where the simulator's
-// ground truth says the robot is. And learn mode with learn_on_exit writes a
-// place model whose learned map is not empty and which loads back.
+// ground truth says the robot is. The node seeds the model's particle filter
+// from ~seed: the same records replayed give the same commands and places.
+// And learn mode with learn_on_exit writes a place model whose learned map is
+// not empty and which loads back.
 #include <signal.h>
 
 #include <algorithm>
@@ -23,6 +25,8 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/ros/msg_conversion.h"
 #include "test/ros/imitation_test_util.h"
 #include "rostest_main.h"
 
@@ -52,14 +56,15 @@ std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<st
   return a;
 }
 
-// Teaches scenario 1's place model with RosAria-style odometry (a short budget).
-std::string TeachPlaceModel() {
+// Teaches scenario 1's place model with RosAria-style odometry (a short
+// budget); `log` also writes the operator's records there.
+std::string TeachPlaceModel(const std::string& log = "") {
   const std::string dir = TempPath("teach");
   const std::string command = std::string(TEACH_PATH) +
                               " --world scenario1 --out " + dir +
                               " --budgets 5 --feature-model place --odometry-origin start"
-                              " --odometry-scale-error 2 --odometry-drift 1 --quiet > " +
-                              TempPath("teach.out") + " 2>&1";
+                              " --odometry-scale-error 2 --odometry-drift 1 --quiet" +
+                              (log.empty() ? "" : " --log " + log) + " > " + TempPath("teach.out") + " 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   return dir + "/model_5min.yaml";
 }
@@ -243,6 +248,85 @@ TEST(ImitationPlaceTest, LearnOnExitWritesAPlaceModelWithALearnedMap) {
   const std::string again = TempPath("learned_place_again.model");
   SaveModel(again, model);
   EXPECT_EQ(LoadModel(again).features().LearnedText(), learned);
+}
+
+// What the node answered to a replay: each command and each place arrow.
+struct Replay {
+  std::vector<std::pair<double, double>> commands;  // linear, angular
+  std::vector<std::pair<double, double>> places;    // x, y
+};
+
+// Feeds the node the first `count` records of a log one by one (odometry,
+// then the scan, then waits for its command), so its input does not depend on
+// timing; returns what it answered.
+Replay ReplayLog(const std::string& model, const std::string& log, int seed, int count) {
+  ros::NodeHandle nh;
+  ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 100);
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 100);
+  std::mutex mutex;
+  Replay replay;
+  ros::Subscriber cmd = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 100, [&](const geometry_msgs::Twist::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    replay.commands.emplace_back(m->linear.x, m->angular.z);
+  });
+  ros::Subscriber markers = nh.subscribe<visualization_msgs::MarkerArray>(
+      "imitation/markers", 100, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& marker : m->markers) {
+          if (marker.ns == "place" && marker.id == 0 && !marker.points.empty()) {
+            replay.places.emplace_back(marker.points[0].x, marker.points[0].y);
+          }
+        }
+      });
+  const std::string name = "place_replay_" + std::to_string(seed) + "_" + std::to_string(ros::WallTime::now().nsec);
+  NodeProcess node(IMITATION_NODE_PATH,
+                   {"__name:=" + name, "_mode:=run", "_model:=" + model, "_seed:=" + std::to_string(seed),
+                    "_scan_timeout:=30", "_log:=" + TempPath(name + ".log"), "_overwrite_log:=true"},
+                   TempPath(name + ".out"));
+  EXPECT_TRUE(WaitFor([&] { return scan_pub.getNumSubscribers() > 0 && odom_pub.getNumSubscribers() > 0 &&
+                                   cmd.getNumPublishers() > 0 && markers.getNumPublishers() > 0; },
+                      30.0))
+      << node.Output();
+  ros::WallDuration(0.5).sleep();  // the connections settle both ways
+  ScanLogReader reader(log);
+  ScanLogRecord record;
+  for (int i = 0; i < count && reader.Next(&record); ++i) {
+    const ros::Time stamp(1000.0 + record.time_s);
+    odom_pub.publish(OdometryFromPose(record.robot_global, Velocities{record.trans_mm_s, record.rot_deg_s}, stamp,
+                                      "odom", "base_link"));
+    ros::WallDuration(0.03).sleep();
+    const size_t before = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      return replay.commands.size();
+    }();
+    scan_pub.publish(LaserScanFromScan(record.scan, stamp, "laser", 20.0, 4000.0, 10.0));
+    EXPECT_TRUE(WaitFor([&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      return replay.commands.size() > before;
+    }, 5.0)) << "no command for record " << i << "\n" << node.Output();
+  }
+  ros::WallDuration(0.2).sleep();  // the last markers
+  std::lock_guard<std::mutex> lock(mutex);
+  Replay answered = replay;  // without the stop the node sends on exit
+  node.Signal(SIGINT);
+  EXPECT_EQ(node.WaitForExit(20.0), 0) << node.Output();
+  return answered;
+}
+
+TEST(ImitationPlaceTest, SameSeedSameDecisionsAndPlacesOtherSeedOtherPlaces) {
+  const std::string log = TempPath("teach.log");
+  const std::string model = TeachPlaceModel(log);
+  constexpr int kRecords = 30;
+  const Replay a = ReplayLog(model, log, 5, kRecords);
+  const Replay b = ReplayLog(model, log, 5, kRecords);
+  const Replay c = ReplayLog(model, log, 6, kRecords);
+  ASSERT_EQ(a.commands.size(), static_cast<size_t>(kRecords));
+  ASSERT_GE(a.places.size(), static_cast<size_t>(kRecords / 2));
+  EXPECT_EQ(a.commands, b.commands);
+  EXPECT_EQ(a.places, b.places);
+  // Another seed: the particle filter draws other particles, so its mean differs.
+  ASSERT_EQ(c.places.size(), a.places.size());
+  EXPECT_NE(c.places, a.places);
 }
 
 }  // namespace

@@ -51,7 +51,8 @@ add_dependencies(imitation_frozen_clock_test imitation_node sim_node)
 add_rostest_gtest(imitation_place_test ${PROJECT_SOURCE_DIR}/test/ros/imitation_place.test
   ${PROJECT_SOURCE_DIR}/test/ros/imitation_place_test.cpp)
 target_include_directories(imitation_place_test PRIVATE ${PROJECT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
-target_link_libraries(imitation_place_test bayes_imitation_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_link_libraries(imitation_place_test bayes_imitation_core bayes_imitation_ros_conversion ${catkin_LIBRARIES}
+  ${GTEST_LIBRARIES})
 target_compile_definitions(imitation_place_test PRIVATE IMITATION_NODE_PATH="$<TARGET_FILE:imitation_node>"
   SIM_NODE_PATH="$<TARGET_FILE:sim_node>" TEACH_PATH="$<TARGET_FILE:teach>")
 add_dependencies(imitation_place_test imitation_node sim_node teach)
