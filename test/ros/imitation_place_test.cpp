@@ -281,7 +281,10 @@ Replay ReplayLog(const std::string& model, const std::string& log, int seed, int
   const std::string name = "place_replay_" + std::to_string(seed) + "_" + std::to_string(ros::WallTime::now().nsec);
   NodeProcess node(IMITATION_NODE_PATH,
                    {"__name:=" + name, "_mode:=run", "_model:=" + model, "_seed:=" + std::to_string(seed),
-                    "_scan_timeout:=30", "_log:=" + TempPath(name + ".log"), "_overwrite_log:=true"},
+                    "_scan_timeout:=30", "_log:=" + TempPath(name + ".log"), "_overwrite_log:=true",
+                    // No ramps: the limiter ramps over the time between scans, which is the
+                    // test's timing, not the node's decisions.
+                    "_linear_accel:=0", "_linear_decel:=0", "_angular_accel:=0", "_angular_decel:=0"},
                    TempPath(name + ".out"));
   EXPECT_TRUE(WaitFor([&] { return scan_pub.getNumSubscribers() > 0 && odom_pub.getNumSubscribers() > 0 &&
                                    cmd.getNumPublishers() > 0 && markers.getNumPublishers() > 0; },
