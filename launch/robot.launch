@@ -9,7 +9,12 @@
      Without hardware, against arcos_emulator (both devices, one world):
        rosrun bayes_imitation arcos_emulator -world ... -link /tmp/p3dx -urg-link /tmp/urg
        roslaunch bayes_imitation robot.launch serial_port:=/tmp/urg base_port:=/tmp/p3dx ...
-     (see README, "Real robot"). -->
+     (see README, "Real robot").
+     A `place` model (docs/models.md) localises in the map it learned from the
+     laser and needs only the odometry's increments, so it works with RosAria's
+     odometry, which starts at zero where the robot is switched on; its rviz
+     markers are drawn in odom (place_frame): switched on where teaching began,
+     the robot's taught frame is the odometry's origin. -->
 <launch>
   <arg name="serial_port" default="/dev/ttyACM0" doc="URG laser"/>
   <arg name="model" default="" doc="run mode: the model; learn mode: learned on exit if set"/>
