@@ -1,0 +1,117 @@
+// wall_bench: one decision of the config_side model (side_weighted's cell x
+// config's pose bin, then the policy) per scan, issue 17's target <= 50 us on
+// one core, beside the config model's decision on the same scans and
+// odometry in the same run (the baseline). The scans are ray-cast in a 4 m x
+// 2 m box with a pillar along a loop (the same fixture as place_bench).
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "bayes_imitation/core/features/config_feature_model.h"
+#include "bayes_imitation/core/features/config_side_feature_model.h"
+#include "bayes_imitation/core/inference/policy.h"
+#include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/localisation/pose_math.h"
+
+namespace bayes_imitation {
+namespace {
+
+using localisation::Between;
+using localisation::Compose;
+using localisation::DegToRad;
+
+struct Segment {
+  double x0, y0, x1, y1;
+};
+const Segment kWalls[] = {{0, 0, 4000, 0},          {4000, 0, 4000, 2000},     {4000, 2000, 0, 2000},
+                          {0, 2000, 0, 0},          {2600, 1200, 3000, 1200},  {3000, 1200, 3000, 1600},
+                          {3000, 1600, 2600, 1600}, {2600, 1600, 2600, 1200}};
+
+constexpr double kLaserXMm = 100.0;  // the URG forward of the base's centre (urdf/p3dx.urdf)
+
+Scan CastScan(const Pose2D& robot) {
+  Scan scan;
+  const double c = std::cos(DegToRad(robot.theta_deg)), s = std::sin(DegToRad(robot.theta_deg));
+  const double ox = robot.x_mm + c * kLaserXMm, oy = robot.y_mm + s * kLaserXMm;
+  for (int b = 0; b < kScanBeams; ++b) {
+    const double a = DegToRad(robot.theta_deg + BeamAngleDeg(b));
+    const double dx = std::cos(a), dy = std::sin(a);
+    double best = kMaxRangeMm;
+    for (const Segment& w : kWalls) {
+      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, den = dx * ey - dy * ex;
+      if (std::fabs(den) < 1e-12) continue;
+      const double t = ((w.x0 - ox) * ey - (w.y0 - oy) * ex) / den;
+      const double u = ((w.x0 - ox) * dy - (w.y0 - oy) * dx) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    scan.ranges_mm[static_cast<size_t>(b)] = std::round(best);
+  }
+  return scan;
+}
+
+// A loop round the box at 300 mm/s, 10 scans/s: (scan, odometry) per step,
+// the odometry zero at the start.
+struct Step {
+  Scan scan;
+  StepContext context;
+};
+std::vector<Step> Loop() {
+  std::vector<Pose2D> path;
+  for (double x = 500; x < 3500; x += 30) path.push_back({x, 500, 0});
+  for (double a = 0; a < 90; a += 6) path.push_back({3500, 500, a});
+  for (double y = 500; y < 1500; y += 30) path.push_back({3500, y, 90});
+  for (double a = 90; a < 180; a += 6) path.push_back({3500, 1500, a});
+  for (double x = 3500; x > 500; x -= 30) path.push_back({x, 1500, 180});
+  std::vector<Step> steps;
+  for (size_t k = 0; k < path.size(); ++k) {
+    Step s;
+    s.scan = CastScan(path[k]);
+    s.context.odometry = Between(path.front(), path[k]);
+    s.context.run_time_s = 0.1 * static_cast<double>(k);
+    s.context.previous = Velocities{300.0, 0.0};
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+void Decide(benchmark::State& state, const std::shared_ptr<const FeatureModelInterface>& features,
+            const CellTable& table, const std::vector<Step>& steps) {
+  PolicyOptions options;
+  options.seed = 1;
+  auto policy = std::make_unique<Policy>(features, table, options);
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(policy->Decide(steps[i].scan, steps[i].context));
+    if (++i == steps.size()) {  // a new run: a new policy, as the runtime makes one per run
+      state.PauseTiming();
+      policy = std::make_unique<Policy>(features, table, options);
+      i = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ConfigSideDecision(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigSideFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigSideDecision)->Unit(benchmark::kMicrosecond);
+
+void BM_ConfigDecision(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigDecision)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace bayes_imitation
+
+BENCHMARK_MAIN();
