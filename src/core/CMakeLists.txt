@@ -9,6 +9,7 @@ add_library(bayes_imitation_core SHARED
   features/feature_model_registry.cc
   features/cones_feature_model.cc
   features/config_feature_model.cc
+  features/config_place_feature_model.cc
   features/memory_feature_model.cc
   features/mixture_feature_model.cc
   features/paper_feature_model.cc

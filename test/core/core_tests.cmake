@@ -1,6 +1,7 @@
 # Tests of bayes_imitation_core (no ROS): one gtest per unit.
 foreach(unit
     cell_table
+    config_place_feature_model
     conflict
     explain
     feature_model_registry

@@ -78,15 +78,18 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
     names.push_back(line.substr(0, space));
   }
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
-                                             "phase", "place"}));
-  // docs/models.md: memory, config, mixture, phase and place back off to paper; config and place need odometry.
+                                             "phase", "place", "config_place"}));
+  // docs/models.md: memory, config, mixture, phase, place and config_place back off to paper; config,
+  // place and config_place need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
     const bool refines =
-        name == "memory" || name == "config" || name == "mixture" || name == "phase" || name == "place";
+        name == "memory" || name == "config" || name == "mixture" || name == "phase" || name == "place" ||
+                         name == "config_place";
     EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
-    EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config" || name == "place") << line;
+    EXPECT_EQ(line.find("; needs odometry") != std::string::npos, name == "config" || name == "place" || name == "config_place")
+        << line;
   }
   const std::string help = Exec(LEARN_EXE, "--help").out;
   for (const std::string& name : names) EXPECT_NE(help.find("  " + name), std::string::npos) << name;
@@ -103,7 +106,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted (alias side), cones, memory, "
-                         "config, mixture, phase, place)"),
+                         "config, mixture, phase, place, config_place)"),
             std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);

@@ -19,7 +19,8 @@ TEST(FeatureModelRegistryTest, EveryModelOfTheDocsIsRegisteredInOrder) {
   // docs/models.md, the table of models: name and cells.
   const std::vector<std::pair<std::string, int>> expected = {
       {"paper", 180}, {"side_weighted", 144}, {"cones", 729}, {"memory", 540},
-      {"config", 23040}, {"mixture", 540}, {"phase", 5400}, {"place", 115200}};
+      {"config", 23040}, {"mixture", 540}, {"phase", 5400}, {"place", 115200},
+      {"config_place", 103860}};
   const std::vector<const FeatureModelRegistration*> all = FeatureModelRegistry::Instance().All();
   ASSERT_EQ(all.size(), expected.size());
   for (size_t i = 0; i < all.size(); ++i) {
@@ -42,7 +43,7 @@ TEST(FeatureModelRegistryTest, AliasesNamesAndUnknownModels) {
   EXPECT_EQ(registry.Find("side"), registry.Find("side_weighted"));
   EXPECT_EQ(CreateFeatureModel("side")->Name(), "side_weighted");
   EXPECT_EQ(registry.Find("Paper"), nullptr);  // names are exact
-  EXPECT_EQ(registry.NamesText(), "paper, side_weighted (alias side), cones, memory, config, mixture, phase, place");
+  EXPECT_EQ(registry.NamesText(), "paper, side_weighted (alias side), cones, memory, config, mixture, phase, place, config_place");
   try {
     CreateFeatureModel("fancy");
     ADD_FAILURE() << "no exception";

@@ -18,17 +18,11 @@ namespace {
 
 using localisation::PlaceMap;
 
-localisation::FilterOptions RunFilterOptions() {
-  localisation::FilterOptions o;
-  o.laser_x_mm = PlaceFeatureModel::kLaserXMm;
-  return o;
-}
-
 // Tracks the place of one run and turns each step into a cell.
 class PlaceTracker : public CellTrackerInterface {
  public:
   PlaceTracker(std::shared_ptr<const PlaceMap> map, uint64_t seed)
-      : localiser_(std::move(map), RunFilterOptions(), seed) {}
+      : localiser_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
 
   std::optional<int> Update(const Scan& scan, const StepContext& context) override {
     // The filter sees every scan, also those without a paper cell.
@@ -109,6 +103,12 @@ PlaceFeatureModel::PlaceFeatureModel() : map_(std::make_shared<PlaceMap>()) {}
 
 PlaceFeatureModel::PlaceFeatureModel(std::shared_ptr<const PlaceMap> map) : map_(std::move(map)) {
   if (!map_) throw std::invalid_argument("place feature model needs a map");
+}
+
+localisation::FilterOptions PlaceFeatureModel::RunFilterOptions() {
+  localisation::FilterOptions o;
+  o.laser_x_mm = kLaserXMm;
+  return o;
 }
 
 int PlaceFeatureModel::HeadingBin(double relative_deg) {

@@ -10,6 +10,7 @@
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/features/pose.h"
+#include "bayes_imitation/core/localisation/particle_filter.h"
 #include "bayes_imitation/core/localisation/place_map.h"
 
 namespace bayes_imitation {
@@ -46,6 +47,9 @@ class PlaceFeatureModel : public FeatureModelInterface {
   static int HeadingBin(double relative_deg);
   // 640 P + 5 node + h of a place in `map`; nullopt when it has no nodes.
   static std::optional<int> PlaceCell(const localisation::PlaceMap& map, const Pose2D& place, int paper_cell);
+  // The run-time filter's options (the laser mount above); the models that
+  // localise in this model's map (config_place) use the same.
+  static localisation::FilterOptions RunFilterOptions();
 
   std::string Name() const override { return "place"; }
   int CellCount() const override { return kCells; }
