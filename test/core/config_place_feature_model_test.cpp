@@ -17,23 +17,25 @@ using M = ConfigPlaceFeatureModel;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(ConfigPlaceFeatureModelTest, PoseBinByHand) {
-  // (-1500, 2300, -90): xb = floor(4500 / 1000) = 4, yb = floor(8300 / 1000) = 8,
-  // hb = lround(-1) mod 4 = 3: 48 * 4 + 4 * 8 + 3 = 227.
-  EXPECT_EQ(M::PoseBin({-1500.0, 2300.0, -90.0}), 227);
-  // The first taught start, facing its own heading: xb = yb = 6, hb = 0: 288 + 24 = 312.
-  EXPECT_EQ(M::PoseBin({0.0, 0.0, 0.0}), 312);
-  // Just below zero is the bin below: -1 mm -> xb 5.
-  EXPECT_EQ(M::PoseBin({-1.0, 0.0, 0.0}), 48 * 5 + 4 * 6);
-  // Clamped: x -7000 -> -1 -> 0; y 9000 -> 15 -> 11; 45 deg -> lround(0.5) = 1: 44 + 1 = 45.
-  EXPECT_EQ(M::PoseBin({-7000.0, 9000.0, 45.0}), 45);
-  // The first bin begins at -6000 exactly; 5999.9 is still bin 11; 180 deg -> 2: 44 + 2 = 46.
-  EXPECT_EQ(M::PoseBin({-6000.0, 5999.9, 180.0}), 46);
+  // (-1500, 2300, -90): xb = floor(5000 / 1000) = 5 (the first value of bin 5),
+  // yb = floor(8800 / 1000) = 8, hb = lround(-1) mod 4 = 3: 52 * 5 + 4 * 8 + 3 = 295.
+  EXPECT_EQ(M::PoseBin({-1500.0, 2300.0, -90.0}), 295);
+  // The first taught start, facing its own heading: xb = yb = 6, hb = 0: 312 + 24 = 336;
+  // its square runs from -500 to 499.
+  EXPECT_EQ(M::PoseBin({0.0, 0.0, 0.0}), 336);
+  EXPECT_EQ(M::PoseBin({-500.0, 499.9, 0.0}), 336);
+  EXPECT_EQ(M::PoseBin({-500.1, 0.0, 0.0}), 52 * 5 + 4 * 6);
+  // Clamped: x -7000 -> floor(-0.5) = -1 -> 0; y 9000 -> 15 -> 12; 45 deg -> lround(0.5) = 1: 48 + 1 = 49.
+  EXPECT_EQ(M::PoseBin({-7000.0, 9000.0, 45.0}), 49);
+  // The first bin begins at -6500 exactly; 6499.9 is still bin 12; 180 deg -> 2: 48 + 2 = 50.
+  EXPECT_EQ(M::PoseBin({-6500.0, 6499.9, 180.0}), 50);
   // Headings: halves away from zero, any turn: -45 -> -1 -> 3; 135 -> 2; -135 -> -2 -> 2; 400 -> 40 -> 0.
   EXPECT_EQ(*M::PoseBin({0.0, 0.0, -45.0}) % 4, 3);
   EXPECT_EQ(*M::PoseBin({0.0, 0.0, 135.0}) % 4, 2);
   EXPECT_EQ(*M::PoseBin({0.0, 0.0, -135.0}) % 4, 2);
   EXPECT_EQ(*M::PoseBin({0.0, 0.0, 400.0}) % 4, 0);
-  EXPECT_EQ(M::PoseBin({1e300, -1e300, 1e300}).has_value(), true);  // huge values clamp, no overflow
+  // Huge values clamp, no overflow: x -> 12, y -> 0, heading fmod(1e300, 360) whatever it is.
+  EXPECT_EQ(*M::PoseBin({1e300, -1e300, 1e300}) / 4, 52 * 12 / 4);
   EXPECT_FALSE(M::PoseBin({kNaN, 0.0, 0.0}));
   EXPECT_FALSE(M::PoseBin({0.0, 0.0, std::numeric_limits<double>::infinity()}));
 }
@@ -48,17 +50,17 @@ TEST(ConfigPlaceFeatureModelTest, ConfidenceGate) {
 
 TEST(ConfigPlaceFeatureModelTest, CellsAndTheirDescription) {
   const M model;
-  // 180 paper cells x (12 x 12 x 4 + 1) = 180 x 577 = 103860.
-  EXPECT_EQ(model.CellCount(), 103860);
-  // Paper cell 7 at pose 227: 577 * 7 + 227 = 4266; its coarse cell is 7.
-  EXPECT_EQ(model.CoarseCell(4266), 7);
-  EXPECT_EQ(model.CoarseCell(577 * 7 + 576), 7);
+  // 180 paper cells x (13 x 13 x 4 + 1) = 180 x 677 = 121860.
+  EXPECT_EQ(model.CellCount(), 121860);
+  // Paper cell 7 at pose 295: 677 * 7 + 295 = 5034; its coarse cell is 7.
+  EXPECT_EQ(model.CoarseCell(5034), 7);
+  EXPECT_EQ(model.CoarseCell(677 * 7 + 676), 7);
   const std::string paper7 = model.Coarse()->DescribeCell(7);
-  EXPECT_EQ(model.DescribeCell(4266), paper7 + " | taught x -2000..-1001 mm, y 2000..2999 mm, heading -y");
-  EXPECT_EQ(model.DescribeCell(577 * 7 + 576), paper7 + " | place not known");
-  EXPECT_EQ(model.DescribeCell(577 * 7 + 45), paper7 + " | taught x ..-5001 mm, y 5000.. mm, heading +y");
+  EXPECT_EQ(model.DescribeCell(5034), paper7 + " | taught x -1500..-501 mm, y 1500..2499 mm, heading -y");
+  EXPECT_EQ(model.DescribeCell(677 * 7 + 676), paper7 + " | place not known");
+  EXPECT_EQ(model.DescribeCell(677 * 7 + 49), paper7 + " | taught x ..-5501 mm, y 5500.. mm, heading +y");
   EXPECT_EQ(model.DescribeCell(-1), "invalid cell -1");
-  EXPECT_EQ(model.DescribeCell(103860), "invalid cell 103860");
+  EXPECT_EQ(model.DescribeCell(121860), "invalid cell 121860");
   EXPECT_TRUE(model.NeedsOdometry());
   EXPECT_TRUE(model.LearnedText().empty());  // nothing learned: no map
 }

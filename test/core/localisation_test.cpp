@@ -270,18 +270,18 @@ TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) 
 
 TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
   // Taught: along y = 1000 from x = 500 to 3500 facing east, the odometry
-  // reading (x - 500, 500, 0), so the taught place is (x - 500, 500, 0):
-  // xb = floor((x - 500) / 1000) + 6, yb = floor(6500 / 1000) = 6, hb = 0.
+  // reading (x - 500, 0, 0), so the taught place is (x - 500, 0, 0):
+  // xb = floor((x - 500 + 6500) / 1000), yb = floor(6500 / 1000) = 6, hb = 0.
   const ConfigPlaceFeatureModel empty;
   const std::unique_ptr<FeatureLearnerInterface> learner = empty.NewFeatureLearner();
   const PaperFeatureModel paper;
-  const auto expected_bin = [](double x) { return 48 * (static_cast<int>(std::floor((x - 500.0) / 1000.0)) + 6) + 24; };
-  const auto near_edge = [](double x) { return std::fabs(std::remainder(x - 500.0, 1000.0)) < 60.0; };
+  const auto expected_bin = [](double x) { return 52 * static_cast<int>(std::floor((x + 6000.0) / 1000.0)) + 24; };
+  const auto near_edge = [](double x) { return std::fabs(std::remainder(x - 1000.0, 1000.0)) < 60.0; };
   double t = 0.0;
   for (double x = 500.0; x <= 3500.0; x += 30.0) {
     const Pose2D truth{x, 1000.0, 0.0};
     StepContext context;
-    context.odometry = Pose2D{x - 500.0, 500.0, 0.0};
+    context.odometry = Pose2D{x - 500.0, 0.0, 0.0};
     context.run_time_s = t;
     t += 0.1;
     const Scan scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
@@ -289,10 +289,10 @@ TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
     const std::optional<int> p = paper.Cell(scan);
     ASSERT_EQ(cell.has_value(), p.has_value()) << x;
     if (!cell || near_edge(x)) continue;
-    EXPECT_EQ(*cell, 577 * *p + expected_bin(x)) << x;  // the first run makes the map: always placed
+    EXPECT_EQ(*cell, 677 * *p + expected_bin(x)) << x;  // the first run makes the map: always placed
   }
-  // Run: the same path, the odometry zero at its start (RosAria's): binning
-  // the raw odometry would say yb = 5 or 6 by noise; the filter's place says 6.
+  // Run: the same path, its odometry 1 m off to the left (as if switched on
+  // elsewhere): binning the raw odometry would say yb = 7; the filter's place says 6.
   const std::shared_ptr<const FeatureModelInterface> learned = learner->Learned();
   ASSERT_FALSE(learned->LearnedText().empty());
   const CellTable table(learned->CellCount());
@@ -302,7 +302,7 @@ TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
   for (double x = 500.0; x <= 3500.0; x += 30.0) {
     const Pose2D truth{x, 1000.0, 0.0};
     StepContext context;
-    context.odometry = Pose2D{x - 500.0, 0.0, 0.0};
+    context.odometry = Pose2D{x - 500.0, 1000.0, 0.0};
     context.run_time_s = t;
     t += 0.1;
     const Scan scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
@@ -312,9 +312,9 @@ TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
     ASSERT_TRUE(tracker->Place());
     if (!cell || near_edge(x) || x < 1500.0) continue;  // after a metre the start prior has converged
     ++checked;
-    const int pose = *cell % 577;
+    const int pose = *cell % 677;
     // Either the right bin or, while the belief is wide, "not known": never a wrong bin.
-    if (pose != 576) {
+    if (pose != 676) {
       EXPECT_EQ(pose, expected_bin(x)) << x;
       ++placed;
     }

@@ -17,14 +17,14 @@ namespace {
 
 using localisation::PlaceMap;
 
-// clamp(floor((v + 6000) / 1000), 0, last), clamped as a double so that huge
+// clamp(floor((v + 6500) / 1000), 0, last), clamped as a double so that huge
 // values never overflow the int.
 int DistanceBin(double v_mm, int last) {
   const double bin = std::floor((v_mm + ConfigPlaceFeatureModel::kOffsetMm) / ConfigPlaceFeatureModel::kBinMm);
   return static_cast<int>(std::clamp(bin, 0.0, static_cast<double>(last)));
 }
 
-// "-1000..-1", the first bin "..-5001" and the last "5000..".
+// "-1500..-501", the first bin "..-5501" and the last "5500..".
 std::string RangeText(int bin, int last) {
   const int from = bin * static_cast<int>(ConfigPlaceFeatureModel::kBinMm) -
                    static_cast<int>(ConfigPlaceFeatureModel::kOffsetMm);
@@ -208,6 +208,6 @@ std::vector<FeatureModelParameter> ConfigPlaceFeatureModel::Parameters() const {
 }
 
 BAYES_IMITATION_REGISTER_FEATURE_MODEL(ConfigPlaceFeatureModel, "config_place", 8,
-                                       "config's cells with the pose from the place filter = 103860 cells")
+                                       "config's cells with the pose from the place filter = 121860 cells")
 
 }  // namespace bayes_imitation

@@ -19,26 +19,27 @@ namespace bayes_imitation {
 // raw odometry (docs/models.md, "config_place"): the paper cell x 1 m
 // squares x 4 headings of the TAUGHT frame (the odometry frame of the first
 // taught run, origin at its start, so coordinates are negative too). The
-// squares are counted from -6 m, 12 x 12 of them, so a world up to 6 m
-// from the first start in any direction fits whatever that start's heading:
-//   xb = clamp(floor(x / 1000) + 6, 0, 11), yb likewise,
+// squares are counted from -6.5 m, 13 x 13 of them, so the first start lies
+// at a square's centre (a route leaving it never runs along an edge) and a
+// world up to 6 m from it in any direction fits whatever its heading:
+//   xb = clamp(floor((x + 6500) / 1000), 0, 12), yb likewise,
 //   hb = lround(theta / 90) mod 4 (halves away from zero),
-//   pose = 48 xb + 4 yb + hb, and pose 576 = "place not known" (the
+//   pose = 52 xb + 4 yb + hb, and pose 676 = "place not known" (the
 //   filter's belief is wide: cluster spread > 150 mm or > 10 deg, or less
 //   than half the weight in the mode cluster; or a taught step whose run is
 //   not localised yet).
-// cell = 577 P + pose, 180 x 577 = 103860 cells; backs off to the paper
+// cell = 677 P + pose, 180 x 677 = 121860 cells; backs off to the paper
 // cell. The map, its learning pass and the filter are PlaceFeatureModel's
 // (held by composition): this model only bins the estimate differently.
 class ConfigPlaceFeatureModel : public FeatureModelInterface {
  public:
-  static constexpr int kXBins = 12;
-  static constexpr int kYBins = 12;
+  static constexpr int kXBins = 13;
+  static constexpr int kYBins = 13;
   static constexpr int kHeadings = 4;  // 0 taught +x, 1 +y, 2 -x, 3 -y
   static constexpr double kBinMm = 1000.0;
-  static constexpr double kOffsetMm = 6000.0;  // the first bin starts at -6 m
-  static constexpr int kUnplaced = kXBins * kYBins * kHeadings;  // 576
-  static constexpr int kPoseBins = kUnplaced + 1;                // 577
+  static constexpr double kOffsetMm = 6500.0;  // the first bin starts at -6.5 m
+  static constexpr int kUnplaced = kXBins * kYBins * kHeadings;  // 676
+  static constexpr int kPoseBins = kUnplaced + 1;                // 677
   static constexpr int kCells = PaperFeatureModel::kCells * kPoseBins;
   // The confidence gate: wider than this is "place not known".
   static constexpr double kGateSpreadMm = 150.0;
@@ -50,7 +51,7 @@ class ConfigPlaceFeatureModel : public FeatureModelInterface {
   // Localising in `place`'s map; throws std::invalid_argument for null.
   explicit ConfigPlaceFeatureModel(std::shared_ptr<const PlaceFeatureModel> place);
 
-  // 48 xb + 4 yb + hb of a pose in the taught frame; nullopt for a non-finite one.
+  // 52 xb + 4 yb + hb of a pose in the taught frame; nullopt for a non-finite one.
   static std::optional<int> PoseBin(const Pose2D& place);
   // True when the belief is narrow enough to key on (the gate above).
   static bool Confident(double spread_mm, double spread_deg, double cluster_weight);
@@ -60,7 +61,7 @@ class ConfigPlaceFeatureModel : public FeatureModelInterface {
   // Always nullopt: the place needs the filter or the learning pass.
   std::optional<int> Cell(const Scan& scan) const override;
   std::optional<int> Cell(const Scan& scan, const StepContext& context) const override;
-  // e.g. "D=3 A=15 (cones 3,0) | taught x -1000..-1 mm, y 2000..2999 mm, heading -y".
+  // e.g. "D=3 A=15 (cones 3,0) | taught x -1500..-501 mm, y 1500..2499 mm, heading -y".
   std::string DescribeCell(int cell) const override;
 
   std::shared_ptr<const FeatureModelInterface> Coarse() const override { return paper_; }
