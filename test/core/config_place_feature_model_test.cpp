@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/features/config_place_feature_model.h"
-#include "bayes_imitation/core/learning/cell_table.h"
 
 namespace bayes_imitation {
 namespace {
@@ -47,24 +46,6 @@ TEST(ConfigPlaceFeatureModelTest, ConfidenceGate) {
   EXPECT_FALSE(M::Confident(150.0, 10.1, 0.5));
   EXPECT_FALSE(M::Confident(150.0, 10.0, 0.49));
   EXPECT_FALSE(M::Confident(kNaN, 0.0, 1.0));
-}
-
-TEST(ConfigPlaceFeatureModelTest, AnUnseenCellUsesTheNearestSeenNeighbourSquare) {
-  CellTable table(M::kCells);
-  // (300, 0, 0): xb = yb = 6, hb = 0, pose 336; paper cell 7: 677 * 7 + 336 = 5075.
-  EXPECT_EQ(M::SeenCell(table, 7, {300.0, 0.0, 0.0}), 5075);  // nothing seen anywhere: itself
-  // Seen: the square east (xb 7: 4739 + 364 + 24 = 5127, centre x = 1000) and west
-  // (xb 5: 4739 + 260 + 24 = 5023, centre x = -1000), and its own square facing +y (5076).
-  table.Add(5127, 100.0, 0.0);
-  table.Add(5023, 100.0, 0.0);
-  table.Add(5076, 100.0, 0.0);
-  EXPECT_EQ(M::SeenCell(table, 7, {300.0, 0.0, 0.0}), 5127);   // 700 mm from 1000, 1300 from -1000
-  EXPECT_EQ(M::SeenCell(table, 7, {-300.0, 0.0, 0.0}), 5023);  // 700 from -1000
-  EXPECT_EQ(M::SeenCell(table, 7, {0.0, 0.0, 0.0}), 5023);     // a tie: dx = -1 first
-  EXPECT_EQ(M::SeenCell(table, 7, {300.0, 0.0, 90.0}), 5076);  // its own cell is seen
-  EXPECT_EQ(M::SeenCell(table, 7, {300.0, 0.0, 180.0}), 5075 + 2);  // no neighbour facing -x: itself
-  EXPECT_EQ(M::SeenCell(table, 8, {300.0, 0.0, 0.0}), 677 * 8 + 336);  // never another paper cell
-  EXPECT_FALSE(M::SeenCell(table, 7, {kNaN, 0.0, 0.0}));
 }
 
 TEST(ConfigPlaceFeatureModelTest, CellsAndTheirDescription) {

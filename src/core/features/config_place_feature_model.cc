@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "bayes_imitation/core/features/feature_model_registry.h"
-#include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -46,8 +45,8 @@ std::optional<int> CellOf(const PaperFeatureModel& paper, const Scan& scan, cons
 // Tracks the place of one run with the place model's filter.
 class ConfigPlaceTracker : public CellTrackerInterface {
  public:
-  ConfigPlaceTracker(std::shared_ptr<const PlaceMap> map, const CellTable& table, uint64_t seed)
-      : table_(table), localiser_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
+  ConfigPlaceTracker(std::shared_ptr<const PlaceMap> map, uint64_t seed)
+      : localiser_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
 
   std::optional<int> Update(const Scan& scan, const StepContext& context) override {
     // The filter sees every scan, also those without a paper cell.
@@ -55,10 +54,7 @@ class ConfigPlaceTracker : public CellTrackerInterface {
     if (!estimate_) return std::nullopt;
     const bool confident = ConfigPlaceFeatureModel::Confident(estimate_->spread_mm, estimate_->spread_deg,
                                                               estimate_->cluster_weight);
-    if (!confident) return CellOf(paper_, scan, std::nullopt);
-    const std::optional<int> p = paper_.Cell(scan);
-    if (!p) return std::nullopt;
-    return ConfigPlaceFeatureModel::SeenCell(table_, *p, estimate_->pose);
+    return CellOf(paper_, scan, confident ? std::optional<Pose2D>(estimate_->pose) : std::nullopt);
   }
 
   std::string Describe() const override {
@@ -86,7 +82,6 @@ class ConfigPlaceTracker : public CellTrackerInterface {
   }
 
  private:
-  const CellTable& table_;  // the policy's, which outlives its tracker
   PaperFeatureModel paper_;
   localisation::PlaceLocaliser localiser_;
   std::optional<localisation::FilterEstimate> estimate_;
@@ -143,31 +138,6 @@ std::optional<int> ConfigPlaceFeatureModel::PoseBin(const Pose2D& place) {
   return kYBins * kHeadings * xb + kHeadings * yb + hb;
 }
 
-std::optional<int> ConfigPlaceFeatureModel::SeenCell(const CellTable& table, int paper, const Pose2D& place) {
-  const std::optional<int> pose = PoseBin(place);
-  if (!pose) return std::nullopt;
-  const int own = kPoseBins * paper + *pose;
-  if (table.CellCount() < kCells || table.At(own).translation_mm_s.n() > 0) return own;
-  const int xb = *pose / (kYBins * kHeadings), yb = *pose / kHeadings % kYBins, hb = *pose % kHeadings;
-  int best = -1;
-  double best_d2 = 0.0;
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int nx = xb + dx, ny = yb + dy;
-      if ((dx == 0 && dy == 0) || nx < 0 || nx >= kXBins || ny < 0 || ny >= kYBins) continue;
-      const int cell = kPoseBins * paper + kYBins * kHeadings * nx + kHeadings * ny + hb;
-      if (table.At(cell).translation_mm_s.n() == 0) continue;
-      const double cx = (nx + 0.5) * kBinMm - kOffsetMm, cy = (ny + 0.5) * kBinMm - kOffsetMm;
-      const double d2 = (place.x_mm - cx) * (place.x_mm - cx) + (place.y_mm - cy) * (place.y_mm - cy);
-      if (best < 0 || d2 < best_d2) {
-        best = cell;
-        best_d2 = d2;
-      }
-    }
-  }
-  return best >= 0 ? best : own;
-}
-
 bool ConfigPlaceFeatureModel::Confident(double spread_mm, double spread_deg, double cluster_weight) {
   // Written so that a NaN is never confident.
   return spread_mm <= kGateSpreadMm && spread_deg <= kGateSpreadDeg && cluster_weight >= kGateClusterWeight;
@@ -209,9 +179,10 @@ std::unique_ptr<CellTrackerInterface> ConfigPlaceFeatureModel::NewTracker(const 
 
 std::unique_ptr<CellTrackerInterface> ConfigPlaceFeatureModel::NewTracker(const CellTable& table,
                                                                           uint64_t seed) const {
+  (void)table;
   // Apart from the policy's own generator, which draws from the same seed
   // (the same constant as place's tracker: the same filter draws).
-  return std::make_unique<ConfigPlaceTracker>(place_->shared_map(), table, seed ^ 0x9e3779b97f4a7c15ULL);
+  return std::make_unique<ConfigPlaceTracker>(place_->shared_map(), seed ^ 0x9e3779b97f4a7c15ULL);
 }
 
 std::unique_ptr<FeatureLearnerInterface> ConfigPlaceFeatureModel::NewFeatureLearner() const {

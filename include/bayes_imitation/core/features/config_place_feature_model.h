@@ -31,8 +31,6 @@ namespace bayes_imitation {
 // cell = 677 P + pose, 180 x 677 = 121860 cells; backs off to the paper
 // cell. The map, its learning pass and the filter are PlaceFeatureModel's
 // (held by composition): this model only bins the estimate differently.
-class CellTable;
-
 class ConfigPlaceFeatureModel : public FeatureModelInterface {
  public:
   static constexpr int kXBins = 13;
@@ -55,13 +53,6 @@ class ConfigPlaceFeatureModel : public FeatureModelInterface {
 
   // 52 xb + 4 yb + hb of a pose in the taught frame; nullopt for a non-finite one.
   static std::optional<int> PoseBin(const Pose2D& place);
-  // The cell of paper cell `paper` at `place`; when `table` has no sample
-  // there, the first of the 8 neighbouring squares (same heading, same paper
-  // cell) that has one, nearest centre to `place` first (ties: dx, then dy
-  // from -1), so a robot a little off the taught squares still acts from its
-  // place before the paper cell; else the unseen cell itself (the policy
-  // backs it off). nullopt for a non-finite place.
-  static std::optional<int> SeenCell(const CellTable& table, int paper, const Pose2D& place);
   // True when the belief is narrow enough to key on (the gate above).
   static bool Confident(double spread_mm, double spread_deg, double cluster_weight);
 
