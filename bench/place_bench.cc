@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bayes_imitation/core/features/config_feature_model.h"
+#include "bayes_imitation/core/features/config_place_feature_model.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/learner.h"
@@ -100,6 +101,14 @@ void BM_PlaceDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_PlaceDecision)->Unit(benchmark::kMicrosecond);
+
+void BM_ConfigPlaceDecision(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigPlaceFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigPlaceDecision)->Unit(benchmark::kMicrosecond);
 
 void BM_ConfigDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();
