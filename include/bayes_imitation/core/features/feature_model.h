@@ -152,9 +152,12 @@ class FeatureLearnerInterface {
 // count and parameters (their cells mean the same).
 bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b);
 
-// The model `learn`, `teach` and learn.launch use unless told otherwise: the
-// one that measured best over the three scenarios (docs/results/models.md).
-inline constexpr const char* kDefaultFeatureModel = "config";
+// The model `learn`, `teach`, learn.launch and robot.launch use unless told
+// otherwise: the one that measured best over the three scenarios and their
+// variants with RosAria-style odometry (docs/results/odometry/README.md):
+// config_side, scenarios 1 / 2 / 3 at 40 min from varied starts 51 / 83 /
+// 100 % lapped (wall sd 19 mm) against config's 47 / 53 / 93 % (91 mm).
+inline constexpr const char* kDefaultFeatureModel = "config_side";
 
 }  // namespace bayes_imitation
 
