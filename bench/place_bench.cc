@@ -1,7 +1,8 @@
-// place_bench: one decision of the place model (particle filter + policy)
-// per scan, issue 17's target <= 50 us on one core, beside the config
-// model's decision (its baseline: a look-up of the odometry's pose bin) on
-// the same scans and odometry in the same run. The map is built here from
+// place_bench: one decision per scan of the models issue 17 added - place
+// and config_place (particle filter + policy), config_side (side_weighted's
+// cell x config's pose bin + policy) - target <= 50 us on one core, beside
+// the config model's decision (its baseline: a look-up of the odometry's
+// pose bin) on the same scans and odometry in the same run. The map is built here from
 // scans ray-cast in a 4 m x 2 m box with a pillar, driven along a loop.
 #include <cmath>
 #include <limits>
@@ -12,6 +13,7 @@
 
 #include "bayes_imitation/core/features/config_feature_model.h"
 #include "bayes_imitation/core/features/config_place_feature_model.h"
+#include "bayes_imitation/core/features/config_side_feature_model.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/learner.h"
@@ -109,6 +111,14 @@ void BM_ConfigPlaceDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_ConfigPlaceDecision)->Unit(benchmark::kMicrosecond);
+
+void BM_ConfigSideDecision(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigSideFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigSideDecision)->Unit(benchmark::kMicrosecond);
 
 void BM_ConfigDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();
