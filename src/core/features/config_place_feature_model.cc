@@ -73,12 +73,7 @@ class ConfigPlaceTracker : public CellTrackerInterface {
 
   std::optional<PlaceEstimate> Place() const override {
     if (!estimate_) return std::nullopt;
-    PlaceEstimate p;
-    p.pose = estimate_->pose;
-    p.spread_mm = estimate_->spread_mm;
-    p.spread_deg = estimate_->spread_deg;
-    if (localiser_.map().anchor) p.world = localisation::Compose(*localiser_.map().anchor, p.pose);
-    return p;
+    return localisation::PlaceEstimateOf(*estimate_, localiser_.map());
   }
 
  private:

@@ -49,5 +49,14 @@ std::optional<FilterEstimate> PlaceLocaliser::Update(const Scan& scan, const std
   return filter_.Estimate();
 }
 
+PlaceEstimate PlaceEstimateOf(const FilterEstimate& estimate, const PlaceMap& map) {
+  PlaceEstimate p;
+  p.pose = estimate.pose;
+  p.spread_mm = estimate.spread_mm;
+  p.spread_deg = estimate.spread_deg;
+  if (map.anchor) p.world = Compose(*map.anchor, p.pose);
+  return p;
+}
+
 }  // namespace localisation
 }  // namespace bayes_imitation

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "bayes_imitation/core/features/place_estimate.h"
 #include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/localisation/particle_filter.h"
@@ -44,6 +45,11 @@ class PlaceLocaliser {
   std::optional<Pose2D> last_odometry_;
   int scans_ = 0;
 };
+
+// The filter's estimate as the trackers report it (CellTrackerInterface::
+// Place()): pose and spread in the taught frame, and in the world frame when
+// the map knows where its taught frame lies (an anchor from simulator teaching).
+PlaceEstimate PlaceEstimateOf(const FilterEstimate& estimate, const PlaceMap& map);
 
 }  // namespace localisation
 }  // namespace bayes_imitation
