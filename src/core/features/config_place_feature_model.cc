@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/localised_tracker.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -41,46 +42,6 @@ std::optional<int> CellOf(const PaperFeatureModel& paper, const Scan& scan, cons
   const std::optional<int> pose = place ? ConfigPlaceFeatureModel::PoseBin(*place) : std::nullopt;
   return ConfigPlaceFeatureModel::kPoseBins * *p + pose.value_or(ConfigPlaceFeatureModel::kUnplaced);
 }
-
-// Tracks the place of one run with the place model's filter.
-class ConfigPlaceTracker : public CellTrackerInterface {
- public:
-  ConfigPlaceTracker(std::shared_ptr<const PlaceMap> map, uint64_t seed)
-      : localiser_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
-
-  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
-    // The filter sees every scan, also those without a paper cell.
-    estimate_ = localiser_.Update(scan, context.odometry);
-    if (!estimate_) return std::nullopt;
-    const bool confident = ConfigPlaceFeatureModel::Confident(estimate_->spread_mm, estimate_->spread_deg,
-                                                              estimate_->cluster_weight);
-    return CellOf(paper_, scan, confident ? std::optional<Pose2D>(estimate_->pose) : std::nullopt);
-  }
-
-  std::string Describe() const override {
-    if (!estimate_) return "place unknown";
-    std::ostringstream out;
-    out.precision(0);
-    out << std::fixed << "place (" << estimate_->pose.x_mm << ", " << estimate_->pose.y_mm << " mm, "
-        << estimate_->pose.theta_deg << " deg) +-" << estimate_->spread_mm << " mm " << estimate_->spread_deg
-        << " deg, mode weight " << std::setprecision(2) << estimate_->cluster_weight;
-    if (!ConfigPlaceFeatureModel::Confident(estimate_->spread_mm, estimate_->spread_deg,
-                                            estimate_->cluster_weight)) {
-      out << " (too wide: place not known)";
-    }
-    return out.str();
-  }
-
-  std::optional<PlaceEstimate> Place() const override {
-    if (!estimate_) return std::nullopt;
-    return localisation::PlaceEstimateOf(*estimate_, localiser_.map());
-  }
-
- private:
-  PaperFeatureModel paper_;
-  localisation::PlaceLocaliser localiser_;
-  std::optional<localisation::FilterEstimate> estimate_;
-};
 
 // One learning pass: the place model's map builder; a step whose run is not
 // localised yet teaches the "place not known" bin.
@@ -177,7 +138,16 @@ std::unique_ptr<CellTrackerInterface> ConfigPlaceFeatureModel::NewTracker(const 
   (void)table;
   // Apart from the policy's own generator, which draws from the same seed
   // (the same constant as place's tracker: the same filter draws).
-  return std::make_unique<ConfigPlaceTracker>(place_->shared_map(), seed ^ 0x9e3779b97f4a7c15ULL);
+  return std::make_unique<LocalisedTracker>(
+      place_->shared_map(), PlaceFeatureModel::RunFilterOptions(), seed ^ 0x9e3779b97f4a7c15ULL,
+      [paper = PaperFeatureModel()](const Scan& scan, const localisation::FilterEstimate& e, const PlaceMap&) {
+        const bool confident = Confident(e.spread_mm, e.spread_deg, e.cluster_weight);
+        return CellOf(paper, scan, confident ? std::optional<Pose2D>(e.pose) : std::nullopt);
+      },
+      [](std::ostream& out, const localisation::FilterEstimate& e, const localisation::PlaceLocaliser&) {
+        out << ", mode weight " << std::setprecision(2) << e.cluster_weight;
+        if (!Confident(e.spread_mm, e.spread_deg, e.cluster_weight)) out << " (too wide: place not known)";
+      });
 }
 
 std::unique_ptr<FeatureLearnerInterface> ConfigPlaceFeatureModel::NewFeatureLearner() const {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/localised_tracker.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -17,44 +18,6 @@ namespace bayes_imitation {
 namespace {
 
 using localisation::PlaceMap;
-
-// Tracks the place of one run and turns each step into a cell.
-class PlaceTracker : public CellTrackerInterface {
- public:
-  PlaceTracker(std::shared_ptr<const PlaceMap> map, uint64_t seed)
-      : localiser_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
-
-  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
-    // The filter sees every scan, also those without a paper cell.
-    const std::optional<localisation::FilterEstimate> e = localiser_.Update(scan, context.odometry);
-    estimate_ = e;
-    if (!e) return std::nullopt;
-    const std::optional<int> paper = paper_.Cell(scan);
-    if (!paper) return std::nullopt;
-    return PlaceFeatureModel::PlaceCell(localiser_.map(), e->pose, *paper);
-  }
-
-  std::string Describe() const override {
-    if (!estimate_) return "place unknown";
-    std::ostringstream out;
-    out.precision(0);
-    out << std::fixed << "place (" << estimate_->pose.x_mm << ", " << estimate_->pose.y_mm << " mm, "
-        << estimate_->pose.theta_deg << " deg) +-" << estimate_->spread_mm << " mm "
-        << estimate_->spread_deg << " deg, scan likelihood " << std::setprecision(2)
-        << localiser_.filter().last_likelihood();
-    return out.str();
-  }
-
-  std::optional<PlaceEstimate> Place() const override {
-    if (!estimate_) return std::nullopt;
-    return localisation::PlaceEstimateOf(*estimate_, localiser_.map());
-  }
-
- private:
-  PaperFeatureModel paper_;
-  localisation::PlaceLocaliser localiser_;
-  std::optional<localisation::FilterEstimate> estimate_;
-};
 
 // One learning pass: localises each taught step in the map it builds.
 class PlaceLearner : public FeatureLearnerInterface {
@@ -154,7 +117,17 @@ std::unique_ptr<CellTrackerInterface> PlaceFeatureModel::NewTracker(const CellTa
 std::unique_ptr<CellTrackerInterface> PlaceFeatureModel::NewTracker(const CellTable& table, uint64_t seed) const {
   (void)table;
   // Apart from the policy's own generator, which draws from the same seed.
-  return std::make_unique<PlaceTracker>(map_, seed ^ 0x9e3779b97f4a7c15ULL);
+  return std::make_unique<LocalisedTracker>(
+      map_, RunFilterOptions(), seed ^ 0x9e3779b97f4a7c15ULL,
+      [paper = PaperFeatureModel()](const Scan& scan, const localisation::FilterEstimate& e,
+                                    const PlaceMap& map) -> std::optional<int> {
+        const std::optional<int> cell = paper.Cell(scan);
+        if (!cell) return std::nullopt;
+        return PlaceCell(map, e.pose, *cell);
+      },
+      [](std::ostream& out, const localisation::FilterEstimate&, const localisation::PlaceLocaliser& localiser) {
+        out << ", scan likelihood " << std::setprecision(2) << localiser.filter().last_likelihood();
+      });
 }
 
 std::unique_ptr<FeatureLearnerInterface> PlaceFeatureModel::NewFeatureLearner() const {
