@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "left_wall_scans.h"
+
 #include "bayes_imitation/core/features/config_side_feature_model.h"
 #include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
@@ -18,25 +20,6 @@
 
 namespace bayes_imitation {
 namespace {
-
-// All readings 3995 except the given ones.
-Scan Readings(const std::map<int, double>& set = {}) {
-  Scan scan;
-  scan.ranges_mm.fill(kMaxRangeMm);
-  for (const auto& [i, r] : set) scan.ranges_mm[i] = r;
-  return scan;
-}
-
-// A straight wall on the left at d mm, the robot turned `towards_deg` towards
-// it (as in side_weighted_feature_model_test).
-Scan LeftWall(double d_mm, double towards_deg) {
-  Scan scan = Readings();
-  for (int i = 0; i < kScanBeams; ++i) {
-    const double a = (BeamAngleDeg(i) + towards_deg) * M_PI / 180.0;
-    if (std::sin(a) > 0) scan.ranges_mm[i] = std::min(kMaxRangeMm, d_mm / std::sin(a));
-  }
-  return scan;
-}
 
 StepContext At(double x, double y, double theta) {
   StepContext c;
