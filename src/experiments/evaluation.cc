@@ -162,6 +162,9 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         moved_s = tracker->s_mm();
         localisation.Moved(t);
       }
+      // A placement took a new scan there (Simulator::PlaceRobot): this step
+      // handles it, not the next time round.
+      handled = sim.scan_count();
       const Pose2D pose = sim.TruePose();
       tracker->Update(pose);
       TrialSample sample;

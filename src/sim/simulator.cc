@@ -144,8 +144,7 @@ Simulator::Simulator(const WorldSpec& world, const SimOptions& options)
   if (!PlaceRobot(pose)) {
     throw WorldError(spec_.file, 0, "start_poses." + start, "robot footprint overlaps a wall or obstacle");
   }
-  StartOdometryAt(pose);
-  if (laser_enabled_) TakeScan();
+  StartOdometryAt(pose);  // PlaceRobot took the first scan
 }
 
 Simulator::~Simulator() {
@@ -173,6 +172,7 @@ bool Simulator::PlaceRobot(const Pose2D& pose) {
   robot_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   robot_->SetAngularVelocity(0.0f);
   drive_.Reset();
+  if (laser_enabled_) TakeScan();
   return true;
 }
 

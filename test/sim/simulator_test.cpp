@@ -182,6 +182,44 @@ TEST(SimulatorTest, LiftAndReplaceMovesTheRobotButNotOdometry) {
   EXPECT_NEAR(sim.TruePose().x_mm, 1000, 1e-3);
 }
 
+// A placement takes a scan where the robot was put down: the loops that
+// place the robot (varied starts, lift, kidnap) must not decide on the scan
+// of the pose it was lifted from. By hand in the 4000 x 3000 mm box with the
+// laser 100 mm ahead of the base (urdf/p3dx.urdf), no noise: at the start
+// (2000, 1500, 0) the forward beam (index 80) reads 4000 - 2100 = 1900 mm and
+// the rightmost (index 0, -80 deg) 1500 / sin 80 = 1523 mm; put down at
+// (1000, 800, 90) the laser sits at (1000, 900): forward 3000 - 900 = 2100 mm,
+// the rightmost beam (world heading 10 deg) reaches x = 4000 after
+// 3000 / cos 10 = 3046 mm (at y = 900 + 3000 tan 10 = 1429, inside the box).
+TEST(SimulatorTest, PlacementTakesTheNextScanAtTheNewPose) {
+  Simulator sim(BoxWorld(), SimOptions());
+  ASSERT_TRUE(sim.LatestScan().has_value());
+  EXPECT_EQ(sim.scan_count(), 1);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 1900, 1.0);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[0], 1523, 1.0);
+
+  // At time 0, before any step (a varied start): the scan is retaken.
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{1000, 800, 90}));
+  EXPECT_EQ(sim.scan_count(), 2);
+  EXPECT_EQ(sim.LatestScan()->time_s, 0.0);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 2100, 1.0);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[0], 3046, 1.0);
+
+  // Mid-run, between two scans (a kidnap): a new scan at once, stamped now.
+  sim.StepFor(1.23);
+  const int64_t before = sim.scan_count();
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{2000, 1500, 0}));
+  EXPECT_EQ(sim.scan_count(), before + 1);
+  EXPECT_NEAR(sim.LatestScan()->time_s, sim.time_s(), 1e-9);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 1900, 1.0);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[0], 1523, 1.0);
+
+  // A refused placement leaves the robot and its scan.
+  EXPECT_FALSE(sim.PlaceRobot(Pose2D{50, 1000, 0}));
+  EXPECT_EQ(sim.scan_count(), before + 1);
+  EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 1900, 1.0);
+}
+
 TEST(SimulatorTest, SampledStartsAreFreeInsideTheRegionAndNotFacingAWall) {
   const WorldSpec world = LoadWorld(kSource + "/worlds/scenario1.yaml");
   Simulator sim(world, SimOptions());

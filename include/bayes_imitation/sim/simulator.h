@@ -67,8 +67,13 @@ class Simulator : public RobotBaseInterface, public RangeDeviceInterface {
   int64_t scan_count() const { return scan_count_; }
 
   // "Lift and replace": puts the robot at `pose` (world mm, deg) at rest.
-  // Odometry does not see the move, as on the real robot. Returns false (and
-  // leaves the robot) if the footprint would overlap a wall or obstacle.
+  // Odometry does not see the move, as on the real robot. The laser then
+  // takes a scan there at once (a new scan: scan_count() grows, stamped
+  // time_s()), so after a placement the latest scan always shows the placed
+  // robot's surroundings, never the pose it was lifted from: a real robot's
+  // laser scans all through the lift, so its latest scan once it is put down
+  // is taken where it stands. Returns false (and leaves the robot and its
+  // scan) if the footprint would overlap a wall or obstacle.
   bool PlaceRobot(const Pose2D& pose);
   // Whether the robot's footprint at `pose` is clear of walls and obstacles.
   bool PoseIsFree(const Pose2D& pose) const;
