@@ -82,7 +82,9 @@ void PrintTable(const std::string& path, const Model& loaded) {
     std::cout << "  ";
     if (model.has_provenance) std::cout << "session " << in.session << ": ";
     std::cout << in.path << ": " << in.bytes << " bytes, " << in.records << " records, "
-              << in.skipped_no_cell << " without a cell, " << in.skipped_bad << " bad\n";
+              << in.skipped_no_cell - in.skipped_not_localised << " without a cell, ";
+    if (in.skipped_not_localised > 0) std::cout << in.skipped_not_localised << " not localised, ";
+    std::cout << in.skipped_bad << " bad\n";
   }
   if (model.inputs.empty()) std::cout << "  (none recorded)\n";
   for (int c = 0; c < model.table.CellCount(); ++c) samples += model.table.At(c).translation_mm_s.n();

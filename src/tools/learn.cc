@@ -173,7 +173,7 @@ int Learn(const ParsedArgs& args) {
   const std::vector<SourceOpener> openers = SourceOpeners(args);
 
   ProgressPrinter progress;
-  int64_t records = 0, no_cell = 0, bad = 0;
+  int64_t records = 0, no_cell = 0, not_localised = 0, bad = 0;
   std::vector<std::string> session_lines;
   for (const SourceOpener& open : openers) {
     const std::unique_ptr<RecordSourceInterface> source = open();
@@ -197,6 +197,7 @@ int Learn(const ParsedArgs& args) {
     }
     records += input.records;
     no_cell += input.skipped_no_cell;
+    not_localised += input.skipped_not_localised;
     bad += input.skipped_bad;
     session_lines.push_back("  session " + std::to_string(input.session) + ": " + input.path +
                             ", " + std::to_string(input.records) + " records, " +
@@ -211,10 +212,15 @@ int Learn(const ParsedArgs& args) {
   }
   std::cout << "  inputs:  " << openers.size() << " file(s)\n";
   for (const std::string& line : session_lines) std::cout << line << "\n";
+  // A localising model's steps before its run was localised have no cell
+  // either, but for want of the place, not of readings: counted apart.
   std::cout << "  records: " << records << " read, " << records - no_cell << " learned\n"
-            << "  skipped: " << no_cell
-            << " without a cell (fewer than half the readings valid), " << bad
-            << " bad records\n"
+            << "  skipped: " << no_cell - not_localised
+            << " without a cell (fewer than half the readings valid), ";
+  if (not_localised > 0) {
+    std::cout << not_localised << " not localised (the place was not known yet), ";
+  }
+  std::cout << bad << " bad records\n"
             << "  cells:   " << model.table.SeenCells() << " of " << model.table.CellCount()
             << " seen\n";
   if (records - no_cell == 0) std::cerr << "learn: warning: no record was learned\n";

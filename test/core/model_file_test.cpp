@@ -350,6 +350,35 @@ TEST_F(ModelFileTest, ProvenanceRoundTripIsBitExact) {
 
 // Version 1 files (before provenance) still load, without provenance; their
 // format has no provenance keys.
+// The steps a localising model could not place ride in the file as a part
+// of skipped_no_cell, written only when there are any (other models' files
+// are as before), and never more than that whole.
+TEST_F(ModelFileTest, NotLocalisedIsAPartOfTheSkippedRecords) {
+  Model model = ProvenanceModel();
+  const std::string path = dir_.File("n.yaml");
+  SaveModel(path, model);
+  EXPECT_EQ(ReadText(path).find("skipped_not_localised"), std::string::npos);
+  ModelInput& input = model.inputs[0];
+  input.skipped_no_cell += 7;
+  input.skipped_not_localised = 5;
+  input.segments[0].skipped_no_cell += 7;
+  input.segments[0].skipped_not_localised = 5;
+  input.records += 7;
+  input.segments[0].records += 7;
+  SaveModel(path, model);
+  const Model loaded = LoadModel(path);
+  EXPECT_EQ(loaded.inputs[0].skipped_not_localised, 5);
+  EXPECT_EQ(loaded.inputs[0].segments[0].skipped_not_localised, 5);
+  EXPECT_EQ(loaded.inputs[1].skipped_not_localised, 0);
+  std::string text = ReadText(path);
+  const std::string key = "skipped_not_localised: 5";
+  text.replace(text.find(key), key.size(), "skipped_not_localised: 8");
+  WriteText(path, text);
+  const std::string error = LoadError(path);
+  EXPECT_NE(error.find("inputs[0].skipped_not_localised: 8 is more than skipped_no_cell (7)"), std::string::npos)
+      << error;
+}
+
 TEST_F(ModelFileTest, Version1FilesLoadWithoutProvenance) {
   const std::string path = Edited("format_version:", "format_version: 1");
   const Model loaded = LoadModel(path);

@@ -25,3 +25,15 @@ if(TARGET sim_simulate_tool_test)
     EVALUATE_BIN="$<TARGET_FILE:evaluate>")
   add_dependencies(sim_simulate_tool_test simulate evaluate)
 endif()
+
+# The tools on a localising model's simulated logs (learn, inspect, cells,
+# explain, merge, unlearn).
+catkin_add_gtest(sim_place_tools_test ${PROJECT_SOURCE_DIR}/test/sim/place_tools_test.cpp)
+if(TARGET sim_place_tools_test)
+  target_link_libraries(sim_place_tools_test bayes_imitation_core GTest::gtest_main)
+  target_compile_definitions(sim_place_tools_test PRIVATE
+    BAYES_IMITATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIMULATE_BIN="$<TARGET_FILE:simulate>"
+    LEARN_BIN="$<TARGET_FILE:learn>" INSPECT_BIN="$<TARGET_FILE:inspect>" CELLS_BIN="$<TARGET_FILE:cells>"
+    EXPLAIN_BIN="$<TARGET_FILE:explain>" MERGE_BIN="$<TARGET_FILE:merge>" UNLEARN_BIN="$<TARGET_FILE:unlearn>")
+  add_dependencies(sim_place_tools_test simulate learn inspect cells explain merge unlearn)
+endif()

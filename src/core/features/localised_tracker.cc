@@ -15,7 +15,11 @@ LocalisedTracker::LocalisedTracker(std::shared_ptr<const localisation::PlaceMap>
 std::optional<int> LocalisedTracker::Update(const Scan& scan, const StepContext& context) {
   // The filter sees every scan, also those without a cell.
   estimate_ = localiser_.Update(scan, context.odometry);
-  if (!estimate_) return std::nullopt;
+  place_unknown_ = false;
+  if (!estimate_) {
+    place_unknown_ = paper_.Cell(scan).has_value();
+    return std::nullopt;
+  }
   return cell_of_(scan, *estimate_, localiser_.map());
 }
 

@@ -26,13 +26,15 @@ class PlaceLearner : public FeatureLearnerInterface {
 
   std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
     const std::optional<Pose2D> place = mapper_.Observe(scan, context);
-    if (!place) return std::nullopt;
     const std::optional<int> paper = paper_.Cell(scan);
-    if (!paper) return std::nullopt;
+    // A scan with too few readings has no cell whatever the place.
+    place_unknown_ = !place && paper;
+    if (!place || !paper) return std::nullopt;
     return PlaceFeatureModel::PlaceCell(mapper_.map(), *place, *paper);
   }
 
   void ObserveTruth(const Pose2D& world_pose) override { mapper_.ObserveTruth(world_pose); }
+  bool PlaceUnknown() const override { return place_unknown_; }
 
   std::shared_ptr<const FeatureModelInterface> Learned() const override {
     // A new instance (with a copy of the map) only when the map changed.
@@ -46,6 +48,7 @@ class PlaceLearner : public FeatureLearnerInterface {
  private:
   PaperFeatureModel paper_;
   localisation::PlaceMapper mapper_;
+  bool place_unknown_ = false;
   mutable std::shared_ptr<const FeatureModelInterface> learned_;
   mutable int64_t learned_version_ = -1;
 };

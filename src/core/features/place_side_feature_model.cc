@@ -32,6 +32,7 @@ class PlaceSideTracker : public CellTrackerInterface {
 
   std::string Describe() const override { return place_->Describe(); }
   std::optional<PlaceEstimate> Place() const override { return place_->Place(); }
+  bool PlaceUnknown() const override { return place_->PlaceUnknown(); }
 
  private:
   SideWeightedFeatureModel side_;
@@ -53,6 +54,7 @@ class PlaceSideLearner : public FeatureLearnerInterface {
   }
 
   void ObserveTruth(const Pose2D& world_pose) override { place_->ObserveTruth(world_pose); }
+  bool PlaceUnknown() const override { return place_->PlaceUnknown(); }
 
   std::shared_ptr<const FeatureModelInterface> Learned() const override {
     const std::shared_ptr<const FeatureModelInterface> place = place_->Learned();

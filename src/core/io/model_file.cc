@@ -77,6 +77,10 @@ std::string EmitModel(const Model& model) {
     out << YAML::Key << "records" << YAML::Value << static_cast<long long>(input.records);
     out << YAML::Key << "skipped_no_cell" << YAML::Value
         << static_cast<long long>(input.skipped_no_cell);
+    if (input.skipped_not_localised > 0) {  // only localising models have any
+      out << YAML::Key << "skipped_not_localised" << YAML::Value
+          << static_cast<long long>(input.skipped_not_localised);
+    }
     out << YAML::Key << "skipped_bad" << YAML::Value << static_cast<long long>(input.skipped_bad);
     if (model.has_provenance) {
       out << YAML::Key << "session" << YAML::Value << input.session;
@@ -87,6 +91,10 @@ std::string EmitModel(const Model& model) {
         out << YAML::Key << "records" << YAML::Value << static_cast<long long>(s.records);
         out << YAML::Key << "skipped_no_cell" << YAML::Value
             << static_cast<long long>(s.skipped_no_cell);
+        if (s.skipped_not_localised > 0) {
+          out << YAML::Key << "skipped_not_localised" << YAML::Value
+              << static_cast<long long>(s.skipped_not_localised);
+        }
         out << YAML::Key << "first_scan_id" << YAML::Value
             << static_cast<long long>(s.first_scan_id);
         out << YAML::Key << "last_scan_id" << YAML::Value << static_cast<long long>(s.last_scan_id);
@@ -416,10 +424,11 @@ class ModelReader {
       ExpectMap(entry, prefix.substr(0, prefix.size() - 1));
       if (provenance) {
         CheckKeys(entry, prefix,
-                  {"path", "bytes", "records", "skipped_no_cell", "skipped_bad", "session",
-                   "segments"});
+                  {"path", "bytes", "records", "skipped_no_cell", "skipped_not_localised", "skipped_bad",
+                   "session", "segments"});
       } else {
-        CheckKeys(entry, prefix, {"path", "bytes", "records", "skipped_no_cell", "skipped_bad"});
+        CheckKeys(entry, prefix,
+                  {"path", "bytes", "records", "skipped_no_cell", "skipped_not_localised", "skipped_bad"});
       }
       ModelInput input;
       input.path = String(Require(entry, "path", prefix), prefix + "path");
@@ -427,6 +436,7 @@ class ModelReader {
       input.records = NonNegativeInt(Require(entry, "records", prefix), prefix + "records");
       input.skipped_no_cell =
           NonNegativeInt(Require(entry, "skipped_no_cell", prefix), prefix + "skipped_no_cell");
+      input.skipped_not_localised = NotLocalised(entry, prefix, input.skipped_no_cell);
       input.skipped_bad =
           NonNegativeInt(Require(entry, "skipped_bad", prefix), prefix + "skipped_bad");
       if (provenance) {
@@ -437,6 +447,19 @@ class ModelReader {
       inputs.push_back(std::move(input));
     }
     return inputs;
+  }
+
+  // The optional skipped_not_localised of an input or segment (0 when
+  // absent): at most its skipped_no_cell, of which it is a part.
+  int64_t NotLocalised(const YAML::Node& entry, const std::string& prefix, int64_t no_cell) const {
+    const YAML::Node node = entry["skipped_not_localised"];
+    if (!node) return 0;
+    const int64_t value = NonNegativeInt(node, prefix + "skipped_not_localised");
+    if (value > no_cell) {
+      Fail(node, prefix + "skipped_not_localised",
+           std::to_string(value) + " is more than skipped_no_cell (" + std::to_string(no_cell) + "), of which it is a part");
+    }
+    return value;
   }
 
   // A non-negative id that fits an int.
@@ -454,8 +477,8 @@ class ModelReader {
       const std::string prefix = field + "[" + std::to_string(i) + "]";
       ExpectMap(entry, prefix);
       CheckKeys(entry, prefix + ".",
-                {"segment", "records", "skipped_no_cell", "first_scan_id", "last_scan_id",
-                 "start_s", "end_s"});
+                {"segment", "records", "skipped_no_cell", "skipped_not_localised", "first_scan_id",
+                 "last_scan_id", "start_s", "end_s"});
       ModelSegment s;
       const YAML::Node id_node = Require(entry, "segment", prefix + ".");
       s.id = static_cast<int>(BoundedInt(id_node, prefix + ".segment"));
@@ -463,6 +486,7 @@ class ModelReader {
       s.records = NonNegativeInt(Require(entry, "records", prefix + "."), prefix + ".records");
       s.skipped_no_cell = NonNegativeInt(Require(entry, "skipped_no_cell", prefix + "."),
                                          prefix + ".skipped_no_cell");
+      s.skipped_not_localised = NotLocalised(entry, prefix + ".", s.skipped_no_cell);
       s.first_scan_id = Int(Require(entry, "first_scan_id", prefix + "."), prefix + ".first_scan_id");
       s.last_scan_id = Int(Require(entry, "last_scan_id", prefix + "."), prefix + ".last_scan_id");
       s.start_s = Double(Require(entry, "start_s", prefix + "."), prefix + ".start_s");

@@ -185,6 +185,7 @@ Removal RemoveContribution(Model* model, const ContributionId& id) {
     removal.records = segment->records;
     input->records -= segment->records;
     input->skipped_no_cell -= segment->skipped_no_cell;
+    input->skipped_not_localised -= segment->skipped_not_localised;
     const int segment_id = segment->id;
     input->segments.erase(
         std::remove_if(input->segments.begin(), input->segments.end(),
@@ -279,7 +280,7 @@ std::string CheckProvenance(const Model& model) {
       return "session " + std::to_string(input.session) + " appears twice";
     }
     std::set<int> ids;
-    int64_t records = 0, no_cell = 0;
+    int64_t records = 0, no_cell = 0, not_localised = 0;
     for (const ModelSegment& s : input.segments) {
       if (s.id < 1) return "session " + std::to_string(input.session) + ": segment id < 1";
       if (!ids.insert(s.id).second) {
@@ -288,6 +289,16 @@ std::string CheckProvenance(const Model& model) {
       }
       records += s.records;
       no_cell += s.skipped_no_cell;
+      not_localised += s.skipped_not_localised;
+      if (s.skipped_not_localised > s.skipped_no_cell) {
+        return "session " + std::to_string(input.session) + ": segment " + std::to_string(s.id) +
+               " has more records not localised than without a cell";
+      }
+    }
+    if (not_localised != input.skipped_not_localised) {
+      return "session " + std::to_string(input.session) + ": its segments have " +
+             std::to_string(not_localised) + " records not localised, the session " +
+             std::to_string(input.skipped_not_localised);
     }
     if (records != input.records || no_cell != input.skipped_no_cell) {
       return "session " + std::to_string(input.session) + ": its segments have " +

@@ -69,6 +69,10 @@ bool SessionLearner::Add(const ScanLogRecord& record, const StepContext& context
   if (!cell) {
     ++segment_.skipped_no_cell;
     ++input_.skipped_no_cell;
+    if (feature_learner_ && feature_learner_->PlaceUnknown()) {
+      ++segment_.skipped_not_localised;
+      ++input_.skipped_not_localised;
+    }
     return false;
   }
   CellStats& stats = segment_cells_[static_cast<size_t>(*cell)];

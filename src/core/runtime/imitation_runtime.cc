@@ -105,7 +105,11 @@ std::string ImitationRuntime::LearnOnExit() const {
   const ModelInput input = LearnSession(&reader, &model);
   SaveModel(options_.model_path, model);
   return options_.model_path + " from " + std::to_string(input.records) + " records (" +
-         std::to_string(input.skipped_no_cell) + " without cell), " + std::to_string(model.table.SeenCells()) +
+         std::to_string(input.skipped_no_cell) + " without cell" +
+         (input.skipped_not_localised > 0
+              ? ", of which " + std::to_string(input.skipped_not_localised) + " not localised"
+              : std::string()) +
+         "), " + std::to_string(model.table.SeenCells()) +
          " cells seen";
 }
 

@@ -130,6 +130,10 @@ class CellTrackerInterface {
   // A localising model's belief about the robot's place after the last
   // Update; nullopt for models that do not localise.
   virtual std::optional<PlaceEstimate> Place() const { return std::nullopt; }
+  // Whether the last Update had no place (a localising model whose filter
+  // has no estimate yet), so a missing cell is the place's doing, not the
+  // scan's. Default: false.
+  virtual bool PlaceUnknown() const { return false; }
 };
 
 // One learning pass of a model that learns beside the CPT (NewFeatureLearner).
@@ -146,6 +150,11 @@ class FeatureLearnerInterface {
   // The feature model with what was learned so far: same name, cells and
   // parameters as the one that started the pass.
   virtual std::shared_ptr<const FeatureModelInterface> Learned() const = 0;
+  // Whether the last Cell() found no place for its step (a localising
+  // model's pass before it localised the run): a missing cell that is the
+  // place's doing, not the scan's. learn counts such steps apart ("not
+  // localised") from scans with too few valid readings. Default: false.
+  virtual bool PlaceUnknown() const { return false; }
 };
 
 // Whether two instances are the same model: same registered name, cell

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 
 namespace bayes_imitation {
@@ -33,12 +34,17 @@ class LocalisedTracker : public CellTrackerInterface {
   std::optional<int> Update(const Scan& scan, const StepContext& context) override;
   std::string Describe() const override;
   std::optional<PlaceEstimate> Place() const override;
+  bool PlaceUnknown() const override { return place_unknown_; }
 
  private:
   localisation::PlaceLocaliser localiser_;
   CellOf cell_of_;
   DescribeMore describe_more_;
   std::optional<localisation::FilterEstimate> estimate_;
+  // The scan part of both models that use this tracker: whether a step
+  // without an estimate would have had a cell (PlaceUnknown).
+  PaperFeatureModel paper_;
+  bool place_unknown_ = false;  // no estimate, and the scan has a paper cell
 };
 
 }  // namespace bayes_imitation

@@ -19,6 +19,7 @@ struct ModelSegment {
   int id = 0;                   // 1, 2, ... within its session
   int64_t records = 0;          // good records in the segment
   int64_t skipped_no_cell = 0;  // of which had no cell
+  int64_t skipped_not_localised = 0;  // of those, because the place was not known
   int64_t first_scan_id = 0;    // scanIId: of its first and last record
   int64_t last_scan_id = 0;
   double start_s = 0.0;         // time: of its first and last record, s
@@ -32,6 +33,10 @@ struct ModelInput {
   uint64_t bytes = 0;           // file size
   int64_t records = 0;          // good records read
   int64_t skipped_no_cell = 0;  // records whose scan had no cell
+  // Of those, the steps a localising model could not place yet
+  // (FeatureLearnerInterface::PlaceUnknown); the rest had too few valid
+  // readings. The file writes it only when it is not 0.
+  int64_t skipped_not_localised = 0;
   int64_t skipped_bad = 0;      // malformed records skipped (--skip-bad-records)
   // Session id (1, 2, ...; unique in the model, never reused after an
   // unlearn). 0: learned before provenance; such inputs share one
