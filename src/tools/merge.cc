@@ -1,5 +1,6 @@
 // merge: combines models learned separately, exactly (Chan et al.).
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "bayes_imitation/core/io/model_file.h"
@@ -19,7 +20,9 @@ const ToolSpec kSpec{
     "learn would build from all their logs together. The inputs of all models\n"
     "are kept; their teaching sessions too when every model has provenance\n"
     "(later models' sessions are renumbered after the earlier ones'). The\n"
-    "output is written atomically and may be one of the inputs.\n"
+    "output is written atomically and may be one of the inputs. Models that\n"
+    "learned a map beside the CPT (place, config_place, place_side) merge only\n"
+    "when their maps are the same: a cell names a place of its own map.\n"
     "\n"
     "  -o MODEL     model file to write (required)\n"
     "  -h, --help   this help\n"
@@ -45,7 +48,12 @@ int Merge(const ParsedArgs& args) {
                                args.positional[0] + "; only models of one feature model merge");
     }
     const bool had_provenance = merged.has_provenance && next.has_provenance;
-    const int offset = MergeModelInto(&merged, next);
+    int offset = 0;
+    try {
+      offset = MergeModelInto(&merged, next);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(path + " and " + args.positional[0] + " do not merge: " + e.what());
+    }
     if (had_provenance && offset > 0) {
       std::cout << "merge: sessions of " << path << " renumbered +" << offset << "\n";
     }

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "bayes_imitation/core/learning/learn_from_source.h"
@@ -25,7 +26,10 @@ const ToolSpec kSpec{
     "NEW is the model learn would have built without it. Find the ID with\n"
     "`explain MODEL --cell C`, `explain MODEL` (lists the sessions) or\n"
     "`inspect MODEL --conflicts` (names the odd one out). A removed ID is\n"
-    "not given to a later session (learn --add gets a new one).\n"
+    "not given to a later session (learn --add gets a new one). What a model\n"
+    "learned beside the CPT (the place models' map, feature_model.learned) is\n"
+    "kept as it was, and unlearn says so: the map still holds the removed\n"
+    "session's part; learn the remaining logs again to drop it there too.\n"
     "\n"
     "  --session ID     session (3) or segment (3.2) to remove\n"
     "  --log LOG        for a model without provenance (format 1): learn LOG\n"
@@ -48,6 +52,13 @@ std::string UnlearnLog(const std::string& path, Model* loaded, const std::string
   Model& model = *loaded;
   if (model.has_provenance) {
     throw UsageError(path + " has provenance: use --session ID (see `explain " + path + "`)");
+  }
+  if (!model.features().LearnedText().empty()) {
+    // Its cells were computed against the map as it grew: learning the log
+    // again against the finished map would give other cells.
+    throw std::runtime_error(path + ": its feature model '" + model.feature_model_name() +
+                             "' learned a map beside the CPT, so the cells " + log +
+                             " taught cannot be recomputed; learn the remaining logs again instead");
   }
   const auto it = std::find_if(model.inputs.begin(), model.inputs.end(),
                                [&](const ModelInput& in) { return in.path == log; });
@@ -108,6 +119,11 @@ int Unlearn(const ParsedArgs& args) {
             << removal.samples << " samples from " << removal.cells.size() << " cell(s)";
     if (removal.cells_emptied > 0) summary << ", " << removal.cells_emptied << " now unseen";
     summary << "\n";
+  }
+  if (!model.features().LearnedText().empty()) {
+    summary << "unlearn: kept what " << model.feature_model_name()
+            << " learned beside the CPT (feature_model.learned, its map) as it was: it still holds the removed "
+               "part; to drop it there too, learn the remaining logs again\n";
   }
   SaveModel(*output, model);  // nothing is reported as removed unless NEW is written
   std::cout << summary.str() << "unlearn: wrote " << *output << ", " << model.table.SeenCells() << " of "

@@ -3,6 +3,7 @@
 // demonstration script with RosAria-style odometry (zero at each run's
 // start), so the place model's map is built from the first and the second
 // run must be localised in it first.
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -77,6 +78,57 @@ TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   EXPECT_EQ(paper.inputs[1].skipped_not_localised, 0);
   EXPECT_NE(run.out.find(std::to_string(paper.inputs[1].skipped_no_cell) + " without a cell"), std::string::npos);
   EXPECT_EQ(run.out.find("not localised"), std::string::npos) << run.out;  // a model without a place never says it
+}
+
+// Two place models learned apart have maps of their own: node k of one is
+// not node k of the other, so merge refuses them, naming both files, and
+// writes nothing; a model merges with one of the same map (itself). unlearn
+// takes a session out of the CPT, keeps the map and says so.
+TEST_F(PlaceToolsTest, MergeRefusesDifferentMapsAndUnlearnKeepsTheMap) {
+  const std::string first = Log("first.log", false), second = Log("second.log", true);
+  const std::string a = dir_.File("a.yaml"), b = dir_.File("b.yaml"), both = dir_.File("both.yaml");
+  ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + first + " --feature-model place -o " + a).status, 0);
+  ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + second + " --feature-model place -o " + b).status, 0);
+  ASSERT_NE(LoadModel(a).features().LearnedText(), LoadModel(b).features().LearnedText());
+  const std::string out = dir_.File("merged.yaml");
+  testing_util::ShellRun run = Run(std::string(MERGE_BIN) + " " + a + " " + b + " -o " + out);
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find(b + " and " + a + " do not merge: what the models learned beside the CPT"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("the place model's map) differs"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::ifstream(out).good());
+  run = Run(std::string(MERGE_BIN) + " " + a + " " + a + " -o " + out);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Model doubled = LoadModel(out), single = LoadModel(a);
+  EXPECT_EQ(doubled.features().LearnedText(), single.features().LearnedText());
+  EXPECT_EQ(doubled.inputs.size(), 2u);
+  for (int c = 0; c < single.table.CellCount(); ++c) {
+    ASSERT_EQ(doubled.table.At(c).translation_mm_s.n(), 2 * single.table.At(c).translation_mm_s.n()) << c;
+  }
+
+  // Both runs in one model (the second localised in the first's map), then
+  // session 2 unlearned: the CPT is session 1's alone, the map is kept.
+  ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + first + " " + second + " --feature-model place -o " + both).status, 0);
+  const std::string without = dir_.File("without.yaml");
+  run = Run(std::string(UNLEARN_BIN) + " " + both + " --session 2 -o " + without);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("kept what place learned beside the CPT (feature_model.learned, its map)"), std::string::npos)
+      << run.out;
+  const Model learned = LoadModel(both), unlearned = LoadModel(without);
+  EXPECT_EQ(unlearned.features().LearnedText(), learned.features().LearnedText());
+  ASSERT_EQ(unlearned.inputs.size(), 1u);
+  // Session 1's cells are those of learning first.log alone (the first run
+  // makes the map whatever comes after), so the CPT is a's.
+  for (int c = 0; c < single.table.CellCount(); ++c) {
+    ASSERT_EQ(unlearned.table.At(c).translation_mm_s.n(), single.table.At(c).translation_mm_s.n()) << c;
+  }
+  // A model without a map says nothing of one.
+  const std::string paper = dir_.File("paper.yaml");
+  ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + first + " " + second + " --feature-model paper -o " + paper).status, 0);
+  run = Run(std::string(UNLEARN_BIN) + " " + paper + " --session 2 -o " + without);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.find("kept"), std::string::npos) << run.out;
 }
 
 }  // namespace

@@ -51,4 +51,8 @@ bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterfac
   return true;
 }
 
+bool SameLearnedState(const FeatureModelInterface& a, const FeatureModelInterface& b) {
+  return a.LearnedText() == b.LearnedText();
+}
+
 }  // namespace bayes_imitation

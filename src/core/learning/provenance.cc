@@ -203,6 +203,14 @@ int MergeModelInto(Model* model, const Model& other) {
                                 model->feature_model_name() + "' (" +
                                 std::to_string(model->table.CellCount()) + " cells)");
   }
+  // Two maps number their places apart: a cell of one is not the same place
+  // as that cell of the other, so adding their samples would mix places.
+  if (!SameLearnedState(other.features(), model->features())) {
+    throw std::invalid_argument("what the models learned beside the CPT (feature_model.learned: the " +
+                                model->feature_model_name() +
+                                " model's map) differs, so their cells do not mean the same places; "
+                                "learn all their logs into one model instead (learn LOG... or learn --add)");
+  }
   if (!model->has_provenance || !other.has_provenance) {
     model->table.Merge(other.table);
     model->inputs.insert(model->inputs.end(), other.inputs.begin(), other.inputs.end());

@@ -158,8 +158,15 @@ class FeatureLearnerInterface {
 };
 
 // Whether two instances are the same model: same registered name, cell
-// count and parameters (their cells mean the same).
+// count and parameters. What they learned beside the CPT is not compared (a
+// model that learned more is still the same model: learn --add, a learning
+// pass's Learned()); for a model whose cells depend on it (place's cells name
+// nodes of its map) two instances' cells mean the same only when
+// SameLearnedState holds too.
 bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b);
+// Whether two instances learned the same beside the CPT (equal LearnedText;
+// true for two models that learn nothing there).
+bool SameLearnedState(const FeatureModelInterface& a, const FeatureModelInterface& b);
 
 // The model `learn`, `teach`, learn.launch and robot.launch use unless told
 // otherwise: the one that measured best over the three scenarios and their

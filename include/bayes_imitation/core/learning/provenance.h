@@ -71,7 +71,8 @@ Removal RemoveContribution(Model* model, const ContributionId& id);
 // 0 stays 0 and is merged); if either has none, the result has none and the
 // tables are merged as before. Returns the session id offset applied to
 // `other` (0 when provenance was dropped). Throws std::invalid_argument when
-// the feature models differ.
+// the feature models differ or learned different things beside the CPT
+// (SameLearnedState: two place maps; `model` is then unchanged).
 int MergeModelInto(Model* model, const Model& other);
 
 // Empty when `model`'s provenance is consistent, else what is wrong: sessions
