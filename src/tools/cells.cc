@@ -1,7 +1,10 @@
 // cells: prints the Distance, Angle and cell of every record of a scan log.
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
@@ -14,7 +17,7 @@ namespace {
 
 const ToolSpec kSpec{
     "cells",
-    "Usage: cells LOG [--csv] [--feature-model NAME] [--skip-bad-records]\n"
+    "Usage: cells LOG [--csv] [--feature-model NAME | --model MODEL] [--skip-bad-records]\n"
     "\n"
     "Prints, for every record of an ARIA-style scan log, the features of its\n"
     "scan: Distance (1..6), Angle (0..29) and cell (0..179) of the paper.\n"
@@ -23,20 +26,62 @@ const ToolSpec kSpec{
     "                           no cell prints -1 for all three)\n"
     "  --feature-model NAME     feature model of docs/models.md (default: paper,\n"
     "                           whose Distance and Angle the columns show);\n"
-    "                           context models use the log's own context\n"
+    "                           context models use the log's own context; a\n"
+    "                           model that learns a map (place, config_place,\n"
+    "                           place_side) builds it from LOG, in order, as\n"
+    "                           learn does: the cell each record is learned into\n"
+    "  --model MODEL            the feature model of a model file, with what it\n"
+    "                           learned: its run-time tracker (for place models\n"
+    "                           the filter in MODEL's map, seed 0) goes over LOG in\n"
+    "                           order, as the robot's runtime does\n"
     "  --skip-bad-records       drop malformed records (reported on stderr)\n"
     "  -h, --help               this help\n"
     "\n"
     "Exit status: 0 on success, 1 on a bad log, 2 on a wrong command line.\n",
-    {"--feature-model"},
+    {"--feature-model", "--model"},
     {"--csv", "--skip-bad-records"},
     1,
     1,
     "LOG"};
 
+// The cell of each record in order: a model file's run-time tracker, or the
+// learning pass of a named model (its feature learner, when it has one).
+class RecordCells {
+ public:
+  explicit RecordCells(const ParsedArgs& args) {
+    const std::optional<std::string> path = args.Value("--model");
+    if (path && args.Value("--feature-model")) throw UsageError("give --feature-model NAME or --model MODEL");
+    if (path) {
+      loaded_.emplace(LoadModel(*path));
+      model_ = loaded_->shared_features();
+      tracker_ = model_->NewTracker(loaded_->table, 0);  // a policy of seed 0 draws the same
+    } else {
+      model_ = FeatureModelByName(args.ValueOr("--feature-model", "paper"));
+      learner_ = model_->NewFeatureLearner();
+    }
+  }
+
+  std::optional<int> Next(const ScanLogRecord& record, const StepContext& context) {
+    if (tracker_) return tracker_->Update(record.scan, context);
+    // The cell the record is learned into (for a mixture: its component).
+    return LearningCell(*model_, learner_.get(), record.scan, context, {record.trans_mm_s, record.rot_deg_s});
+  }
+  // Why the last record had no cell.
+  bool PlaceUnknown() const {
+    return tracker_ ? tracker_->PlaceUnknown() : learner_ && learner_->PlaceUnknown();
+  }
+  const FeatureModelInterface& model() const { return *model_; }
+
+ private:
+  std::optional<Model> loaded_;
+  std::shared_ptr<const FeatureModelInterface> model_;
+  std::unique_ptr<CellTrackerInterface> tracker_;
+  std::unique_ptr<FeatureLearnerInterface> learner_;
+};
+
 int Cells(const ParsedArgs& args) {
-  const std::shared_ptr<const FeatureModelInterface> model =
-      FeatureModelByName(args.ValueOr("--feature-model", "paper"));
+  RecordCells cells(args);
+  const FeatureModelInterface* const model = &cells.model();
   ScanLogReaderOptions options;
   options.skip_bad_records = args.Has("--skip-bad-records");
   ScanLogReader reader(args.positional[0], options);
@@ -45,9 +90,7 @@ int Cells(const ParsedArgs& args) {
   ScanLogRecord record;
   LogContext context;  // previous action, run time, odometry (docs/models.md)
   while (reader.Next(&record)) {
-    // The cell the record is learned into (for a mixture: its component).
-    const std::optional<int> cell =
-        LearningCell(*model, record.scan, context.Next(record), {record.trans_mm_s, record.rot_deg_s});
+    const std::optional<int> cell = cells.Next(record, context.Next(record));
     const int distance = PaperDistanceOf(*model, cell);
     const int angle = PaperAngleOf(*model, cell);
     if (csv) {
@@ -56,6 +99,8 @@ int Cells(const ParsedArgs& args) {
     } else if (cell) {
       std::cout << "scan " << record.scan_id << ": cell " << *cell << "  "
                 << model->DescribeCell(*cell) << "\n";
+    } else if (cells.PlaceUnknown()) {
+      std::cout << "scan " << record.scan_id << ": no cell (place not known yet)\n";
     } else {
       std::cout << "scan " << record.scan_id
                 << ": no cell (fewer than half of the readings valid)\n";

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "bayes_imitation/core/explain/conflict.h"
@@ -29,7 +31,8 @@ const ToolSpec kSpec{
     "segment that taught it: its id for `unlearn --session`, its share of the\n"
     "cell, its time range (mm:ss) and scan ids in its log, and its means. With\n"
     "--log the scan's own velocities are shown too (e.g. a run-mode log of the\n"
-    "misbehaviour: K is the scanIId: of the bad moment). For a cell nobody\n"
+    "misbehaviour: K is the scanIId: of the bad moment; a model with a learned\n"
+    "map runs its filter over LOG up to K, as the robot did). For a cell nobody\n"
     "taught it names the cell the nearest-cell fallback drives with instead,\n"
     "and who taught that one.\n"
     "\n"
@@ -129,9 +132,16 @@ int Explain(const ParsedArgs& args) {
     // docs/models.md), as when the log was learned.
     LogContext log_context;
     StepContext context;
+    // A model whose cells need the steps in order (a map learned beside the
+    // CPT: place and the models built on it) gets them as the runtime does:
+    // its tracker, seeded as a policy of seed 0, over every record up to K.
+    const std::unique_ptr<CellTrackerInterface> tracker =
+        model.features().NewFeatureLearner() ? model.features().NewTracker(model.table, 0) : nullptr;
+    std::optional<int> tracked_cell;
     bool found = false;
     while (reader.Next(&record)) {
       context = log_context.Next(record);
+      if (tracker) tracked_cell = tracker->Update(record.scan, context);
       if (record.scan_id == scan_id) {
         found = true;
         break;
@@ -139,16 +149,22 @@ int Explain(const ParsedArgs& args) {
     }
     if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
     // The cell this record was learned into (for a mixture: its component).
-    const std::optional<int> scan_cell = LearningCell(model.features(), record.scan, context,
-                                                      {record.trans_mm_s, record.rot_deg_s});
+    const std::optional<int> scan_cell =
+        tracker ? tracked_cell
+                : LearningCell(model.features(), record.scan, context, {record.trans_mm_s, record.rot_deg_s});
     std::cout << "scan " << scan_id << " of " << *log << " at "
               << FormatClock(record.time_s)
               << ": velocities " << record.trans_mm_s << " mm/s, " << record.rot_deg_s
               << " deg/s\n";
+    if (tracker) std::cout << "  " << tracker->Describe() << " (the model's filter over the log up to this scan)\n";
     if (!scan_cell) {
-      std::cout << (model.features().NeedsOdometry() && !context.odometry
-                        ? "  no cell (the model needs odometry): the policy stops\n"
-                        : "  no cell (fewer than half of the readings valid): the policy stops\n");
+      if (model.features().NeedsOdometry() && !context.odometry) {
+        std::cout << "  no cell (the model needs odometry): the policy stops\n";
+      } else if (tracker && tracker->PlaceUnknown()) {
+        std::cout << "  no cell (place not known yet): the policy stops\n";
+      } else {
+        std::cout << "  no cell (fewer than half of the readings valid): the policy stops\n";
+      }
       return 0;
     }
     cell = *scan_cell;

@@ -4,6 +4,8 @@
 // start), so the place model's map is built from the first and the second
 // run must be localised in it first.
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -129,6 +131,76 @@ TEST_F(PlaceToolsTest, MergeRefusesDifferentMapsAndUnlearnKeepsTheMap) {
   run = Run(std::string(UNLEARN_BIN) + " " + paper + " --session 2 -o " + without);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.find("kept"), std::string::npos) << run.out;
+}
+
+// Lines "scan K: ..." of the cells tool, by K (the last with that id).
+std::map<int, std::string> CellLines(const std::string& out) {
+  std::map<int, std::string> lines;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("scan ", 0) == 0) lines[std::stoi(line.substr(5))] = line;
+  }
+  return lines;
+}
+
+// cells and explain show a place model's cells: cells by name runs the
+// learning pass over the log in order (the cells learn puts the records
+// into: its histogram is the learned CPT's counts, and the steps before the
+// second run is localised say so); with --model, and explain, run the
+// model's tracker in its map as the runtime does.
+TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
+  const std::string first = Log("first.log", false), second = Log("second.log", true);
+  // One log of two runs (the second's time starts again at 0: a new run).
+  const std::string both = dir_.File("both.log");
+  ASSERT_EQ(Run("(cat " + first + "; tail -n +2 " + second + ") > " + both).status, 0);
+  const std::string model = dir_.File("both.yaml");
+  ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + both + " --feature-model place -o " + model).status, 0);
+  const Model learned = LoadModel(model);
+  ASSERT_EQ(learned.inputs.size(), 1u);
+  ASSERT_EQ(learned.inputs[0].segments.size(), 2u);
+
+  testing_util::ShellRun run = Run(std::string(CELLS_BIN) + " " + both + " --feature-model place");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::map<int, int64_t> histogram;
+  int64_t not_known = 0, records = 0;
+  std::istringstream in(run.out);
+  std::string line;
+  while (std::getline(in, line)) {
+    ++records;
+    EXPECT_EQ(line.find("fewer than half"), std::string::npos) << line;  // every scan is clean
+    if (line.find("no cell (place not known yet)") != std::string::npos) {
+      ++not_known;
+      continue;
+    }
+    const size_t at = line.find(": cell ");
+    ASSERT_NE(at, std::string::npos) << line;
+    ++histogram[std::stoi(line.substr(at + 7))];
+    EXPECT_NE(line.find("| place node "), std::string::npos) << line;
+  }
+  EXPECT_EQ(records, learned.inputs[0].records);
+  EXPECT_EQ(not_known, learned.inputs[0].skipped_not_localised);
+  EXPECT_GE(not_known, 19);
+  for (int c = 0; c < learned.table.CellCount(); ++c) {
+    const int64_t n = learned.table.At(c).translation_mm_s.n();
+    if (n > 0 || histogram.count(c)) EXPECT_EQ(histogram[c], n) << "cell " << c;
+  }
+
+  // The tracker in the learned map: from the second run's first scan on it
+  // has a place (the filter starts from the taught starts), and explain
+  // names the cell cells --model gives at that scan.
+  run = Run(std::string(CELLS_BIN) + " " + second + " --model " + model);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::map<int, std::string> tracked = CellLines(run.out);
+  ASSERT_TRUE(tracked.count(30));
+  for (const auto& [id, text] : tracked) EXPECT_NE(text.find("| place node "), std::string::npos) << text;
+  const std::string cell = tracked.at(30).substr(tracked.at(30).find(": cell ") + 7);
+  run = Run(std::string(EXPLAIN_BIN) + " " + model + " --log " + second + " --scan 30");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("  place ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("(the model's filter over the log up to this scan)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\ncell " + cell.substr(0, cell.find(' ')) + ": "), std::string::npos) << run.out << cell;
+  EXPECT_EQ(Run(std::string(CELLS_BIN) + " " + second + " --model " + model + " --feature-model place").status, 2);
 }
 
 }  // namespace
