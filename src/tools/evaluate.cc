@@ -71,7 +71,8 @@ The world file must have a route (worlds/README.md).
   --operator           baseline: the scripted operator drives every trial (the
                        model only names the cells); the teacher must not fail
   --csv FILE           one row per trial
-  --summary FILE       append one summary row (header when the file is new)
+  --summary FILE       append one summary row (header when the file is new;
+                       RFC 4180: a field with a comma or quote is quoted)
   --label TEXT         label of the summary row (default: the model path)
   --trajectories N     with --trajectory-csv: poses of the first N trials
   --trajectory-csv F   CSV trial,outcome,index,x_mm,y_mm,theta_deg
@@ -148,7 +149,7 @@ int Main(const ParsedArgs& args) {
            "recovery_s,progress_after_move\n";
     for (const auto& r : results) {
       csv << r.trial << "," << Fixed(r.start.x_mm, 1) << "," << Fixed(r.start.y_mm, 1) << ","
-          << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << ",\"" << r.detail << "\","
+          << Fixed(r.start.theta_deg, 2) << "," << experiments::ToString(r.outcome) << "," << CsvField(r.detail, true) << ","
           << Fixed(r.time_s, 2) << "," << Fixed(r.end.x_mm, 1) << "," << Fixed(r.end.y_mm, 1) << ","
           << Fixed(r.end.theta_deg, 2) << "," << Fixed(r.travelled_mm, 0) << "," << Fixed(r.route_progress, 4)
           << "," << r.laps << "," << r.corners << "," << Fixed(r.wall_distance_mean_mm, 1) << ","
@@ -205,7 +206,7 @@ int Main(const ParsedArgs& args) {
            "trial_decisions,failed_trial_decisions,first_off_route_trials\n";
     for (int c = 0; c < cells; ++c) {
       const CellStats& st = model.table.At(c);
-      csv << c << ",\"" << features->DescribeCell(c) << "\"," << st.translation_mm_s.n() << ","
+      csv << c << "," << CsvField(features->DescribeCell(c), true) << "," << st.translation_mm_s.n() << ","
           << Fixed(st.translation_mm_s.mean(), 1) << "," << Fixed(std::sqrt(st.translation_mm_s.Variance()), 1) << ","
           << Fixed(st.rotation_deg_s.mean(), 2) << "," << Fixed(std::sqrt(st.rotation_deg_s.Variance()), 2) << ","
           << all[c] << "," << failed[c] << "," << off[c] << "\n";
@@ -223,7 +224,8 @@ int Main(const ParsedArgs& args) {
              "mean_progress,mean_laps,lapped,mean_corners,wall_mean_mm,wall_sd_mm,noise_mm,dropout,lift_at_s,wall_s,"
              "kidnap_at_s,odometry,localised,recovered_3s,mean_recovery_s\n";
     }
-    csv << label << "," << world.name << "," << model_path << "," << starts << "," << options.seed << ","
+    csv << CsvField(label) << "," << CsvField(world.name) << "," << CsvField(model_path) << "," << starts << ","
+        << options.seed << ","
         << s.trials << "," << s.goal_reached << "," << s.stopped_away << "," << s.lost << "," << s.bumped << ","
         << s.completed << "," << Fixed(s.goal_reached / n, 4) << "," << Fixed(s.mean_progress, 4) << ","
         << Fixed(s.mean_laps, 3) << "," << s.lapped << "," << Fixed(s.mean_corners, 3) << ","
@@ -231,7 +233,7 @@ int Main(const ParsedArgs& args) {
         << (options.laser_noise_mm ? Fixed(*options.laser_noise_mm, 1) : "robot") << ","
         << (options.laser_dropout ? Fixed(*options.laser_dropout, 3) : "robot") << ","
         << (options.lift_and_replace_s ? Fixed(*options.lift_and_replace_s, 1) : "") << "," << Fixed(wall_s, 2)
-        << "," << (options.kidnap_s ? Fixed(*options.kidnap_s, 1) : "") << "," << DescribeOdometry(options.odometry)
+        << "," << (options.kidnap_s ? Fixed(*options.kidnap_s, 1) : "") << "," << CsvField(DescribeOdometry(options.odometry))
         << "," << (s.localised_share ? Fixed(*s.localised_share, 4) : "") << ","
         << (s.moved > 0 && s.localised_share ? std::to_string(s.recovered_3s) : "") << ","
         << (s.mean_recovery_s ? Fixed(*s.mean_recovery_s, 2) : "") << "\n";

@@ -120,7 +120,7 @@ int Main(const ParsedArgs& args) {
       auto it = s.stats.takeovers.find(r);
       return it == s.stats.takeovers.end() ? 0 : it->second;
     };
-    csv << world.name << "," << options.seed << "," << s.budget_min << "," << name << "," << s.stats.demonstrations
+    csv << CsvField(world.name) << "," << options.seed << "," << s.budget_min << "," << name << "," << s.stats.demonstrations
         << "," << s.stats.autonomous_runs << "," << s.stats.autonomous_successes << ","
         << count(experiments::LostReason::kNoProgress) << "," << count(experiments::LostReason::kOffRoute) << ","
         << count(experiments::LostReason::kAboutToTouch) << "," << s.stats.operator_samples << ","

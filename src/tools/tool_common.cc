@@ -145,6 +145,16 @@ int PaperAngleOf(const FeatureModelInterface& model, std::optional<int> cell) {
   return cones->AngleOfCell(*cell);
 }
 
+std::string CsvField(const std::string& text, bool always) {
+  if (!always && text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 std::string FormatNumber(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof(buffer), "%.12g", value);

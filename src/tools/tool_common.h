@@ -87,6 +87,11 @@ bool SameFile(const std::string& a, const std::string& b);
 // "%.12g": at least the 9 significant digits the CSV outputs promise.
 std::string FormatNumber(double value);
 
+// One CSV field as RFC 4180 has it: in double quotes (inner quotes doubled)
+// when it holds a comma, a quote or a line break, or when `always`; else as
+// it is. A label or path with a comma must not shift the columns.
+std::string CsvField(const std::string& text, bool always = false);
+
 }  // namespace tools
 }  // namespace bayes_imitation
 

@@ -1,4 +1,5 @@
 // End-to-end tests of the simulate tool: runs the real binary headless.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -230,6 +231,35 @@ TEST(EvaluateToolTest, OdometryKidnapAndRouteErrorsAreClear) {
   const auto [status, output] = run("--world box --model " + model + " --trials 1");
   EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find("box.yaml:0: route: world 'box' has no route"), std::string::npos) << output;
+}
+
+// The summary row is RFC 4180: a label with commas and quotes stays one
+// field. Read back by Python's csv module (an independent reader), every row
+// has the header's column count and the label as given.
+TEST(EvaluateToolTest, SummaryQuotesTheLabel) {
+  const std::string dir = ::testing::TempDir() + "/summary_quoting";
+  std::string output;
+  ASSERT_EQ(testing_util::RunShell("rm -rf " + dir + " && mkdir -p " + dir, &output), 0);
+  const std::string summary = dir + "/summary.csv";
+  const std::string model = kSource + "/test/core/models/v1_demo.yaml";
+  for (int i = 0; i < 2; ++i) {  // the second run appends a row below the header
+    ASSERT_EQ(testing_util::RunShell(std::string(EVALUATE_BIN) + " --world scenario1 --model " + model +
+                                         " --trials 1 --summary " + summary +
+                                         " --label 'S1, seed 3 \"quick\"'",
+                                     &output),
+              0)
+        << output;
+  }
+  const std::string text = ReadFile(summary);
+  EXPECT_NE(text.find("\n\"S1, seed 3 \"\"quick\"\"\",scenario1,"), std::string::npos) << text;
+  ASSERT_EQ(testing_util::RunShell("/usr/bin/python3 -c 'import csv, sys; rows = list(csv.reader(open(sys.argv[1]))); "
+                                   "print(len(rows), set(len(r) for r in rows), rows[1][0], rows[2][0], sep=\"|\")' " +
+                                       summary,
+                                   &output),
+            0)
+      << output;
+  const size_t columns = std::count(text.begin(), text.begin() + text.find('\n'), ',') + 1;
+  EXPECT_EQ(output, "3|{" + std::to_string(columns) + "}|S1, seed 3 \"quick\"|S1, seed 3 \"quick\"\n");
 }
 
 }  // namespace
