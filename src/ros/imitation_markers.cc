@@ -10,12 +10,12 @@
 
 #include "bayes_imitation/core/features/cone_view.h"
 #include "bayes_imitation/core/features/scan.h"
+#include "bayes_imitation/ros/msg_conversion.h"
 #include "src/ros/place_markers.h"
 
 namespace bayes_imitation {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 // Cone colour ramp: red at or below kNearMm, green at or beyond kFarMm.
 constexpr double kNearMm = 300.0;
 constexpr double kFarMm = 1500.0;
@@ -75,8 +75,8 @@ void ConeBeams(int cone, int* first, int* last) {
 std::vector<geometry_msgs::Point> ConeArc(int cone, double radius_m, double z) {
   int first = 0, last = 0;
   ConeBeams(cone, &first, &last);
-  const double from = (BeamAngleDeg(first) - 0.5 * kBeamStepDeg) * kDegToRad;
-  const double to = (BeamAngleDeg(last) + 0.5 * kBeamStepDeg) * kDegToRad;
+  const double from = RadiansFromDeg(BeamAngleDeg(first) - 0.5 * kBeamStepDeg);
+  const double to = RadiansFromDeg(BeamAngleDeg(last) + 0.5 * kBeamStepDeg);
   std::vector<geometry_msgs::Point> arc;
   for (int s = 0; s <= kArcSteps; ++s) {
     const double angle = from + (to - from) * s / kArcSteps;
@@ -164,7 +164,7 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
                                                   visualization_msgs::Marker::TRIANGLE_LIST);
       cone.scale.x = cone.scale.y = cone.scale.z = 1.0;
       cone.color = ConeColor(f.cone_min_mm[k], chosen ? 0.6 : 0.2);
-      const std::vector<geometry_msgs::Point> arc = ConeArc(k, f.cone_min_mm[k] / 1000.0, 0.0);
+      const std::vector<geometry_msgs::Point> arc = ConeArc(k, MetresFromMm(f.cone_min_mm[k]), 0.0);
       for (size_t s = 0; s + 1 < arc.size(); ++s) {
         cone.points.push_back(Point(0.0, 0.0, 0.0));
         cone.points.push_back(arc[s]);
@@ -181,7 +181,7 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
       outline.scale.x = c == 0 ? 0.03 : 0.015;
       outline.color = Color(1.0, 1.0, 0.0, 1.0);
       outline.points.push_back(Point(0.0, 0.0, 0.01));
-      for (const geometry_msgs::Point& p : ConeArc(k, f.cone_min_mm[k] / 1000.0, 0.01)) {
+      for (const geometry_msgs::Point& p : ConeArc(k, MetresFromMm(f.cone_min_mm[k]), 0.01)) {
         outline.points.push_back(p);
       }
       outline.points.push_back(Point(0.0, 0.0, 0.01));
@@ -202,8 +202,8 @@ visualization_msgs::MarkerArray BuildImitationMarkers(const ImitationMarkerInput
   // The chord of the arc driven in 1 s at (v, w): length |v| * 1 s, heading w * 1 s / 2.
   visualization_msgs::Marker arrow = NewMarker(input, input.base_frame, kCommandNamespace, 0,
                                                visualization_msgs::Marker::ARROW);
-  const double v_m_s = input.command_trans_mm_s / 1000.0;
-  const double heading = 0.5 * input.command_rot_deg_s * kDegToRad;
+  const double v_m_s = MetresFromMm(input.command_trans_mm_s);
+  const double heading = RadiansFromDeg(0.5 * input.command_rot_deg_s);
   const double length = std::max(std::abs(v_m_s), kMinArrowM) * (v_m_s < 0.0 ? -1.0 : 1.0);
   arrow.points.push_back(Point(0.0, 0.0, kArrowHeightM));
   arrow.points.push_back(

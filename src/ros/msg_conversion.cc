@@ -149,10 +149,14 @@ geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros:
 
 geometry_msgs::Point PointFromMm(double x_mm, double y_mm) {
   geometry_msgs::Point p;
-  p.x = x_mm / kMmPerM;
-  p.y = y_mm / kMmPerM;
+  p.x = MetresFromMm(x_mm);
+  p.y = MetresFromMm(y_mm);
   return p;
 }
+
+double MetresFromMm(double mm) { return mm / kMmPerM; }
+
+double RadiansFromDeg(double deg) { return deg * kRadPerDeg; }
 
 sensor_msgs::LaserScan LaserScanFromFullScan(const urg::FullScan& scan, const std::string& frame_id) {
   sensor_msgs::LaserScan msg;
@@ -183,10 +187,10 @@ sensor_msgs::PointCloud SonarCloudFromStatus(const arcos::ArcosStatus& status,
   for (const auto& [number, range_mm] : status.sonar_mm) {
     if (number < 0 || number >= static_cast<int>(params.sonars.size())) continue;  // unknown transducer
     const arcos::SonarPose& s = params.sonars[static_cast<size_t>(number)];
-    const double a = s.heading_deg * M_PI / 180.0;
+    const double a = RadiansFromDeg(s.heading_deg);
     geometry_msgs::Point32 p;
-    p.x = static_cast<float>((s.x_mm + range_mm * std::cos(a)) / 1000.0);
-    p.y = static_cast<float>((s.y_mm + range_mm * std::sin(a)) / 1000.0);
+    p.x = static_cast<float>(MetresFromMm(s.x_mm + range_mm * std::cos(a)));
+    p.y = static_cast<float>(MetresFromMm(s.y_mm + range_mm * std::sin(a)));
     cloud.points.push_back(p);
   }
   return cloud;

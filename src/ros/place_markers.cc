@@ -37,7 +37,7 @@ visualization_msgs::MarkerArray BuildPlaceMarkers(const PlaceEstimate& place, co
                                                    const std::string& frame) {
   const Pose2D& pose = place.world ? *place.world : place.pose;
   const geometry_msgs::Point centre = PointFromMm(pose.x_mm, pose.y_mm);
-  const double yaw_rad = pose.theta_deg * M_PI / 180.0;
+  const double yaw_rad = RadiansFromDeg(pose.theta_deg);
   visualization_msgs::MarkerArray array;
 
   auto arrow = Base(stamp, frame, 0, visualization_msgs::Marker::ARROW);
@@ -52,7 +52,7 @@ visualization_msgs::MarkerArray BuildPlaceMarkers(const PlaceEstimate& place, co
 
   auto disc = Base(stamp, frame, 1, visualization_msgs::Marker::CYLINDER);
   disc.pose.position = centre;
-  disc.scale.x = disc.scale.y = std::max(kMinDiscDiameterM, 2.0 * place.spread_mm / 1000.0);
+  disc.scale.x = disc.scale.y = std::max(kMinDiscDiameterM, MetresFromMm(2.0 * place.spread_mm));
   disc.scale.z = 0.005;
   disc.color.a = 0.3f;
   array.markers.push_back(disc);
@@ -61,7 +61,7 @@ visualization_msgs::MarkerArray BuildPlaceMarkers(const PlaceEstimate& place, co
   auto fan = Base(stamp, frame, 2, visualization_msgs::Marker::TRIANGLE_LIST);
   fan.scale.x = fan.scale.y = fan.scale.z = 1.0;
   fan.color.a = 0.3f;
-  const double half_rad = place.spread_deg * M_PI / 180.0;
+  const double half_rad = RadiansFromDeg(place.spread_deg);
   auto rim = [&](int k) {
     const double a = yaw_rad - half_rad + 2.0 * half_rad * k / kFanSegments;
     geometry_msgs::Point p = centre;

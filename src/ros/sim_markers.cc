@@ -4,6 +4,8 @@
 
 #include <geometry_msgs/Point.h>
 
+#include "bayes_imitation/ros/msg_conversion.h"
+
 namespace bayes_imitation {
 namespace {
 
@@ -11,8 +13,8 @@ constexpr double kObstacleHeightM = 0.4;
 
 geometry_msgs::Point Point(double x_mm, double y_mm, double z_m = 0.0) {
   geometry_msgs::Point p;
-  p.x = x_mm / 1000.0;
-  p.y = y_mm / 1000.0;
+  p.x = MetresFromMm(x_mm);
+  p.y = MetresFromMm(y_mm);
   p.z = z_m;
   return p;
 }
@@ -63,7 +65,7 @@ visualization_msgs::Marker Prism(const sim::Obstacle& obstacle, const std::strin
 
 visualization_msgs::Marker Arrow(const Pose2D& pose, const std::string& frame, const std::string& ns, int id) {
   visualization_msgs::Marker m = Base(frame, ns, id, visualization_msgs::Marker::ARROW);
-  const double yaw = pose.theta_deg * M_PI / 180.0;
+  const double yaw = RadiansFromDeg(pose.theta_deg);
   m.points.push_back(Point(pose.x_mm, pose.y_mm, 0.02));
   m.points.push_back(Point(pose.x_mm + 350 * std::cos(yaw), pose.y_mm + 350 * std::sin(yaw), 0.02));
   m.scale.x = 0.05;  // shaft diameter

@@ -86,5 +86,17 @@ TEST(MsgConversionTest, TwistOdometryAndYawInReps103Units) {
   EXPECT_NEAR(pose.theta_deg, 90.0, 1e-9);
 }
 
+// The marker builders' scalars: 1 m = 1000 mm, 180 deg = pi rad.
+TEST(MsgConversionTest, MetresAndRadiansOfTheMarkers) {
+  EXPECT_DOUBLE_EQ(MetresFromMm(1234.0), 1.234);
+  EXPECT_DOUBLE_EQ(MetresFromMm(-40.0), -0.04);
+  EXPECT_DOUBLE_EQ(RadiansFromDeg(180.0), M_PI);
+  EXPECT_DOUBLE_EQ(RadiansFromDeg(-90.0), -M_PI / 2);
+  EXPECT_DOUBLE_EQ(RadiansFromDeg(0.5), M_PI / 360.0);
+  const geometry_msgs::Point p = PointFromMm(2500.0, -750.0);
+  EXPECT_DOUBLE_EQ(p.x, 2.5);
+  EXPECT_DOUBLE_EQ(p.y, -0.75);
+}
+
 }  // namespace
 }  // namespace bayes_imitation

@@ -71,6 +71,10 @@ geometry_msgs::TransformStamped TransformFromPose(const Pose2D& pose, const ros:
                                                  const std::string& parent, const std::string& child);
 // A point (mm) in metres, z = 0.
 geometry_msgs::Point PointFromMm(double x_mm, double y_mm);
+// The two scalars of REP-103 from the core's units, for geometry built here
+// and in the marker builders (rviz: metres, radians).
+double MetresFromMm(double mm);
+double RadiansFromDeg(double deg);
 
 // The devices' readings as the drivers' nodes publish them.
 // A full-resolution URG scan as a LaserScan in SI units; URG error codes
