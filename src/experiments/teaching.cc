@@ -208,6 +208,7 @@ class TeachingSession {
     ScanLogRecord record;
     record.scan_id = ++logged_;
     record.time_s = session_time_s_ + step.time_s;
+    record.run_time_s = step.context.run_time_s;  // the episode's clock, across the operator's takeovers
     record.trans_mm_s = step.velocities.trans_mm_s;
     record.rot_deg_s = step.velocities.rot_deg_s;
     record.robot_global = *step.context.odometry;

@@ -73,6 +73,7 @@ class SimLogRecorder : public StepRecorderInterface {
     ScanLogRecord record;
     record.scan_id = sim_.scan_count();
     record.time_s = step.scan.time_s;
+    record.run_time_s = step.context.run_time_s;
     record.trans_mm_s = step.velocities.trans_mm_s;
     record.rot_deg_s = step.velocities.rot_deg_s;
     record.robot_global = *step.context.odometry;

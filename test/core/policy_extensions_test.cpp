@@ -337,6 +337,23 @@ TEST(LogContextTest, RunsStartAtTheFirstRecordAGapOrTimeGoingBack) {
   EXPECT_DOUBLE_EQ(c.run_time_s, 0.0);
 }
 
+// A log with the recorder's run clock (runTime:): a gap (an operator's
+// takeover: the robot drove alone meanwhile) no longer restarts the run
+// time, as in teach in process; the previous action is still unknown after
+// the gap.
+TEST(LogContextTest, TheRecordersRunTimeGoesOnAcrossAGap) {
+  LogContext context(1.0);
+  ScanLogRecord r = MakeRecord(1, 10.0, KeyScan(0), 100.0, 5.0);
+  r.run_time_s = 0.0;
+  EXPECT_DOUBLE_EQ(context.Next(r).run_time_s, 0.0);
+  r = MakeRecord(2, 25.0, KeyScan(0), 100.0, 5.0);  // 15 s later: a takeover
+  r.run_time_s = 15.0;
+  const StepContext c = context.Next(r);
+  EXPECT_DOUBLE_EQ(c.run_time_s, 15.0);
+  EXPECT_FALSE(c.previous);
+  EXPECT_TRUE(context.new_run());  // still a segment of its own
+}
+
 TEST(LogContextTest, LearnSessionLearnsWithTheRebuiltContext) {
   // ContextModel: cell 0 for a run's first record, 1 after, 2 from 10 s on.
   std::vector<ScanLogRecord> records = {MakeRecord(1, 0.0, KeyScan(0), 100.0, 0.0),

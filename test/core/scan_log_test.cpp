@@ -318,6 +318,41 @@ TEST_F(ScanLogTest, WriterReaderRoundTrip) {
   EXPECT_THROW(ScanLogWriter(dir_.File("no/such/dir.log")), std::runtime_error);
 }
 
+// runTime: (the recording runtime's run clock) is written only when the
+// record has one, reads back bit for bit, and a log without it reads as
+// before; a negative or repeated one is an error naming the line.
+TEST_F(ScanLogTest, RunTimeIsOptional) {
+  const std::string path = dir_.File("run_time.log");
+  ScanLogRecord in;
+  in.scan_id = 1;
+  in.time_s = 12.5;
+  in.run_time_s = 0.1 + 0.2;
+  in.scan = FarScan();
+  {
+    ScanLogWriter writer(path);
+    writer.Write(in);
+    in.scan_id = 2;
+    in.run_time_s.reset();
+    writer.Write(in);
+  }
+  const std::string text = ReadText(path);
+  EXPECT_NE(text.find("scanIId: 1\ntime: 12.5\nrunTime: 0.30000000000000004\nvelocities:"), std::string::npos) << text;
+  EXPECT_NE(text.find("scanIId: 2\ntime: 12.5\nvelocities:"), std::string::npos);
+  ScanLogReader reader(path);
+  ScanLogRecord out;
+  ASSERT_TRUE(reader.Next(&out));
+  ASSERT_TRUE(out.run_time_s);
+  EXPECT_EQ(*out.run_time_s, 0.1 + 0.2);
+  ASSERT_TRUE(reader.Next(&out));
+  EXPECT_FALSE(out.run_time_s);
+  std::string bad = text;
+  bad.replace(bad.find("runTime: 0.3"), 12, "runTime: -0.3");
+  EXPECT_NE(ReadError(Write(bad)).find(":4: runTime: negative"), std::string::npos) << ReadError(Write(bad));
+  bad = text;
+  bad.insert(bad.find("velocities:"), "runTime: 1\n");
+  EXPECT_NE(ReadError(Write(bad)).find(":5: runTime: appears twice"), std::string::npos) << ReadError(Write(bad));
+}
+
 // Every integer reading at every beam reads back in [r, r + 1) with the same
 // Distance: checked against lround(min(r, 600) / 100) computed here.
 TEST_F(ScanLogTest, IntegerReadingsKeepTheirDistance) {

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/io/scan_log.h"
+#include "bayes_imitation/core/localisation/place_map.h"
 #include "bayes_imitation/core/learning/model.h"
 #include "../common/shell_run.h"
 #include "../core/core_test_util.h"
@@ -201,6 +203,49 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
   EXPECT_NE(run.out.find("(the model's filter over the log up to this scan)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("\ncell " + cell.substr(0, cell.find(' ')) + ": "), std::string::npos) << run.out << cell;
   EXPECT_EQ(Run(std::string(CELLS_BIN) + " " + second + " --model " + model + " --feature-model place").status, 2);
+}
+
+// A run-mode log holds only the operator's takeovers: a takeover is a gap in
+// the log, not a new run. Written with the recorder's run clock (runTime:),
+// learn tracks the place across the gap with the odometry, which counted the
+// robot's own driving (as teach in process does), and adds no taught start;
+// without it the record after the gap starts a run that must be localised
+// anew, from the taught starts, and may become a taught start itself.
+TEST_F(PlaceToolsTest, ATakeoverIsNoNewRunWhenTheLogHasTheRunTime) {
+  const std::string full = dir_.File("full.log");
+  ASSERT_EQ(Run(std::string(SIMULATE_BIN) + " --world scenario1 --script " + kSource +
+                "/worlds/scripts/scenario1_demo.txt --odometry-origin start --seconds 40 --log " + full)
+                .status,
+            0);
+  // The robot drove alone from 20 to 25 s: those records are not in the log.
+  const std::string takeover = dir_.File("takeover.log"), old = dir_.File("old.log");
+  {
+    ScanLogReader reader(full);
+    ScanLogWriter with(takeover), without(old);
+    ScanLogRecord record;
+    int dropped = 0;
+    while (reader.Next(&record)) {
+      ASSERT_TRUE(record.run_time_s) << "simulate writes runTime:";
+      EXPECT_DOUBLE_EQ(*record.run_time_s, record.time_s);  // one run from t = 0
+      if (record.time_s >= 20.0 && record.time_s < 25.0) {
+        ++dropped;
+        continue;
+      }
+      with.Write(record);
+      record.run_time_s.reset();
+      without.Write(record);
+    }
+    ASSERT_EQ(dropped, 50);
+  }
+  for (const std::string& log : {takeover, old}) {
+    ASSERT_EQ(Run(std::string(LEARN_BIN) + " " + log + " --feature-model place -o " + log + ".yaml").status, 0);
+  }
+  const Model tracked = LoadModel(takeover + ".yaml"), anew = LoadModel(old + ".yaml");
+  ASSERT_EQ(tracked.inputs[0].segments.size(), 2u);  // the takeover is still a segment of its own
+  ASSERT_EQ(anew.inputs[0].segments.size(), 2u);
+  EXPECT_EQ(tracked.inputs[0].skipped_not_localised, 0);
+  EXPECT_EQ(localisation::PlaceMap::FromText(tracked.features().LearnedText()).starts.size(), 1u);  // q0 only
+  EXPECT_GE(anew.inputs[0].segments[1].skipped_not_localised, 19);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ constexpr const char* kScanId = "scanIId";
 constexpr const char* kTime = "time";
 constexpr const char* kVelocities = "velocities";
 constexpr const char* kRobotGlobal = "robotGlobal";
+constexpr const char* kRunTime = "runTime";
 constexpr const char* kScanI = "scanI";
 constexpr int kScanNumbers = 2 * kScanBeams;
 
@@ -252,7 +253,7 @@ bool ScanLogReader::Next(ScanLogRecord* record) {
       }
       if (key == kScanId) {
         have_pending_line_ = true;
-      } else if (key == kTime || key == kVelocities || key == kRobotGlobal || key == kScanI) {
+      } else if (key == kTime || key == kRunTime || key == kVelocities || key == kRobotGlobal || key == kScanI) {
         const FieldError error{line_number_, std::string(key),
                                "outside a record (no scanIId: line before it)"};
         if (!options_.skip_bad_records) {
@@ -301,7 +302,7 @@ bool ScanLogReader::ParseRecord(ScanLogRecord* record) {
       throw FieldError{start_line, kScanId, "not an integer: " + Quote(value)};
     }
   }
-  bool has_time = false, has_velocities = false, has_pose = false, has_scan = false;
+  bool has_time = false, has_run_time = false, has_velocities = false, has_pose = false, has_scan = false;
   auto check_duplicate = [&](bool* seen, const char* field) {
     if (*seen) {
       throw FieldError{line_number_, field,
@@ -324,6 +325,13 @@ bool ScanLogReader::ParseRecord(ScanLogRecord* record) {
       check_duplicate(&has_time, kTime);
       static const char* names[] = {"time"};
       ParseNumbers(value, 1, &parsed.time_s, line_number_, kTime, names);
+    } else if (key == kRunTime) {
+      check_duplicate(&has_run_time, kRunTime);
+      static const char* names[] = {"run time"};
+      double run_time = 0.0;
+      ParseNumbers(value, 1, &run_time, line_number_, kRunTime, names);
+      if (!(run_time >= 0.0)) throw FieldError{line_number_, kRunTime, "negative: " + Quote(value)};
+      parsed.run_time_s = run_time;
     } else if (key == kVelocities) {
       check_duplicate(&has_velocities, kVelocities);
       static const char* names[] = {"translation", "rotation", "vertical"};
@@ -432,6 +440,7 @@ ScanLogWriter::~ScanLogWriter() {
 
 void ScanLogWriter::Write(const ScanLogRecord& record) {
   CheckFinite(record.time_s, "time");
+  if (record.run_time_s) CheckFinite(*record.run_time_s, "run time");
   CheckFinite(record.trans_mm_s, "translation velocity");
   CheckFinite(record.rot_deg_s, "rotation velocity");
   CheckFinite(record.vertical, "vertical velocity");
@@ -444,6 +453,10 @@ void ScanLogWriter::Write(const ScanLogRecord& record) {
   AppendInt(record.scan_id, &buffer_);
   buffer_.append("\ntime: ");
   AppendDouble(record.time_s, &buffer_);
+  if (record.run_time_s) {
+    buffer_.append("\nrunTime: ");
+    AppendDouble(*record.run_time_s, &buffer_);
+  }
   buffer_.append("\nvelocities: ");
   AppendDouble(record.trans_mm_s, &buffer_);
   buffer_.push_back(' ');

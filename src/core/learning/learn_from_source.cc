@@ -7,7 +7,10 @@
 namespace bayes_imitation {
 
 StepContext LogContext::Next(const ScanLogRecord& record) {
-  const StepContext context = clock_.Next(record.time_s, record.robot_global);
+  StepContext context = clock_.Next(record.time_s, record.robot_global);
+  // The recorder's own run clock, where the log has it: a takeover (a gap
+  // in the log, not in the run) goes on counting, as in teach in process.
+  if (record.run_time_s) context.run_time_s = *record.run_time_s;
   clock_.Act(Velocities{record.trans_mm_s, record.rot_deg_s});
   return context;
 }

@@ -29,6 +29,7 @@ void LogRecorder::Record(const RecordedStep& step) {
   if (!first_s_) first_s_ = step.scan.time_s;
   record.scan_id = records_ + 1;
   record.time_s = step.scan.time_s - *first_s_;
+  record.run_time_s = step.context.run_time_s;  // the session's clock: a takeover does not restart it
   record.trans_mm_s = step.velocities.trans_mm_s;
   record.rot_deg_s = step.velocities.rot_deg_s;
   if (step.context.odometry) record.robot_global = *step.context.odometry;

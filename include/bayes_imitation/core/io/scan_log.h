@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,11 @@ namespace bayes_imitation {
 struct ScanLogRecord {
   int64_t scan_id = 0;      // scanIId:
   double time_s = 0.0;      // time: seconds since the start of the log
+  // runTime: seconds since the run began on the recording runtime's own
+  // clock (RunClock over every scan, also those the log leaves out, so an
+  // operator's takeover does not restart it); absent in logs of other
+  // recorders, where a gap in time: starts a run (LogContext).
+  std::optional<double> run_time_s;
   double trans_mm_s = 0.0;  // velocities: translation, mm/s
   double rot_deg_s = 0.0;   // velocities: rotation, deg/s, counter-clockwise positive
   double vertical = 0.0;    // velocities: third value (always 0 on a P3DX)
