@@ -134,6 +134,73 @@ TEST(LocalisationTest, SensorUpdatePrefersTheParticleThatExplainsTheScan) {
   EXPECT_NEAR(e.pose.y_mm, 500.0, 1.0);
 }
 
+TEST(LocalisationTest, KldParticleCountByHand) {
+  // k = 5 bins, epsilon 0.05, z 2.326: b = 2 / (9 * 4) = 0.0555556, sqrt(b) z = 0.2357023 * 2.326 = 0.5482435,
+  // x = 1 - b + sqrt(b) z = 1.4926879, x^3 = 3.3258850, n = 4 / (2 * 0.05) * x^3 = 133.04 -> 134.
+  EXPECT_EQ(ParticleFilter::KldParticles(5, 0.05, 2.326), 134);
+  // amcl's defaults (pf_err 0.01, pf_z 0.99): x = 1 - 0.0555556 + 0.2357023 * 0.99 = 1.1777897,
+  // x^3 = 1.6338147, n = 4 / 0.02 * x^3 = 326.76 -> 327.
+  EXPECT_EQ(ParticleFilter::KldParticles(5, 0.01, 0.99), 327);
+  // k = 2: b = 2 / 9, x = 1 - 0.2222222 + 0.4714045 * 2.326 = 1.8742834, x^3 = 6.5840447, n = 10 * x^3 -> 66.
+  EXPECT_EQ(ParticleFilter::KldParticles(2, 0.05, 2.326), 66);
+  EXPECT_EQ(ParticleFilter::KldParticles(1, 0.05, 2.326), 0);  // one bin: the caller's minimum
+  // Bins of 500 mm x 500 mm x 10 deg: (100, 100, 5) and (400, 100, 5) share bin (0, 0, 18); (600, 100, 5) is
+  // (1, 0, 18), (100, 100, -5) is (0, 0, 17), (-100, 100, 5) is (-1, 0, 18): 4 bins.
+  LikelihoodField field(SmallGrid(), LikelihoodField::Options());
+  ParticleFilter filter(&field, FilterOptions(), 1);
+  EXPECT_EQ(filter.KldBins({{100, 100, 5}, {400, 100, 5}, {600, 100, 5}, {100, 100, -5}, {-100, 100, 5}}), 4);
+  // Three pointers at 0.1 + k / 3 over weights 0.5 0.5: 0.1, 0.433 -> 0; 0.767 -> 1.
+  EXPECT_EQ(ParticleFilter::LowVarianceSelect({0.5, 0.5}, 0.1, 3), (std::vector<int>{0, 0, 1}));
+}
+
+// A wall at x = 1100..1150 and the scan of it from (0, 500, 0): the beams within 17 deg.
+struct WallAhead {
+  LikelihoodField field{SmallGrid(), LikelihoodField::Options()};
+  Scan scan = EmptyScan();
+  WallAhead() {
+    for (double y = 25.0; y < 1000.0; y += 50.0) field.AddHit(1125.0, y);
+    for (int b = 2; b < kScanBeams; b += 6) {
+      const double a = DegToRad(BeamAngleDeg(b));
+      if (std::fabs(a) < 0.3) scan.ranges_mm[static_cast<size_t>(b)] = 1125.0 / std::cos(a);
+    }
+  }
+};
+
+TEST(LocalisationTest, KldSamplingShrinksAConvergedCloud) {
+  WallAhead world;
+  FilterOptions options;
+  options.particles = 200;
+  options.min_particles = 20;
+  options.recovery = false;
+  ParticleFilter filter(&world.field, options, 1);
+  // 50 particles at A = (0, 500, 0), which ends the 5 beams on the wall, and 150 at B = (600, 500, 0), whose
+  // beams end 600 mm past it (d truncated to 500): B's weight is (0.05 / 1.05)^(5 / 4) = 0.0222 of A's, so
+  // n_eff = (50 + 150 * 0.0222)^2 / (50 + 150 * 0.0222^2) = 56.8 < 100 and the cloud is resampled. About
+  // 188 of the 200 candidates are A, 12 are B: two bins ((0, 1, 18) and (1, 1, 18)), so KLD keeps 66.
+  const Pose2D a{0.0, 500.0, 0.0}, b{600.0, 500.0, 0.0};
+  // A first, then B (not interleaved: the low-variance pointers, 0.005 apart, would then fall in step with
+  // the period A B B B, of weight 0.02, and pick B all or never).
+  std::vector<Pose2D> ab(50, a);
+  ab.insert(ab.end(), 150, b);
+  filter.Reset(ab, false);
+  filter.Correct(world.scan, {});
+  EXPECT_EQ(filter.particles().size(), 66u);
+  EXPECT_NEAR(filter.Estimate().pose.x_mm, 0.0, 1.0);
+  // B' = (400, 500, 0) lies in A's bin (0, 1, 18): one bin, so the cloud shrinks to the minimum, 20.
+  std::vector<Pose2D> ab2(50, a);
+  ab2.insert(ab2.end(), 150, Pose2D{400.0, 500.0, 0.0});
+  filter.Reset(ab2, false);
+  EXPECT_EQ(filter.particles().size(), 200u);  // a reset restores the full count
+  filter.Correct(world.scan, {});
+  EXPECT_EQ(filter.particles().size(), 20u);
+  // Without a minimum the count stays fixed.
+  options.min_particles = 0;
+  ParticleFilter fixed(&world.field, options, 1);
+  fixed.Reset(ab, false);
+  fixed.Correct(world.scan, {});
+  EXPECT_EQ(fixed.particles().size(), 200u);
+}
+
 TEST(LocalisationTest, PlaceCellByHand) {
   PlaceMap map;
   map.nodes = {{0.0, 0.0, 0.0}, {1000.0, 0.0, 90.0}};

@@ -66,6 +66,9 @@ PlaceFeatureModel::PlaceFeatureModel(std::shared_ptr<const PlaceMap> map) : map_
 localisation::FilterOptions PlaceFeatureModel::RunFilterOptions() {
   localisation::FilterOptions o;
   o.laser_x_mm = kLaserXMm;
+  // KLD sampling: a converged cloud needs far fewer than the 200 particles
+  // of a spread one (the decision's cost is about proportional to them).
+  o.min_particles = kMinRunParticles;
   return o;
 }
 

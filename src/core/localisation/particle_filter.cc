@@ -22,6 +22,11 @@ ParticleFilter::ParticleFilter(const LikelihoodField* field, const FilterOptions
   if (options.particles < 1 || options.beam_step < 1 || !(options.beam_temperature > 0)) {
     throw std::invalid_argument("particle filter: particles, beam step and temperature must be positive");
   }
+  if (options.min_particles < 0 || options.min_particles > options.particles ||
+      (options.min_particles > 0 && !(options.kld_error > 0 && options.kld_bin_mm > 0 && options.kld_bin_deg > 0))) {
+    throw std::invalid_argument(
+        "particle filter: min_particles must lie in [0, particles], KLD error and bins must be positive");
+  }
   // Symmetric about the straight-ahead beam, which is always one of them.
   for (int b = (kScanBeams / 2) % options.beam_step; b < kScanBeams; b += options.beam_step) {
     beams_.push_back(b);
@@ -34,6 +39,7 @@ ParticleFilter::ParticleFilter(const LikelihoodField* field, const FilterOptions
 
 void ParticleFilter::Reset(const std::vector<Pose2D>& poses, bool jitter) {
   if (poses.empty()) throw std::invalid_argument("particle filter: reset needs at least one pose");
+  particles_.resize(static_cast<size_t>(options_.particles));  // KLD sampling may have shrunk the cloud
   const double w = 1.0 / static_cast<double>(particles_.size());
   for (size_t i = 0; i < particles_.size(); ++i) {
     Pose2D p = poses[i % poses.size()];
@@ -133,18 +139,43 @@ void ParticleFilter::Roughen(double sd_mm, double sd_deg) {
 }
 
 std::vector<int> ParticleFilter::LowVarianceSelect(const std::vector<double>& weights, double r) {
+  return LowVarianceSelect(weights, r, weights.size());
+}
+
+std::vector<int> ParticleFilter::LowVarianceSelect(const std::vector<double>& weights, double r, size_t m) {
   const size_t n = weights.size();
   std::vector<int> out;
-  out.reserve(n);
+  out.reserve(m);
   if (n == 0) return out;
   double c = weights[0];
   size_t i = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const double u = r + static_cast<double>(k) / static_cast<double>(n);
+  for (size_t k = 0; k < m; ++k) {
+    const double u = r + static_cast<double>(k) / static_cast<double>(m);
     while (u > c && i + 1 < n) c += weights[++i];
     out.push_back(static_cast<int>(i));
   }
   return out;
+}
+
+int ParticleFilter::KldParticles(int k, double epsilon, double z) {
+  if (k <= 1) return 0;
+  const double km1 = static_cast<double>(k - 1);
+  const double b = 2.0 / (9.0 * km1);
+  const double x = 1.0 - b + std::sqrt(b) * z;
+  return static_cast<int>(std::ceil(km1 / (2.0 * epsilon) * x * x * x));
+}
+
+int ParticleFilter::KldBins(const std::vector<Pose2D>& poses) const {
+  std::vector<int64_t> keys;
+  keys.reserve(poses.size());
+  for (const Pose2D& p : poses) {
+    const int64_t i = static_cast<int64_t>(std::floor(p.x_mm / options_.kld_bin_mm)) & 0xfffff;
+    const int64_t j = static_cast<int64_t>(std::floor(p.y_mm / options_.kld_bin_mm)) & 0xfffff;
+    const int64_t t = static_cast<int64_t>(std::floor((NormalizeDeg(p.theta_deg) + 180.0) / options_.kld_bin_deg));
+    keys.push_back((i << 32) | (j << 12) | t);
+  }
+  std::sort(keys.begin(), keys.end());
+  return static_cast<int>(std::unique(keys.begin(), keys.end()) - keys.begin());
 }
 
 Pose2D ParticleFilter::DrawPrior(const std::vector<Pose2D>& priors, double sd_mm, double sd_deg) {
@@ -157,26 +188,42 @@ void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_p
   const size_t n = particles_.size();
   std::vector<double> w(n);
   for (size_t i = 0; i < n; ++i) w[i] = particles_[i].weight;
-  const std::vector<int> pick = LowVarianceSelect(w, uniform_(rng_) / static_cast<double>(n));
-  std::vector<Particle> next(n);
-  for (size_t k = 0; k < n; ++k) {
+  // With KLD sampling the candidates are a full cloud (particles), which
+  // then keeps an evenly strided subset of the count its bins ask for.
+  const size_t m = options_.min_particles > 0 ? static_cast<size_t>(options_.particles) : n;
+  const std::vector<int> pick = LowVarianceSelect(w, uniform_(rng_) / static_cast<double>(m), m);
+  std::vector<Pose2D> candidates(m);
+  for (size_t k = 0; k < m; ++k) {
     const bool inject = inject_probability > 0.0 && uniform_(rng_) < inject_probability;
-    next[k] = Particle{inject ? DrawPrior(priors, sd_mm, sd_deg) : particles_[static_cast<size_t>(pick[k])].pose, 1.0 / n};
+    candidates[k] = inject ? DrawPrior(priors, sd_mm, sd_deg) : particles_[static_cast<size_t>(pick[k])].pose;
   }
-  particles_.swap(next);
+  size_t keep = m;
+  if (options_.min_particles > 0) {
+    const int kld = KldParticles(KldBins(candidates), options_.kld_error, options_.kld_z);
+    keep = static_cast<size_t>(std::clamp(kld, options_.min_particles, options_.particles));
+  }
+  particles_.resize(keep);
+  for (size_t k = 0; k < keep; ++k) {
+    // Candidate floor((k + 1/2) m / keep): all of them when keep == m.
+    const size_t c = keep == m ? k : std::min(m - 1, (2 * k + 1) * m / (2 * keep));
+    particles_[k] = Particle{candidates[c], 1.0 / static_cast<double>(keep)};
+  }
 }
 
 FilterEstimate ParticleFilter::Estimate() const {
   // The mode: the heaviest histogram cell (a sorted key list: no hashing,
   // deterministic), then its weighted mean.
-  std::vector<std::pair<int64_t, double>> cells(particles_.size());
-  const auto key_of = [&](const Pose2D& p) {
+  const size_t n = particles_.size();
+  std::vector<std::pair<int64_t, double>> cells(n);
+  std::vector<int64_t> keys(n);
+  for (size_t q = 0; q < n; ++q) {
+    const Pose2D& p = particles_[q].pose;
     const int64_t i = static_cast<int64_t>(std::floor(p.x_mm / options_.cluster_mm)) & 0xfffff;
     const int64_t j = static_cast<int64_t>(std::floor(p.y_mm / options_.cluster_mm)) & 0xfffff;
     const int64_t k = static_cast<int64_t>(std::floor((NormalizeDeg(p.theta_deg) + 180.0) / options_.cluster_deg));
-    return (i << 28) | (j << 8) | k;
-  };
-  for (size_t n = 0; n < particles_.size(); ++n) cells[n] = {key_of(particles_[n].pose), particles_[n].weight};
+    keys[q] = (i << 28) | (j << 8) | k;
+    cells[q] = {keys[q], particles_[q].weight};
+  }
   std::sort(cells.begin(), cells.end());
   int64_t best_key = cells[0].first;
   double best_w = -1.0;
@@ -188,37 +235,44 @@ FilterEstimate ParticleFilter::Estimate() const {
     a = b;
   }
   double mw = 0, mx = 0, my = 0, mc = 0, ms = 0;
-  for (const Particle& p : particles_) {
-    if (key_of(p.pose) != best_key) continue;
+  // Each particle's heading as a unit vector, once (the mean needs it twice).
+  std::vector<double> cos_t(n), sin_t(n);
+  for (size_t q = 0; q < n; ++q) {
+    const Particle& p = particles_[q];
+    cos_t[q] = std::cos(DegToRad(p.pose.theta_deg));
+    sin_t[q] = std::sin(DegToRad(p.pose.theta_deg));
+    if (keys[q] != best_key) continue;
     mw += p.weight;
     mx += p.weight * p.pose.x_mm;
     my += p.weight * p.pose.y_mm;
-    mc += p.weight * std::cos(DegToRad(p.pose.theta_deg));
-    ms += p.weight * std::sin(DegToRad(p.pose.theta_deg));
+    mc += p.weight * cos_t[q];
+    ms += p.weight * sin_t[q];
   }
   const Pose2D mode{mx / mw, my / mw, RadToDeg(std::atan2(ms, mc))};
+  // The cluster: the particles within cluster_mm and cluster_deg of the mode.
+  const double r2 = options_.cluster_mm * options_.cluster_mm;
+  std::vector<char> in(n);
   double w = 0, x = 0, y = 0, cs = 0, sn = 0;
-  for (const Particle& p : particles_) {
-    if (std::hypot(p.pose.x_mm - mode.x_mm, p.pose.y_mm - mode.y_mm) > options_.cluster_mm ||
-        std::fabs(NormalizeDeg(p.pose.theta_deg - mode.theta_deg)) > options_.cluster_deg) {
-      continue;
-    }
+  for (size_t q = 0; q < n; ++q) {
+    const Particle& p = particles_[q];
+    const double dx = p.pose.x_mm - mode.x_mm, dy = p.pose.y_mm - mode.y_mm;
+    in[q] = dx * dx + dy * dy <= r2 && std::fabs(NormalizeDeg(p.pose.theta_deg - mode.theta_deg)) <= options_.cluster_deg;
+    if (!in[q]) continue;
     w += p.weight;
     x += p.weight * p.pose.x_mm;
     y += p.weight * p.pose.y_mm;
-    cs += p.weight * std::cos(DegToRad(p.pose.theta_deg));
-    sn += p.weight * std::sin(DegToRad(p.pose.theta_deg));
+    cs += p.weight * cos_t[q];
+    sn += p.weight * sin_t[q];
   }
   FilterEstimate e;
   e.pose = {x / w, y / w, RadToDeg(std::atan2(sn, cs))};
   double vxy = 0, vt = 0;
-  for (const Particle& p : particles_) {
+  for (size_t q = 0; q < n; ++q) {
+    if (!in[q]) continue;
+    const Particle& p = particles_[q];
     const double dt = NormalizeDeg(p.pose.theta_deg - e.pose.theta_deg);
-    if (std::hypot(p.pose.x_mm - mode.x_mm, p.pose.y_mm - mode.y_mm) > options_.cluster_mm ||
-        std::fabs(NormalizeDeg(p.pose.theta_deg - mode.theta_deg)) > options_.cluster_deg) {
-      continue;
-    }
-    vxy += p.weight * (std::pow(p.pose.x_mm - e.pose.x_mm, 2) + std::pow(p.pose.y_mm - e.pose.y_mm, 2));
+    const double dx = p.pose.x_mm - e.pose.x_mm, dy = p.pose.y_mm - e.pose.y_mm;
+    vxy += p.weight * (dx * dx + dy * dy);
     vt += p.weight * dt * dt;
   }
   e.spread_mm = std::sqrt(vxy / w);

@@ -36,6 +36,8 @@ class PlaceFeatureModel : public FeatureModelInterface {
   // urdf/p3dx.urdf (the core reads no URDF). A model parameter, so a model
   // file says which mount its map was built with.
   static constexpr double kLaserXMm = 100.0;
+  // The run-time filter's smallest cloud (KLD sampling, FilterOptions::min_particles).
+  static constexpr int kMinRunParticles = 50;
 
   // Nothing learned yet: an empty map.
   PlaceFeatureModel();

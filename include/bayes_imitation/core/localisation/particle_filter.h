@@ -48,6 +48,16 @@ struct FilterOptions {
   // of a histogram of the particles in cells of this size.
   double cluster_mm = 300.0;
   double cluster_deg = 30.0;
+  // Adaptive particle count (KLD sampling, Fox 2003, as amcl does): at each
+  // resampling the cloud keeps KldParticles(k) particles, k the histogram
+  // bins (kld_bin_mm x kld_bin_mm x kld_bin_deg) the resampled cloud
+  // occupies, clamped to [min_particles, particles]: few once converged, all
+  // while spread. min_particles 0: a fixed count of `particles`.
+  int min_particles = 0;
+  double kld_error = 0.05;  // epsilon: the bound on the KL divergence
+  double kld_z = 2.326;     // the upper 1 - delta quantile of N(0, 1) (delta 0.01)
+  double kld_bin_mm = 500.0;
+  double kld_bin_deg = 10.0;
 };
 
 struct Particle {
@@ -100,6 +110,14 @@ class ParticleFilter {
   // Low-variance (systematic) resampling: N indices for normalised weights,
   // the k-th pointer at r + k / N with r in [0, 1/N).
   static std::vector<int> LowVarianceSelect(const std::vector<double>& weights, double r);
+  // The same with m pointers at r + k / m, r in [0, 1/m).
+  static std::vector<int> LowVarianceSelect(const std::vector<double>& weights, double r, size_t m);
+  // KLD sampling's particle count for k occupied bins (Fox 2003, eq. 12):
+  //   n = (k - 1) / (2 epsilon) (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3,
+  // rounded up; 0 for k <= 1 (the caller clamps it).
+  static int KldParticles(int k, double epsilon, double z);
+  // The number of distinct KLD bins the poses occupy.
+  int KldBins(const std::vector<Pose2D>& poses) const;
   // exp(mean over the usable beams of log p) at `pose`: how well one pose
   // explains the scan (about 1 on the map, 0.05 off it); 0 without beams.
   double PoseLikelihood(const Pose2D& pose, const Scan& scan) const;
