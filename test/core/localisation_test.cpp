@@ -335,6 +335,84 @@ TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) 
   EXPECT_GE(placed, 25);  // placed from the 20th step at the earliest (10 steps, then held 10)
 }
 
+TEST(LocalisationTest, NodeNearByHand) {
+  PlaceMap map;
+  map.nodes = {{0.0, 0.0, 0.0}};
+  // Within 400 mm and 60 deg of (0, 0, 0): (300, 0, 50) yes; (300, 0, 70) turned too far; (450, 0, 0) too far;
+  // (200, 200, -59) at 282.8 mm and 59 deg yes.
+  EXPECT_TRUE(map.HasNodeNear({300.0, 0.0, 50.0}));
+  EXPECT_FALSE(map.HasNodeNear({300.0, 0.0, 70.0}));
+  EXPECT_FALSE(map.HasNodeNear({450.0, 0.0, 0.0}));
+  EXPECT_TRUE(map.HasNodeNear({200.0, 200.0, -59.0}));
+  EXPECT_FALSE(PlaceMap().HasNodeNear({0.0, 0.0, 0.0}));
+}
+
+// Run 1 of the box world: along y = 500 from x = 500 to 3500 facing east,
+// then a turn on the spot to face west (so the map has the west wall), its
+// odometry zero at its start.
+void TeachRunEast(PlaceMapper* mapper) {
+  const Pose2D start{500.0, 500.0, 0.0};
+  std::vector<Pose2D> path;
+  for (double x = 500.0; x <= 3500.0; x += 30.0) path.push_back({x, 500.0, 0.0});
+  for (double a = 5.0; a <= 180.0; a += 5.0) path.push_back({3500.0, 500.0, a});
+  double t = 0.0;
+  for (const Pose2D& truth : path) {
+    StepContext context;
+    context.odometry = Between(start, truth);
+    context.run_time_s = t;
+    t += 0.1;
+    ASSERT_TRUE(mapper->Observe(CastScan(truth, 100.0), context));
+    mapper->ObserveTruth(truth);
+  }
+}
+
+// The steps of an operator's takeover 20 s into another run (a gap in the
+// run clock), the odometry continuing run 1's (a real robot's, which drove
+// alone in between): how many are placed, each within 50 mm of the truth.
+int TakeoverPlaced(PlaceMapper* mapper, const Pose2D& from, double step_mm) {
+  const Pose2D run1_start{500.0, 500.0, 0.0};
+  int placed = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose2D truth = Compose(from, Pose2D{step_mm * k, 0.0, 0.0});
+    StepContext context;
+    context.odometry = Between(run1_start, truth);
+    context.run_time_s = 20.0 + 0.1 * k;
+    const std::optional<Pose2D> place = mapper->Observe(CastScan(truth, 100.0), context);
+    if (!place) continue;
+    ++placed;
+    const Pose2D world = Compose(*mapper->map().anchor, *place);
+    EXPECT_NEAR(world.x_mm, truth.x_mm, 50.0) << k;
+    EXPECT_NEAR(world.y_mm, truth.y_mm, 50.0) << k;
+  }
+  return placed;
+}
+
+TEST(LocalisationTest, ATakeoverAgainstTheTaughtWayAddsNothingToTheMap) {
+  // Taught: east along y = 500 (nodes every 420 mm heading 0), then turned
+  // to face west at (3500, 500) (the turn's nodes sit there). A takeover
+  // is seeded where the odometry puts it (its first scan agrees there),
+  // placed after 10 + 10 steps, and then either grows the map (it drives a
+  // taught pose the taught way: east from (1500, 500)) or only keys its
+  // steps: driving west from (3000, 500) it converges after 20 steps of
+  // 15 mm, at x <= 2715, more than 400 mm from every node not heading east,
+  // so no node near it heads within 60 deg of 180 and it adds none (in a
+  // point-symmetric world such a place may be the 180-degree twin of the
+  // true one, which the scans cannot rule out).
+  PlaceMapper east(PlaceMap(), 100.0);
+  TeachRunEast(&east);
+  for (const Pose2D& n : east.map().nodes) {
+    if (std::fabs(n.theta_deg) > 1.0) ASSERT_GT(Compose(*east.map().anchor, n).x_mm, 3400.0);
+  }
+  EXPECT_GE(TakeoverPlaced(&east, {1500.0, 500.0, 0.0}, 15.0), 25);
+  EXPECT_TRUE(east.growing());
+  PlaceMapper west(PlaceMap(), 100.0);
+  TeachRunEast(&west);
+  const size_t nodes = west.map().nodes.size();
+  EXPECT_GE(TakeoverPlaced(&west, {3000.0, 500.0, 180.0}, 15.0), 25);
+  EXPECT_FALSE(west.growing());
+  EXPECT_EQ(west.map().nodes.size(), nodes);
+}
+
 TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
   // Taught: along y = 1000 from x = 500 to 3500 facing east, the odometry
   // reading (x - 500, 0, 0), so the taught place is (x - 500, 0, 0):

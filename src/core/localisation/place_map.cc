@@ -85,14 +85,18 @@ int PlaceMap::NearestNode(const Pose2D& pose) const {
   return best;
 }
 
-bool PlaceMap::MaybeAddNode(const Pose2D& pose) {
-  if (static_cast<int>(nodes.size()) >= kMaxNodes) return false;
+bool PlaceMap::HasNodeNear(const Pose2D& pose) const {
   for (const Pose2D& n : nodes) {
     if (std::hypot(pose.x_mm - n.x_mm, pose.y_mm - n.y_mm) < kNodeSpacingMm &&
         std::fabs(NormalizeDeg(pose.theta_deg - n.theta_deg)) < kNodeHeadingDeg) {
-      return false;
+      return true;
     }
   }
+  return false;
+}
+
+bool PlaceMap::MaybeAddNode(const Pose2D& pose) {
+  if (static_cast<int>(nodes.size()) >= kMaxNodes || HasNodeNear(pose)) return false;
   nodes.push_back(pose);
   return true;
 }

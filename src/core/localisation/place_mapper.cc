@@ -26,7 +26,7 @@ PlaceMapper::PlaceMapper(PlaceMap initial, double laser_x_mm, uint64_t seed)
       filter_(&map_->field, MapperFilterOptions(laser_x_mm), seed),
       laser_x_mm_(laser_x_mm) {}
 
-void PlaceMapper::StartLocalising(const Pose2D& odometry, bool run_start) {
+void PlaceMapper::StartLocalising(const Scan& scan, const Pose2D& odometry, bool run_start) {
   localising_run_start_ = run_start;
   run_first_odometry_ = odometry;
   // A third of the particles per prior; the priors that exist share them.
@@ -35,8 +35,14 @@ void PlaceMapper::StartLocalising(const Pose2D& odometry, bool run_start) {
   if (last_place_ && last_odometry_) {
     const Pose2D step = Between(*last_odometry_, odometry);
     const double l = std::hypot(step.x_mm, step.y_mm);
-    sources.push_back({Compose(*last_place_, step)});
-    spreads.push_back({50.0 + 0.1 * l, 5.0 + 0.005 * l});
+    const Pose2D continued = Compose(*last_place_, step);
+    // Only when the scan agrees: a new run's odometry may start anywhere
+    // (at zero, as RosAria's), and a wrong seed that happens to match a
+    // look-alike place (the 180-degree twin) would win.
+    if (filter_.PoseLikelihood(continued, scan) > kContinueLikelihood) {
+      sources.push_back({continued});
+      spreads.push_back({50.0 + 0.1 * l, 5.0 + 0.005 * l});
+    }
   }
   if (!map_->starts.empty()) {
     sources.push_back(map_->starts);
@@ -77,7 +83,11 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   placed_last_ = false;
   if (!context.odometry) return std::nullopt;
   const Pose2D odometry = *context.odometry;
-  const bool new_run = !last_run_time_s_ || context.run_time_s <= *last_run_time_s_;
+  // A new run: its clock starts again, or jumps (the taught steps of an
+  // operator's takeover after the robot drove alone: its odometry may not
+  // continue the last taught step's, e.g. a new run's starts at zero).
+  const bool new_run = !last_run_time_s_ || context.run_time_s <= *last_run_time_s_ ||
+                       context.run_time_s > *last_run_time_s_ + kRunGapS;
   last_run_time_s_ = context.run_time_s;
 
   if (map_->field.empty() && map_->nodes.empty()) {
@@ -98,7 +108,7 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
     first_run_ = false;
     // Only a run whose first taught step is its real start (a demonstration,
     // not an operator's takeover in the middle of a run) is a taught start.
-    StartLocalising(odometry, context.run_time_s < kStartWithinS);
+    StartLocalising(scan, odometry, context.run_time_s < kStartWithinS);
   } else {
     filter_.Predict(Between(*last_odometry_, odometry));
     if (!tracking_) {  // by a quarter of the cloud's spread: wide while searching, fine when nearly there
@@ -118,14 +128,25 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   const FilterEstimate e = filter_.Estimate();
   if (!tracking_) {
     ++localising_steps_;
-    const bool converged = localising_steps_ >= kMinLocalisingSteps && e.spread_mm < kConvergedMm &&
+    // A run start has the start prior: it may converge sooner (its first
+    // seconds then key a place too).
+    const int min_steps = localising_run_start_ ? kStartMinLocalisingSteps : kMinLocalisingSteps;
+    const int held_steps = localising_run_start_ ? kStartConvergedSteps : kConvergedSteps;
+    const bool converged = localising_steps_ >= min_steps && e.spread_mm < kConvergedMm &&
                            e.spread_deg < kConvergedDeg && e.cluster_weight > kConvergedWeight &&
                            filter_.PoseLikelihood(e.pose, scan) > kConvergedLikelihood;
     // Held while the cloud is still roughened: a direction the scans do not
     // pin (along a corridor) spreads out again and breaks it.
     converged_steps_ = converged ? converged_steps_ + 1 : 0;
-    if (converged_steps_ < kConvergedSteps) return std::nullopt;
+    if (converged_steps_ < held_steps) return std::nullopt;
     tracking_ = true;
+    // A run found from its start prior, or where it drives a taught pose the
+    // taught way, may grow the map; any other (a takeover placed against the
+    // taught direction: in a point-symmetric world perhaps the 180-degree
+    // twin of where it is) keys its steps but adds no scans and no nodes,
+    // so a wrong place never writes itself into the map and the recovery's
+    // priors.
+    growing_ = localising_run_start_ || map_->HasNodeNear(e.pose);
     tracked_steps_ = 0;
     bad_steps_ = 0;
     // The start is where the run began, not where its place converged:
@@ -134,15 +155,15 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   }
   bad_steps_ = filter_.last_likelihood() < kLostLikelihood ? bad_steps_ + 1 : 0;
   if (bad_steps_ >= kLostSteps) {  // lost: localise again from here
-    StartLocalising(odometry, false);
+    StartLocalising(scan, odometry, false);
     return std::nullopt;
   }
   ++tracked_steps_;
   const bool settled = first_run_ || (tracked_steps_ > kSettleSteps && filter_.last_likelihood() > kInsertLikelihood);
   const bool tight = first_run_ ? e.spread_mm < 1.25 * kConvergedMm && e.spread_deg < 1.25 * kConvergedDeg
                                 : e.spread_mm < kInsertSpreadMm && e.spread_deg < kInsertSpreadDeg;
-  if (settled && tight) Insert(scan, e.pose);
-  if (map_->MaybeAddNode(e.pose)) ++version_;
+  if (settled && tight && growing_) Insert(scan, e.pose);
+  if (growing_ && map_->MaybeAddNode(e.pose)) ++version_;
   last_place_ = e.pose;
   placed_last_ = true;
   return e.pose;

@@ -34,6 +34,9 @@ class PlaceMap {
   // The node nearest `pose` by |dxy| + kHeadingWeightMmPerDeg |dtheta|, ties
   // to the smaller index; -1 without nodes.
   int NearestNode(const Pose2D& pose) const;
+  // Whether a node lies within kNodeSpacingMm of `pose` with a heading
+  // within kNodeHeadingDeg (the pose is on what was taught, driven the taught way).
+  bool HasNodeNear(const Pose2D& pose) const;
   // Adds `pose` as a node when no node lies within kNodeSpacingMm with a
   // heading within kNodeHeadingDeg and there is room; true when added.
   bool MaybeAddNode(const Pose2D& pose);

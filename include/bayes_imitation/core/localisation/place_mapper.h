@@ -33,6 +33,10 @@ class PlaceMapper {
   static constexpr double kConvergedLikelihood = 0.8;
   static constexpr int kMinLocalisingSteps = 10;
   static constexpr int kConvergedSteps = 10;  // the criteria above held this many steps running
+  // The same for a run's start (its first taught step within kStartWithinS
+  // of the run's start), localised from the taught starts.
+  static constexpr int kStartMinLocalisingSteps = 3;
+  static constexpr int kStartConvergedSteps = 3;
   // While localising the cloud is roughened by this much per scan.
   static constexpr double kRoughenMm = 15.0;
   static constexpr double kRoughenDeg = 1.5;
@@ -47,6 +51,11 @@ class PlaceMapper {
   // A run's place counts as a taught start when its first taught step came
   // this soon after the run began (not a takeover in its middle).
   static constexpr double kStartWithinS = 1.0;
+  // Taught steps further apart than this on the run clock belong to different runs.
+  static constexpr double kRunGapS = 0.5;
+  // A new run is seeded where the last run's odometry says it is only when
+  // its first scan is explained this well there (mean per-beam likelihood).
+  static constexpr double kContinueLikelihood = 0.5;
   // Lost while tracking: the scan explained this badly this many steps running.
   static constexpr double kLostLikelihood = 0.4;
   static constexpr int kLostSteps = 10;
@@ -67,10 +76,14 @@ class PlaceMapper {
   // Changes whenever the map does.
   int64_t version() const { return version_; }
   bool tracking() const { return tracking_; }
+  // Whether the run being tracked adds its scans and poses to the map: the
+  // first run, a run localised from its start, or one whose place lay on a
+  // taught pose driven the taught way when it converged.
+  bool growing() const { return growing_; }
   const ParticleFilter& filter() const { return filter_; }
 
  private:
-  void StartLocalising(const Pose2D& odometry, bool run_start);
+  void StartLocalising(const Scan& scan, const Pose2D& odometry, bool run_start);
   void Insert(const Scan& scan, const Pose2D& pose);
 
   std::unique_ptr<PlaceMap> map_;  // on the heap: the filter points into it
@@ -82,6 +95,7 @@ class PlaceMapper {
   bool tracking_ = false;
   bool placed_last_ = false;
   bool localising_run_start_ = false;
+  bool growing_ = true;  // the first run makes the map
   int localising_steps_ = 0;
   int tracked_steps_ = 0;
   int converged_steps_ = 0;
