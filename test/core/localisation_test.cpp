@@ -134,6 +134,73 @@ TEST(LocalisationTest, SensorUpdatePrefersTheParticleThatExplainsTheScan) {
   EXPECT_NEAR(e.pose.y_mm, 500.0, 1.0);
 }
 
+TEST(LocalisationTest, KldParticleCountByHand) {
+  // k = 5 bins, epsilon 0.05, z 2.326: b = 2 / (9 * 4) = 0.0555556, sqrt(b) z = 0.2357023 * 2.326 = 0.5482435,
+  // x = 1 - b + sqrt(b) z = 1.4926879, x^3 = 3.3258850, n = 4 / (2 * 0.05) * x^3 = 133.04 -> 134.
+  EXPECT_EQ(ParticleFilter::KldParticles(5, 0.05, 2.326), 134);
+  // amcl's defaults (pf_err 0.01, pf_z 0.99): x = 1 - 0.0555556 + 0.2357023 * 0.99 = 1.1777897,
+  // x^3 = 1.6338147, n = 4 / 0.02 * x^3 = 326.76 -> 327.
+  EXPECT_EQ(ParticleFilter::KldParticles(5, 0.01, 0.99), 327);
+  // k = 2: b = 2 / 9, x = 1 - 0.2222222 + 0.4714045 * 2.326 = 1.8742834, x^3 = 6.5840447, n = 10 * x^3 -> 66.
+  EXPECT_EQ(ParticleFilter::KldParticles(2, 0.05, 2.326), 66);
+  EXPECT_EQ(ParticleFilter::KldParticles(1, 0.05, 2.326), 0);  // one bin: the caller's minimum
+  // Bins of 500 mm x 500 mm x 10 deg: (100, 100, 5) and (400, 100, 5) share bin (0, 0, 18); (600, 100, 5) is
+  // (1, 0, 18), (100, 100, -5) is (0, 0, 17), (-100, 100, 5) is (-1, 0, 18): 4 bins.
+  LikelihoodField field(SmallGrid(), LikelihoodField::Options());
+  ParticleFilter filter(&field, FilterOptions(), 1);
+  EXPECT_EQ(filter.KldBins({{100, 100, 5}, {400, 100, 5}, {600, 100, 5}, {100, 100, -5}, {-100, 100, 5}}), 4);
+  // Three pointers at 0.1 + k / 3 over weights 0.5 0.5: 0.1, 0.433 -> 0; 0.767 -> 1.
+  EXPECT_EQ(ParticleFilter::LowVarianceSelect({0.5, 0.5}, 0.1, 3), (std::vector<int>{0, 0, 1}));
+}
+
+// A wall at x = 1100..1150 and the scan of it from (0, 500, 0): the beams within 17 deg.
+struct WallAhead {
+  LikelihoodField field{SmallGrid(), LikelihoodField::Options()};
+  Scan scan = EmptyScan();
+  WallAhead() {
+    for (double y = 25.0; y < 1000.0; y += 50.0) field.AddHit(1125.0, y);
+    for (int b = 2; b < kScanBeams; b += 6) {
+      const double a = DegToRad(BeamAngleDeg(b));
+      if (std::fabs(a) < 0.3) scan.ranges_mm[static_cast<size_t>(b)] = 1125.0 / std::cos(a);
+    }
+  }
+};
+
+TEST(LocalisationTest, KldSamplingShrinksAConvergedCloud) {
+  WallAhead world;
+  FilterOptions options;
+  options.particles = 200;
+  options.min_particles = 20;
+  options.recovery = false;
+  ParticleFilter filter(&world.field, options, 1);
+  // 50 particles at A = (0, 500, 0), which ends the 5 beams on the wall, and 150 at B = (600, 500, 0), whose
+  // beams end 600 mm past it (d truncated to 500): B's weight is (0.05 / 1.05)^(5 / 4) = 0.0222 of A's, so
+  // n_eff = (50 + 150 * 0.0222)^2 / (50 + 150 * 0.0222^2) = 56.8 < 100 and the cloud is resampled. About
+  // 188 of the 200 candidates are A, 12 are B: two bins ((0, 1, 18) and (1, 1, 18)), so KLD keeps 66.
+  const Pose2D a{0.0, 500.0, 0.0}, b{600.0, 500.0, 0.0};
+  // A first, then B (not interleaved: the low-variance pointers, 0.005 apart, would then fall in step with
+  // the period A B B B, of weight 0.02, and pick B all or never).
+  std::vector<Pose2D> ab(50, a);
+  ab.insert(ab.end(), 150, b);
+  filter.Reset(ab, false);
+  filter.Correct(world.scan, {});
+  EXPECT_EQ(filter.particles().size(), 66u);
+  EXPECT_NEAR(filter.Estimate().pose.x_mm, 0.0, 1.0);
+  // B' = (400, 500, 0) lies in A's bin (0, 1, 18): one bin, so the cloud shrinks to the minimum, 20.
+  std::vector<Pose2D> ab2(50, a);
+  ab2.insert(ab2.end(), 150, Pose2D{400.0, 500.0, 0.0});
+  filter.Reset(ab2, false);
+  EXPECT_EQ(filter.particles().size(), 200u);  // a reset restores the full count
+  filter.Correct(world.scan, {});
+  EXPECT_EQ(filter.particles().size(), 20u);
+  // Without a minimum the count stays fixed.
+  options.min_particles = 0;
+  ParticleFilter fixed(&world.field, options, 1);
+  fixed.Reset(ab, false);
+  fixed.Correct(world.scan, {});
+  EXPECT_EQ(fixed.particles().size(), 200u);
+}
+
 TEST(LocalisationTest, PlaceCellByHand) {
   PlaceMap map;
   map.nodes = {{0.0, 0.0, 0.0}, {1000.0, 0.0, 90.0}};
@@ -266,6 +333,84 @@ TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) 
     EXPECT_NEAR(NormalizeDeg(world.theta_deg - truth.theta_deg), 0.0, 3.0) << k;
   }
   EXPECT_GE(placed, 25);  // placed from the 20th step at the earliest (10 steps, then held 10)
+}
+
+TEST(LocalisationTest, NodeNearByHand) {
+  PlaceMap map;
+  map.nodes = {{0.0, 0.0, 0.0}};
+  // Within 400 mm and 60 deg of (0, 0, 0): (300, 0, 50) yes; (300, 0, 70) turned too far; (450, 0, 0) too far;
+  // (200, 200, -59) at 282.8 mm and 59 deg yes.
+  EXPECT_TRUE(map.HasNodeNear({300.0, 0.0, 50.0}));
+  EXPECT_FALSE(map.HasNodeNear({300.0, 0.0, 70.0}));
+  EXPECT_FALSE(map.HasNodeNear({450.0, 0.0, 0.0}));
+  EXPECT_TRUE(map.HasNodeNear({200.0, 200.0, -59.0}));
+  EXPECT_FALSE(PlaceMap().HasNodeNear({0.0, 0.0, 0.0}));
+}
+
+// Run 1 of the box world: along y = 500 from x = 500 to 3500 facing east,
+// then a turn on the spot to face west (so the map has the west wall), its
+// odometry zero at its start.
+void TeachRunEast(PlaceMapper* mapper) {
+  const Pose2D start{500.0, 500.0, 0.0};
+  std::vector<Pose2D> path;
+  for (double x = 500.0; x <= 3500.0; x += 30.0) path.push_back({x, 500.0, 0.0});
+  for (double a = 5.0; a <= 180.0; a += 5.0) path.push_back({3500.0, 500.0, a});
+  double t = 0.0;
+  for (const Pose2D& truth : path) {
+    StepContext context;
+    context.odometry = Between(start, truth);
+    context.run_time_s = t;
+    t += 0.1;
+    ASSERT_TRUE(mapper->Observe(CastScan(truth, 100.0), context));
+    mapper->ObserveTruth(truth);
+  }
+}
+
+// The steps of an operator's takeover 20 s into another run (a gap in the
+// run clock), the odometry continuing run 1's (a real robot's, which drove
+// alone in between): how many are placed, each within 50 mm of the truth.
+int TakeoverPlaced(PlaceMapper* mapper, const Pose2D& from, double step_mm) {
+  const Pose2D run1_start{500.0, 500.0, 0.0};
+  int placed = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose2D truth = Compose(from, Pose2D{step_mm * k, 0.0, 0.0});
+    StepContext context;
+    context.odometry = Between(run1_start, truth);
+    context.run_time_s = 20.0 + 0.1 * k;
+    const std::optional<Pose2D> place = mapper->Observe(CastScan(truth, 100.0), context);
+    if (!place) continue;
+    ++placed;
+    const Pose2D world = Compose(*mapper->map().anchor, *place);
+    EXPECT_NEAR(world.x_mm, truth.x_mm, 50.0) << k;
+    EXPECT_NEAR(world.y_mm, truth.y_mm, 50.0) << k;
+  }
+  return placed;
+}
+
+TEST(LocalisationTest, ATakeoverAgainstTheTaughtWayAddsNothingToTheMap) {
+  // Taught: east along y = 500 (nodes every 420 mm heading 0), then turned
+  // to face west at (3500, 500) (the turn's nodes sit there). A takeover
+  // is seeded where the odometry puts it (its first scan agrees there),
+  // placed after 10 + 10 steps, and then either grows the map (it drives a
+  // taught pose the taught way: east from (1500, 500)) or only keys its
+  // steps: driving west from (3000, 500) it converges after 20 steps of
+  // 15 mm, at x <= 2715, more than 400 mm from every node not heading east,
+  // so no node near it heads within 60 deg of 180 and it adds none (in a
+  // point-symmetric world such a place may be the 180-degree twin of the
+  // true one, which the scans cannot rule out).
+  PlaceMapper east(PlaceMap(), 100.0);
+  TeachRunEast(&east);
+  for (const Pose2D& n : east.map().nodes) {
+    if (std::fabs(n.theta_deg) > 1.0) ASSERT_GT(Compose(*east.map().anchor, n).x_mm, 3400.0);
+  }
+  EXPECT_GE(TakeoverPlaced(&east, {1500.0, 500.0, 0.0}, 15.0), 25);
+  EXPECT_TRUE(east.growing());
+  PlaceMapper west(PlaceMap(), 100.0);
+  TeachRunEast(&west);
+  const size_t nodes = west.map().nodes.size();
+  EXPECT_GE(TakeoverPlaced(&west, {3000.0, 500.0, 180.0}, 15.0), 25);
+  EXPECT_FALSE(west.growing());
+  EXPECT_EQ(west.map().nodes.size(), nodes);
 }
 
 TEST(LocalisationTest, ConfigPlaceBinsThePlaceInTheTaughtFrameNotTheOdometry) {
