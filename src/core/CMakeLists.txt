@@ -20,6 +20,7 @@ add_library(bayes_imitation_core SHARED
   features/place_side_feature_model.cc
   features/scan_resampling.cc
   features/side_weighted_feature_model.cc
+  features/trail_feature_model.cc
   # localisation/: where the robot is in a map learned from the teaching
   # (likelihood field, particle filter, map builder, run-time localiser)
   localisation/likelihood_field.cc

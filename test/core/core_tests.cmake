@@ -15,6 +15,7 @@ foreach(unit
     provenance
     scan_log
     scan_resampling
+    trail_feature_model
     welford)
   catkin_add_gtest(${unit}_test ${CMAKE_CURRENT_LIST_DIR}/${unit}_test.cpp)
   target_link_libraries(${unit}_test bayes_imitation_core gtest_main)

@@ -78,9 +78,11 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
     names.push_back(line.substr(0, space));
   }
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
-                                             "phase", "place", "config_side", "place_side", "config_place"}));
+                                             "phase", "place", "config_side", "place_side", "config_place",
+                                             "trail"}));
   // docs/models.md: memory, config, mixture, phase, place and config_place back off to paper,
-  // config_side and place_side to side_weighted; config, place and the three after it need odometry.
+  // config_side and place_side to side_weighted; trail has no coarse model (its nearest fallback
+  // is its back-off); config, place and the four after it need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
@@ -91,7 +93,7 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
     const bool wall = name == "config_side" || name == "place_side";
     EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, wall) << line;
     EXPECT_EQ(line.find("; needs odometry") != std::string::npos,
-              name == "config" || name == "place" || name == "config_place" || wall)
+              name == "config" || name == "place" || name == "config_place" || name == "trail" || wall)
         << line;
   }
   const std::string help = Exec(LEARN_EXE, "--help").out;
@@ -109,7 +111,7 @@ TEST_F(ToolsTest, UsageErrorsExitTwo) {
   run = Exec(LEARN_EXE, dir_.File("a.log") + " -o m.yaml --feature-model fancy");
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("unknown feature model 'fancy' (known: paper, side_weighted (alias side), cones, memory, "
-                         "config, mixture, phase, place, config_side, place_side, config_place)"),
+                         "config, mixture, phase, place, config_side, place_side, config_place, trail)"),
             std::string::npos) << run.err;
   run = Exec(INSPECT_EXE, "--bogus");
   EXPECT_EQ(run.status, 2);

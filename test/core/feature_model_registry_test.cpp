@@ -20,7 +20,7 @@ TEST(FeatureModelRegistryTest, EveryModelOfTheDocsIsRegisteredInOrder) {
   const std::vector<std::pair<std::string, int>> expected = {
       {"paper", 180}, {"side_weighted", 144}, {"cones", 729}, {"memory", 540},
       {"config", 23040}, {"mixture", 540}, {"phase", 5400}, {"place", 115200},
-      {"config_side", 18432}, {"place_side", 92304}, {"config_place", 121860}};
+      {"config_side", 18432}, {"place_side", 92304}, {"config_place", 121860}, {"trail", 4608}};
   const std::vector<const FeatureModelRegistration*> all = FeatureModelRegistry::Instance().All();
   ASSERT_EQ(all.size(), expected.size());
   for (size_t i = 0; i < all.size(); ++i) {
@@ -45,7 +45,7 @@ TEST(FeatureModelRegistryTest, AliasesNamesAndUnknownModels) {
   EXPECT_EQ(registry.Find("Paper"), nullptr);  // names are exact
   EXPECT_EQ(registry.NamesText(),
             "paper, side_weighted (alias side), cones, memory, config, mixture, phase, place, config_side, "
-            "place_side, config_place");
+            "place_side, config_place, trail");
   try {
     CreateFeatureModel("fancy");
     ADD_FAILURE() << "no exception";
