@@ -53,7 +53,18 @@ class TrailLearner : public FeatureLearnerInterface {
   explicit TrailLearner(const PlaceMap& start) : mapper_(start, PlaceFeatureModel::kLaserXMm) {}
 
   std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
-    const std::optional<Pose2D> place = mapper_.Observe(scan, context);
+    std::optional<Pose2D> place = mapper_.Observe(scan, context);
+    const bool new_run = !last_run_time_s_ || context.run_time_s <= *last_run_time_s_;
+    last_run_time_s_ = context.run_time_s;
+    // While the mapper (re)localises within a run (after an operator's
+    // takeover, whose first seconds are the most telling corrections), the
+    // last place carried by the odometry increment: increments only, never
+    // the odometry's frame; a new run starts unplaced.
+    if (!place && !new_run && carried_ && last_odometry_ && context.odometry) {
+      place = localisation::Compose(*carried_, localisation::Between(*last_odometry_, *context.odometry));
+    }
+    carried_ = new_run && !place ? std::nullopt : place;
+    last_odometry_ = context.odometry;
     if (!place) return std::nullopt;
     return M::PlaceCell(mapper_.map(), *place, scan);
   }
@@ -71,6 +82,9 @@ class TrailLearner : public FeatureLearnerInterface {
 
  private:
   localisation::PlaceMapper mapper_;
+  std::optional<Pose2D> carried_;  // the last step's place, mapped or carried
+  std::optional<Pose2D> last_odometry_;
+  std::optional<double> last_run_time_s_;
   mutable std::shared_ptr<const FeatureModelInterface> learned_;
   mutable int64_t learned_version_ = -1;
 };
