@@ -1,5 +1,5 @@
-// place_bench: one decision per scan of the models issue 17 added - place
-// and config_place (particle filter + policy), config_side (side_weighted's
+// place_bench: one decision per scan of the models issue 17 added - place,
+// config_place and trail (particle filter + policy), config_side (side_weighted's
 // cell x config's pose bin + policy) - target <= 50 us on one core, beside
 // the config model's decision (its baseline: a look-up of the odometry's
 // pose bin) on the same scans and odometry in the same run. The map is built here from
@@ -15,6 +15,7 @@
 #include "bayes_imitation/core/features/config_place_feature_model.h"
 #include "bayes_imitation/core/features/config_side_feature_model.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
+#include "bayes_imitation/core/features/trail_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -119,6 +120,26 @@ void BM_ConfigSideDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_ConfigSideDecision)->Unit(benchmark::kMicrosecond);
+
+void BM_TrailDecision(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const TrailFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_TrailDecision)->Unit(benchmark::kMicrosecond);
+
+// What a run's start costs trail beyond the others: the policy resolves the
+// nearest seen cell of every unseen cell once (its FallbackCost order).
+void BM_TrailPolicyStart(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const TrailFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  PolicyOptions options;
+  options.seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(std::make_unique<Policy>(learner.features(), learner.table(), options));
+}
+BENCHMARK(BM_TrailPolicyStart)->Unit(benchmark::kMicrosecond);
 
 void BM_ConfigDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();
