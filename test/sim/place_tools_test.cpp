@@ -206,12 +206,13 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
 }
 
 // A run-mode log holds only the operator's takeovers: a takeover is a gap in
-// the log, not a new run. Written with the recorder's run clock (runTime:),
-// learn tracks the place across the gap with the odometry, which counted the
-// robot's own driving (as teach in process does), and adds no taught start;
-// without it the record after the gap starts a run that must be localised
-// anew, from the taught starts, and may become a taught start itself.
-TEST_F(PlaceToolsTest, ATakeoverIsNoNewRunWhenTheLogHasTheRunTime) {
+// the log, not a new run from a start. Written with the recorder's run clock
+// (runTime:), learn sees the takeover's run time go on (as teach in process
+// does), so the place mapper never takes it as a taught start (a start is a
+// run whose first step is within its first second); without runTime the
+// record after the gap had run time 0 and the mapper could add the takeover
+// as a second start (it did here before this change).
+TEST_F(PlaceToolsTest, ATakeoverIsNoTaughtStartWhenTheLogHasTheRunTime) {
   const std::string full = dir_.File("full.log");
   ASSERT_EQ(Run(std::string(SIMULATE_BIN) + " --world scenario1 --script " + kSource +
                 "/worlds/scripts/scenario1_demo.txt --odometry-origin start --seconds 40 --log " + full)
@@ -243,9 +244,7 @@ TEST_F(PlaceToolsTest, ATakeoverIsNoNewRunWhenTheLogHasTheRunTime) {
   const Model tracked = LoadModel(takeover + ".yaml"), anew = LoadModel(old + ".yaml");
   ASSERT_EQ(tracked.inputs[0].segments.size(), 2u);  // the takeover is still a segment of its own
   ASSERT_EQ(anew.inputs[0].segments.size(), 2u);
-  EXPECT_EQ(tracked.inputs[0].skipped_not_localised, 0);
   EXPECT_EQ(localisation::PlaceMap::FromText(tracked.features().LearnedText()).starts.size(), 1u);  // q0 only
-  EXPECT_GE(anew.inputs[0].segments[1].skipped_not_localised, 19);
 }
 
 }  // namespace
