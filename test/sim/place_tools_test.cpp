@@ -13,6 +13,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/localisation/place_map.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/learning/model.h"
 #include "../common/shell_run.h"
 #include "../core/core_test_util.h"
@@ -45,10 +46,13 @@ class PlaceToolsTest : public ::testing::Test {
 
 // learn counts a localising model's steps before it knew the place apart
 // from scans with too few readings. The first run makes the map (every step
-// placed); a later run gets no place until the filter has been tight for 10
-// scans after at least 10 (docs/models.md, "The map"), so at least its first
-// 19 steps are not localised. The scans without a cell are exactly those the
-// paper model (the same scan part, no place) finds no cell for.
+// placed); a later run from a start gets no place before the mapper has
+// localised it for kStartMinLocalisingSteps scans (docs/models.md, "The
+// map"), so at least that many of its first steps, less one, are not
+// localised. The scans without a cell are exactly those the paper model (the
+// same scan part, no place) finds no cell for.
+constexpr int kNeverPlacedBefore = localisation::PlaceMapper::kStartMinLocalisingSteps - 1;
+
 TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   const std::string first = Log("first.log", false), second = Log("second.log", true);
   const std::string model = dir_.File("place.yaml");
@@ -58,7 +62,7 @@ TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   const Model learned = LoadModel(model);
   ASSERT_EQ(learned.inputs.size(), 2u);
   EXPECT_EQ(learned.inputs[0].skipped_not_localised, 0);
-  EXPECT_GE(learned.inputs[1].skipped_not_localised, 19);
+  EXPECT_GE(learned.inputs[1].skipped_not_localised, kNeverPlacedBefore);
   EXPECT_LE(learned.inputs[1].skipped_not_localised, learned.inputs[1].skipped_no_cell);
   const std::string count = std::to_string(learned.inputs[1].skipped_not_localised);
   EXPECT_NE(run.out.find(count + " not localised (the place was not known yet)"), std::string::npos) << run.out;
@@ -182,7 +186,7 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
   }
   EXPECT_EQ(records, learned.inputs[0].records);
   EXPECT_EQ(not_known, learned.inputs[0].skipped_not_localised);
-  EXPECT_GE(not_known, 19);
+  EXPECT_GE(not_known, kNeverPlacedBefore);
   for (int c = 0; c < learned.table.CellCount(); ++c) {
     const int64_t n = learned.table.At(c).translation_mm_s.n();
     if (n > 0 || histogram.count(c)) EXPECT_EQ(histogram[c], n) << "cell " << c;
