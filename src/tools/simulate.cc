@@ -64,14 +64,17 @@ Exit status 0 when the run completed (whatever its outcome), 1 for a bad input f
 constexpr double kMaxSeconds = 7 * 24 * 3600.0;
 
 // Every step of the session (policy or script), as the scan log of a run
-// keeps it: the simulator's scan count as id, simulated time, the measured
-// velocities and the odometry.
+// keeps it: the run's scan count as id (from 1 at the run's first scan),
+// simulated time, the measured velocities and the odometry.
 class SimLogRecorder : public StepRecorderInterface {
  public:
-  SimLogRecorder(const std::string& path, const sim::Simulator& sim) : writer_(path), sim_(sim) {}
+  // `scans_before`: the simulator's scans before the run's first one (the
+  // scan at the world's start pose when the run was placed elsewhere).
+  SimLogRecorder(const std::string& path, const sim::Simulator& sim, int64_t scans_before)
+      : writer_(path), sim_(sim), scans_before_(scans_before) {}
   void Record(const RecordedStep& step) override {
     ScanLogRecord record;
-    record.scan_id = sim_.scan_count();
+    record.scan_id = sim_.scan_count() - scans_before_;
     record.time_s = step.scan.time_s;
     record.run_time_s = step.context.run_time_s;
     record.trans_mm_s = step.velocities.trans_mm_s;
@@ -84,6 +87,7 @@ class SimLogRecorder : public StepRecorderInterface {
  private:
   ScanLogWriter writer_;
   const sim::Simulator& sim_;
+  const int64_t scans_before_;
 };
 
 int Run(const ParsedArgs& args) {
@@ -159,8 +163,10 @@ int Run(const ParsedArgs& args) {
     policy = std::make_unique<Policy>(model.shared_features(), model.table, policy_options);
   }
   const bool driven_by_model = policy != nullptr;
+  // The run starts at the latest scan (a placement took its own there).
+  const int64_t scans_before = sim.scan_count() - 1;
   std::unique_ptr<SimLogRecorder> log;
-  if (auto path = args.Value("--log")) log = std::make_unique<SimLogRecorder>(*path, sim);
+  if (auto path = args.Value("--log")) log = std::make_unique<SimLogRecorder>(*path, sim, scans_before);
   SessionOptions session_options;
   session_options.record = RecordSteps::kAll;
   Session session(std::move(policy), session_options, log.get());
@@ -180,7 +186,7 @@ int Run(const ParsedArgs& args) {
 
   std::optional<sim::RealTimePacer> pacer;
   if (realtime) pacer.emplace(*realtime);
-  int64_t logged_scans = 0, decisions = 0;
+  int64_t logged_scans = scans_before, decisions = 0;
   std::string outcome = "timed_out";
   std::ostringstream detail;
   const int64_t total_steps = std::llround(seconds / sim.time_step_s());
@@ -237,7 +243,7 @@ int Run(const ParsedArgs& args) {
   std::cout << "outcome: " << outcome << detail.str() << "\n"
             << "final pose (" << std::lround(end.x_mm) << ", " << std::lround(end.y_mm) << ", "
             << std::setprecision(4) << end.theta_deg << "), travelled " << std::lround(sim.travelled_mm())
-            << " mm, bumps " << sim.bumps().size() << ", scans " << logged_scans;
+            << " mm, bumps " << sim.bumps().size() << ", scans " << logged_scans - scans_before;
   if (driven_by_model) std::cout << ", decisions " << decisions;
   std::cout << "\nsimulated " << sim.time_s() << " s in " << wall_s << " s: real-time factor "
             << std::setprecision(0) << std::fixed << (wall_s > 0 ? sim.time_s() / wall_s : 0.0) << "x ("

@@ -233,6 +233,27 @@ TEST(EvaluateToolTest, OdometryKidnapAndRouteErrorsAreClear) {
   EXPECT_NE(output.find("box.yaml:0: route: world 'box' has no route"), std::string::npos) << output;
 }
 
+// A run from a start drawn in the start region: the simulator's scan at the
+// world's start pose is not the run's, so the log's ids start at 1 and the
+// summary's scan count is the log's record count, as for a run from q0.
+TEST(SimulateToolTest, ARunPlacedInTheStartRegionCountsItsOwnScans) {
+  const std::string log = ::testing::TempDir() + "/region_run.log";
+  const Result r = Simulate("--world scenario1 --script " + kSource +
+                            "/worlds/scripts/scenario1_demo.txt --start-region around_q0 --seed 3 --seconds 2 --log " +
+                            log);
+  ASSERT_EQ(r.status, 0) << r.output;
+  ScanLogReader reader(log);
+  ScanLogRecord record;
+  int64_t records = 0, first_id = -1;
+  while (reader.Next(&record)) {
+    if (first_id < 0) first_id = record.scan_id;
+    ++records;
+  }
+  EXPECT_EQ(first_id, 1);
+  EXPECT_EQ(records, 21);  // t = 0, 0.1, ..., 2.0 s
+  EXPECT_NE(r.output.find(", scans 21\n"), std::string::npos) << r.output;
+}
+
 // The summary row is RFC 4180: a label with commas and quotes stays one
 // field. Read back by Python's csv module (an independent reader), every row
 // has the header's column count and the label as given.
