@@ -345,6 +345,13 @@ TEST(LocalisationTest, NodeNearByHand) {
   EXPECT_FALSE(map.HasNodeNear({450.0, 0.0, 0.0}));
   EXPECT_TRUE(map.HasNodeNear({200.0, 200.0, -59.0}));
   EXPECT_FALSE(PlaceMap().HasNodeNear({0.0, 0.0, 0.0}));
+  // Against the taught way: no node near with a close heading but one within 400 mm more than 120 deg off.
+  // (300, 0, 150): 150 deg off node 0: yes; (300, 0, 100): 100 deg off, a new heading, not against it;
+  // (300, 0, 50): near node 0's heading: no; (450, 0, 180): no node within 400 mm: no.
+  EXPECT_TRUE(map.AgainstTaughtWay({300.0, 0.0, 150.0}));
+  EXPECT_FALSE(map.AgainstTaughtWay({300.0, 0.0, 100.0}));
+  EXPECT_FALSE(map.AgainstTaughtWay({300.0, 0.0, 50.0}));
+  EXPECT_FALSE(map.AgainstTaughtWay({450.0, 0.0, 180.0}));
 }
 
 // Run 1 of the box world: along y = 500 from x = 500 to 3500 facing east,
@@ -395,7 +402,7 @@ TEST(LocalisationTest, ATakeoverAgainstTheTaughtWayAddsNothingToTheMap) {
   // taught pose the taught way: east from (1500, 500)) or only keys its
   // steps: driving west from (3000, 500) it converges after 20 steps of
   // 15 mm, at x <= 2715, more than 400 mm from every node not heading east,
-  // so no node near it heads within 60 deg of 180 and it adds none (in a
+  // so the nodes near it head 180 deg away from it and it adds none (in a
   // point-symmetric world such a place may be the 180-degree twin of the
   // true one, which the scans cannot rule out).
   PlaceMapper east(PlaceMap(), 100.0);

@@ -95,6 +95,17 @@ bool PlaceMap::HasNodeNear(const Pose2D& pose) const {
   return false;
 }
 
+bool PlaceMap::AgainstTaughtWay(const Pose2D& pose) const {
+  if (HasNodeNear(pose)) return false;
+  for (const Pose2D& n : nodes) {
+    if (std::hypot(pose.x_mm - n.x_mm, pose.y_mm - n.y_mm) < kNodeSpacingMm &&
+        std::fabs(NormalizeDeg(pose.theta_deg - n.theta_deg)) > kAgainstDeg) {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool PlaceMap::MaybeAddNode(const Pose2D& pose) {
   if (static_cast<int>(nodes.size()) >= kMaxNodes || HasNodeNear(pose)) return false;
   nodes.push_back(pose);

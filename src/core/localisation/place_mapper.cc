@@ -128,25 +128,21 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   const FilterEstimate e = filter_.Estimate();
   if (!tracking_) {
     ++localising_steps_;
-    // A run start has the start prior: it may converge sooner (its first
-    // seconds then key a place too).
-    const int min_steps = localising_run_start_ ? kStartMinLocalisingSteps : kMinLocalisingSteps;
-    const int held_steps = localising_run_start_ ? kStartConvergedSteps : kConvergedSteps;
-    const bool converged = localising_steps_ >= min_steps && e.spread_mm < kConvergedMm &&
+    const bool converged = localising_steps_ >= kMinLocalisingSteps && e.spread_mm < kConvergedMm &&
                            e.spread_deg < kConvergedDeg && e.cluster_weight > kConvergedWeight &&
                            filter_.PoseLikelihood(e.pose, scan) > kConvergedLikelihood;
     // Held while the cloud is still roughened: a direction the scans do not
     // pin (along a corridor) spreads out again and breaks it.
     converged_steps_ = converged ? converged_steps_ + 1 : 0;
-    if (converged_steps_ < held_steps) return std::nullopt;
+    if (converged_steps_ < kConvergedSteps) return std::nullopt;
     tracking_ = true;
-    // A run found from its start prior, or where it drives a taught pose the
-    // taught way, may grow the map; any other (a takeover placed against the
-    // taught direction: in a point-symmetric world perhaps the 180-degree
-    // twin of where it is) keys its steps but adds no scans and no nodes,
-    // so a wrong place never writes itself into the map and the recovery's
-    // priors.
-    growing_ = localising_run_start_ || map_->HasNodeNear(e.pose);
+    // A run found from its start prior, or not against the taught way where
+    // it converged, may grow the map; any other (a takeover placed against
+    // the taught direction of travel: in a point-symmetric world perhaps the
+    // 180-degree twin of where it is) keys its steps but adds no scans and no
+    // nodes, so a wrong place never writes itself into the map and the
+    // recovery's priors.
+    growing_ = localising_run_start_ || !map_->AgainstTaughtWay(e.pose);
     tracked_steps_ = 0;
     bad_steps_ = 0;
     // The start is where the run began, not where its place converged:

@@ -22,6 +22,7 @@ class PlaceMap {
   static constexpr int kMaxStarts = 64;
   static constexpr double kNodeSpacingMm = 400.0;   // a new node: no node this near...
   static constexpr double kNodeHeadingDeg = 60.0;   // ...with a heading this close
+  static constexpr double kAgainstDeg = 120.0;
   static constexpr double kHeadingWeightMmPerDeg = 10.0;  // node distance: mm + this x |deg|
 
   LikelihoodField field;
@@ -37,6 +38,11 @@ class PlaceMap {
   // Whether a node lies within kNodeSpacingMm of `pose` with a heading
   // within kNodeHeadingDeg (the pose is on what was taught, driven the taught way).
   bool HasNodeNear(const Pose2D& pose) const;
+  // Whether `pose` drives against the taught way: no node near it with a
+  // close heading (HasNodeNear), but one within kNodeSpacingMm whose heading
+  // differs by more than kAgainstDeg. In a point-symmetric world the
+  // 180-degree twin of a taught pose is such a pose.
+  bool AgainstTaughtWay(const Pose2D& pose) const;
   // Adds `pose` as a node when no node lies within kNodeSpacingMm with a
   // heading within kNodeHeadingDeg and there is room; true when added.
   bool MaybeAddNode(const Pose2D& pose);

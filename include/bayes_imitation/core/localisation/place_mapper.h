@@ -33,10 +33,6 @@ class PlaceMapper {
   static constexpr double kConvergedLikelihood = 0.8;
   static constexpr int kMinLocalisingSteps = 10;
   static constexpr int kConvergedSteps = 10;  // the criteria above held this many steps running
-  // The same for a run's start (its first taught step within kStartWithinS
-  // of the run's start), localised from the taught starts.
-  static constexpr int kStartMinLocalisingSteps = 3;
-  static constexpr int kStartConvergedSteps = 3;
   // While localising the cloud is roughened by this much per scan.
   static constexpr double kRoughenMm = 15.0;
   static constexpr double kRoughenDeg = 1.5;
@@ -77,8 +73,8 @@ class PlaceMapper {
   int64_t version() const { return version_; }
   bool tracking() const { return tracking_; }
   // Whether the run being tracked adds its scans and poses to the map: the
-  // first run, a run localised from its start, or one whose place lay on a
-  // taught pose driven the taught way when it converged.
+  // first run, a run localised from its start, or one whose place was not
+  // against the taught way (PlaceMap::AgainstTaughtWay) when it converged.
   bool growing() const { return growing_; }
   const ParticleFilter& filter() const { return filter_; }
 
