@@ -78,15 +78,17 @@ std::vector<Step> Loop() {
   return steps;
 }
 
+// `run_scans`: a new run (a new policy, its filter spread over the taught
+// starts again) every that many scans; 0: at the end of the loop.
 void Decide(benchmark::State& state, const std::shared_ptr<const FeatureModelInterface>& features,
-            const CellTable& table, const std::vector<Step>& steps) {
+            const CellTable& table, const std::vector<Step>& steps, size_t run_scans = 0) {
   PolicyOptions options;
   options.seed = 1;
   auto policy = std::make_unique<Policy>(features, table, options);
   size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(policy->Decide(steps[i].scan, steps[i].context));
-    if (++i == steps.size()) {  // a new run: a new policy, as the runtime makes one per run
+    if (++i == steps.size() || i == run_scans) {  // a new run: a new policy, as the runtime makes one per run
       state.PauseTiming();
       policy = std::make_unique<Policy>(features, table, options);
       i = 0;
@@ -111,6 +113,18 @@ void BM_ConfigPlaceDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_ConfigPlaceDecision)->Unit(benchmark::kMicrosecond);
+
+// The first second of every run only (a new run every 10 scans): the filter's
+// cloud is still spread over the taught starts, so KLD sampling keeps all
+// 200 particles - the decision's cost while the robot is not localised yet
+// (also after a kidnap or a lift).
+void BM_ConfigPlaceDecisionRunStart(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigPlaceFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps, 10);
+}
+BENCHMARK(BM_ConfigPlaceDecisionRunStart)->Unit(benchmark::kMicrosecond);
 
 void BM_ConfigSideDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();
