@@ -46,14 +46,6 @@ std::string RangeText(int b, double bin, int bins, int precision) {
   return out.str();
 }
 
-// A run's first taught steps, before the mapper holds its place as
-// converged (two seconds), key the filter's estimate when it is this tight:
-// without them the start's cells are empty (measured: S1/S2 22-42 % against
-// 94-96 % when every step keys the true pose).
-constexpr double kProvisionalSpreadMm = 150.0;
-constexpr double kProvisionalSpreadDeg = 10.0;
-constexpr double kProvisionalWeight = 0.5;
-
 // One learning pass: localises each taught step in the map it builds (the
 // place model's mapper), then bins the place against the map so far.
 class TrailLearner : public FeatureLearnerInterface {
@@ -70,13 +62,6 @@ class TrailLearner : public FeatureLearnerInterface {
     // the odometry's frame; a new run starts unplaced.
     if (!place && !new_run && carried_ && last_odometry_ && context.odometry) {
       place = localisation::Compose(*carried_, localisation::Between(*last_odometry_, *context.odometry));
-    }
-    if (!place && context.odometry && !mapper_.map().nodes.empty()) {
-      const localisation::FilterEstimate e = mapper_.filter().Estimate();
-      if (e.spread_mm <= kProvisionalSpreadMm && e.spread_deg <= kProvisionalSpreadDeg &&
-          e.cluster_weight >= kProvisionalWeight) {
-        place = e.pose;
-      }
     }
     carried_ = new_run && !place ? std::nullopt : place;
     last_odometry_ = context.odometry;
