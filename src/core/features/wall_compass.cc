@@ -15,6 +15,18 @@ constexpr int kBins = static_cast<int>(90.0 / G::kBinDeg);
 // reading at the limit is "nothing seen").
 bool Surface(double r) { return std::isfinite(r) && r >= kMinValidRangeMm && r < kMaxRangeMm; }
 
+// The beams' directions, computed once (a scan's trigonometry was most of
+// the compass's time).
+struct BeamDirections {
+  std::array<double, kScanBeams> cos{}, sin{};
+  BeamDirections() {
+    for (int i = 0; i < kScanBeams; ++i) {
+      cos[static_cast<size_t>(i)] = std::cos(BeamAngleDeg(i) * kDegToRad);
+      sin[static_cast<size_t>(i)] = std::sin(BeamAngleDeg(i) * kDegToRad);
+    }
+  }
+};
+
 // (x, y) rotated by deg.
 Pose2D Rotated(double x, double y, double deg, double theta_deg) {
   const double c = std::cos(deg * kDegToRad), s = std::sin(deg * kDegToRad);
@@ -26,23 +38,27 @@ Pose2D Rotated(double x, double y, double deg, double theta_deg) {
 double WrapQuarterDeg(double x_deg) { return x_deg - 90.0 * std::floor((x_deg + 45.0) / 90.0); }
 
 std::optional<WallDirection> WallDirectionOf(const Scan& scan) {
+  static const BeamDirections beams;
   std::array<double, kScanBeams> x{}, y{};
   std::array<bool, kScanBeams> surface{};
   for (int i = 0; i < kScanBeams; ++i) {
     const double r = scan.ranges_mm[static_cast<size_t>(i)];
     surface[static_cast<size_t>(i)] = Surface(r);
-    x[static_cast<size_t>(i)] = r * std::cos(BeamAngleDeg(i) * kDegToRad);
-    y[static_cast<size_t>(i)] = r * std::sin(BeamAngleDeg(i) * kDegToRad);
+    x[static_cast<size_t>(i)] = r * beams.cos[static_cast<size_t>(i)];
+    y[static_cast<size_t>(i)] = r * beams.sin[static_cast<size_t>(i)];
   }
   // Directions of the flat chords, modulo 90, and their histogram.
-  std::array<double, kScanBeams> directions{};
+  // cos and sin of 4 x the direction (from the chord's unit vector by the
+  // double-angle formula twice: no trigonometry per chord).
+  std::array<double, kScanBeams> directions{}, cos4{}, sin4{};
   int chords = 0;
   std::array<int, kBins> votes{};
   for (int i = 0; i < kScanBeams; ++i) {
     if (!surface[static_cast<size_t>(i)]) continue;
     int j = i + 1;
     for (; j < kScanBeams && j <= i + G::kMaxChordBeams && surface[static_cast<size_t>(j)]; ++j) {
-      if (std::hypot(x[j] - x[i], y[j] - y[i]) >= G::kChordMm) break;
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      if (dx * dx + dy * dy >= G::kChordMm * G::kChordMm) break;
     }
     // No chord: the range ends, a gap, a jump at the next beam, or too short.
     if (j >= kScanBeams || j > i + G::kMaxChordBeams || !surface[static_cast<size_t>(j)] || j - i < 2) continue;
@@ -52,6 +68,10 @@ std::optional<WallDirection> WallDirectionOf(const Scan& scan) {
     const double off_line = std::abs(dx * (y[m] - y[i]) - dy * (x[m] - x[i])) / length;
     if (off_line > G::kFlatMm) continue;
     const double d = WrapQuarterDeg(std::atan2(dy, dx) / kDegToRad);
+    const double c = dx / length, s = dy / length;
+    const double c2 = c * c - s * s, s2 = 2.0 * c * s;
+    cos4[static_cast<size_t>(chords)] = c2 * c2 - s2 * s2;
+    sin4[static_cast<size_t>(chords)] = 2.0 * c2 * s2;
     directions[static_cast<size_t>(chords++)] = d;
     ++votes[static_cast<size_t>(std::min(kBins - 1, static_cast<int>((d + 45.0) / G::kBinDeg)))];
   }
@@ -68,8 +88,8 @@ std::optional<WallDirection> WallDirectionOf(const Scan& scan) {
   for (int k = 0; k < chords; ++k) {
     const double d = directions[static_cast<size_t>(k)];
     if (std::abs(WrapQuarterDeg(d - centre)) > G::kWindowDeg) continue;
-    sum_cos += std::cos(4.0 * d * kDegToRad);
-    sum_sin += std::sin(4.0 * d * kDegToRad);
+    sum_cos += cos4[static_cast<size_t>(k)];
+    sum_sin += sin4[static_cast<size_t>(k)];
     ++support;
   }
   if (support < G::kMinSupport || support < G::kMinShare * chords) return std::nullopt;
