@@ -156,16 +156,32 @@ int Explain(const ParsedArgs& args) {
   std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
   if (model.features().Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
-    // Back-off: the robot draws from the merge of the coarse cell's fine cells.
-    const int coarse_cell = model.features().CoarseCell(cell);
-    const CellStats& c = CoarseTable(model.features(), model.table).At(coarse_cell);
-    std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
-                "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
-                defaults.backoff_min_samples, coarse_cell,
-                model.features().Coarse()->DescribeCell(coarse_cell).c_str(),
-                static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
-                std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
-                std::sqrt(c.rotation_deg_s.Variance()));
+    // Back-off: the robot draws from the merge of the coarse cell's fine
+    // cells, level by level down the chain (Coarse(), Coarse()->Coarse(),
+    // ...) until a level's cell has enough samples or the chain ends.
+    std::shared_ptr<const FeatureModelInterface> finer = model.shared_features();
+    CellTable table = model.table;
+    int level_cell = cell;
+    for (int level = 1;; ++level) {
+      const std::shared_ptr<const FeatureModelInterface> coarse = finer->Coarse();
+      table = CoarseTable(*finer, table);
+      level_cell = finer->CoarseCell(level_cell);
+      const CellStats& c = table.At(level_cell);
+      const bool last = !coarse->Coarse();
+      if (!last && c.translation_mm_s.n() < defaults.backoff_min_samples) {
+        std::printf("fewer than %d sample(s) in back-off level %d too (cell %d, %s)\n", defaults.backoff_min_samples,
+                    level, level_cell, coarse->DescribeCell(level_cell).c_str());
+        finer = coarse;
+        continue;
+      }
+      std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
+                  "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
+                  defaults.backoff_min_samples, level_cell, coarse->DescribeCell(level_cell).c_str(),
+                  static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
+                  std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
+                  std::sqrt(c.rotation_deg_s.Variance()));
+      break;
+    }
   } else if (model.table.At(cell).translation_mm_s.n() == 0) {
     // What the robot does there instead: the nearest seen cell's Gaussians.
     const Policy policy(model.shared_features(), model.table, PolicyOptions());

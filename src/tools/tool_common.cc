@@ -106,12 +106,16 @@ std::shared_ptr<const FeatureModelInterface> FeatureModelByName(const std::strin
 namespace {
 
 // A model's help line and what its interface says about it, so the lines
-// need no upkeep: "...; needs odometry; backs off to paper".
+// need no upkeep: "...; needs odometry; backs off to paper" (a chain of
+// back-off levels: "backs off to A, then B").
 std::string HelpLine(const FeatureModelRegistration& r) {
   const std::shared_ptr<const FeatureModelInterface> model = r.create();
   std::string line = r.help;
   if (model->NeedsOdometry()) line += "; needs odometry";
-  if (model->Coarse()) line += "; backs off to " + model->Coarse()->Name();
+  if (model->Coarse()) {
+    line += "; backs off to " + model->Coarse()->Name();
+    for (auto level = model->Coarse()->Coarse(); level; level = level->Coarse()) line += ", then " + level->Name();
+  }
   return line;
 }
 

@@ -202,6 +202,91 @@ TEST(BackOffTest, AnUnseenCoarseCellFallsBackToTheNearestCoarseCell) {
   EXPECT_EQ(s.trans_mm_s, 0.0);
 }
 
+// A chain of back-off levels: four fine cells (the key) -> two middle cells
+// (key / 2) -> one top cell.
+class TopModel : public FeatureModelInterface {
+ public:
+  std::string Name() const override { return "top1"; }
+  int CellCount() const override { return 1; }
+  std::optional<int> Cell(const Scan& scan) const override { return Key(scan) ? std::optional<int>(0) : std::nullopt; }
+  std::string DescribeCell(int cell) const override { return "top " + std::to_string(cell); }
+};
+class MiddleModel : public CoarseModel {
+ public:
+  std::string Name() const override { return "middle2"; }
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return top_; }
+  int CoarseCell(int cell) const override {
+    (void)cell;
+    return 0;
+  }
+
+ private:
+  std::shared_ptr<const FeatureModelInterface> top_ = std::make_shared<TopModel>();
+};
+class ChainModel : public FineModel {
+ public:
+  std::string Name() const override { return "chain4"; }
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return middle_; }
+
+ private:
+  std::shared_ptr<const FeatureModelInterface> middle_ = std::make_shared<MiddleModel>();
+};
+
+// Fine cell 2: three samples (300, 0); fine cell 0: one sample (100, 10).
+CellTable ChainTable() {
+  CellTable t(4);
+  for (int i = 0; i < 3; ++i) t.Add(2, 300.0, 0.0);
+  t.Add(0, 100.0, 10.0);
+  return t;
+}
+
+TEST(BackOffTest, AChainBacksOffLevelByLevel) {
+  Policy policy(std::make_shared<ChainModel>(), ChainTable(), PolicyOptions());
+  // Key 2: its own cell (sd 0: exactly 300).
+  PolicyDecision d = policy.Decide(KeyScan(2));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
+  EXPECT_EQ(d.backoff_level, 0);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
+  // Key 3: fine cell 3 unseen; middle cell 1 = fine 2 + 3: three samples of 300.
+  d = policy.Decide(KeyScan(3));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kBackOff);
+  EXPECT_EQ(d.backoff_level, 1);
+  EXPECT_EQ(d.used_coarse_cell, 1);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
+  // Key 1: fine cell 1 unseen; middle cell 0 = fine 0 + 1: the one sample (100, 10).
+  d = policy.Decide(KeyScan(1));
+  EXPECT_EQ(d.backoff_level, 1);
+  EXPECT_EQ(d.used_coarse_cell, 0);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 100.0);
+  EXPECT_DOUBLE_EQ(d.rot_deg_s, 10.0);
+}
+
+TEST(BackOffTest, AThinMiddleLevelBacksOffToTheTop) {
+  // With 2 samples at least: fine 2 (3 samples) is used; fine 0 (1) and its
+  // middle cell 0 (1) are thin, so key 0 draws from the top cell, the merge
+  // of all four: n 4, mean (3 x 300 + 100) / 4 = 250.
+  PolicyOptions options;
+  options.backoff_min_samples = 2;
+  Policy policy(std::make_shared<ChainModel>(), ChainTable(), options);
+  EXPECT_EQ(policy.Decide(KeyScan(2)).source, PolicyDecision::Source::kCell);
+  double sum = 0.0;
+  const int draws = 4000;
+  for (int i = 0; i < draws; ++i) {
+    const PolicyDecision d = policy.Decide(KeyScan(0));
+    ASSERT_EQ(d.source, PolicyDecision::Source::kBackOff);
+    ASSERT_EQ(d.backoff_level, 2);
+    ASSERT_EQ(d.used_coarse_cell, 0);
+    sum += d.trans_mm_s;
+  }
+  // sd of the top cell: sqrt((3 x 50^2 + 150^2) / 4) = 86.6; of the mean of
+  // 4000 draws 1.37: 6 is > 4 sd.
+  EXPECT_NEAR(sum / draws, 250.0, 6.0);
+  // An empty table: the top cell is unseen too, and with no seen cell at
+  // all the policy stops.
+  Policy empty(std::make_shared<ChainModel>(), CellTable(4), PolicyOptions());
+  EXPECT_EQ(empty.Decide(KeyScan(1)).source, PolicyDecision::Source::kStopUnseenCell);
+}
+
 TEST(BackOffTest, RejectsMinSamplesBelowOne) {
   PolicyOptions options;
   options.backoff_min_samples = 0;

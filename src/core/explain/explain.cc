@@ -139,6 +139,7 @@ std::string DecisionExplainer::Explain(const PolicyDecision& decision) const {
              TaughtBy(decision.used_cell.value_or(-1));
     case Source::kBackOff:
       return scan_cell + " thin, using coarse cell " + std::to_string(decision.used_coarse_cell.value_or(-1)) +
+             (decision.backoff_level > 1 ? " of back-off level " + std::to_string(decision.backoff_level) : "") +
              " (the merge of its fine cells)";
     case Source::kStopUnseenCell:
       return scan_cell + " unseen: stop, nothing taught it";

@@ -115,11 +115,23 @@ Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable tab
   gaussians_ = gaussians_of(table_);
   coarse_ = model_->Coarse();
   // Resolve the fallback once per cell so Decide() is a table look-up. With
-  // a coarse model the fallback happens among the (few) coarse cells.
+  // a coarse model the fallback happens among the (few) cells of the
+  // coarsest model of the chain; the levels between draw from a cell with
+  // at least backoff_min_samples.
   if (coarse_) {
-    const CellTable coarse_table = CoarseTable(*model_, table_);
-    coarse_gaussians_ = gaussians_of(coarse_table);
-    coarse_used_ = ResolveFallback(*coarse_, coarse_table, options_.fallback);
+    std::shared_ptr<const FeatureModelInterface> finer = model_;
+    CellTable finer_table(0);  // the level before (the fine table: table_)
+    for (std::shared_ptr<const FeatureModelInterface> level = coarse_; level; level = level->Coarse()) {
+      CellTable level_table = CoarseTable(*finer, finer == model_ ? table_ : finer_table);
+      CoarseLevel l;
+      l.model = level;
+      l.gaussians = gaussians_of(level_table);
+      for (int c = 0; c < level_table.CellCount(); ++c) l.samples.push_back(level_table.At(c).translation_mm_s.n());
+      if (!level->Coarse()) l.used = ResolveFallback(*level, level_table, options_.fallback);
+      levels_.push_back(std::move(l));
+      finer = level;
+      finer_table = std::move(level_table);
+    }
   } else {
     used_cell_ = ResolveFallback(*model_, table_, options_.fallback);
   }
@@ -188,16 +200,29 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
       decision.used_cell = cell;
       return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
     }
-    const int coarse_cell = model_->CoarseCell(cell);
-    const int used = coarse_used_[static_cast<size_t>(coarse_cell)];
-    if (used < 0) {
-      decision.source = PolicyDecision::Source::kStopUnseenCell;
-      return decision;
+    int level_cell = cell;
+    const FeatureModelInterface* finer = model_.get();
+    for (size_t k = 0; k < levels_.size(); ++k) {
+      const CoarseLevel& level = levels_[k];
+      level_cell = finer->CoarseCell(level_cell);
+      finer = level.model.get();
+      decision.backoff_level = static_cast<int>(k) + 1;
+      if (k + 1 < levels_.size()) {
+        if (level.samples[static_cast<size_t>(level_cell)] < options_.backoff_min_samples) continue;
+        decision.source = PolicyDecision::Source::kBackOff;
+        decision.used_coarse_cell = level_cell;
+        return Draw(decision, level.gaussians[static_cast<size_t>(level_cell)]);
+      }
+      const int used = level.used[static_cast<size_t>(level_cell)];
+      if (used < 0) {
+        decision.source = PolicyDecision::Source::kStopUnseenCell;
+        return decision;
+      }
+      decision.source = used == level_cell ? PolicyDecision::Source::kBackOff : PolicyDecision::Source::kNearestCell;
+      decision.used_coarse_cell = used;
+      return Draw(decision, level.gaussians[static_cast<size_t>(used)]);
     }
-    decision.source = used == coarse_cell ? PolicyDecision::Source::kBackOff
-                                          : PolicyDecision::Source::kNearestCell;
-    decision.used_coarse_cell = used;
-    return Draw(decision, coarse_gaussians_[static_cast<size_t>(used)]);
+    return decision;  // not reached: the chain has a last level
   }
   const int used = used_cell_[static_cast<size_t>(cell)];
   if (used < 0) {

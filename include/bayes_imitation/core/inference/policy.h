@@ -50,8 +50,11 @@ struct PolicyDecision {
   std::optional<int> scan_cell;  // the scan's cell, if it has one
   std::optional<int> used_cell;  // the cell the velocities were drawn from
   // Models with a coarse model: the coarse cell drawn from (kBackOff, or
-  // kNearestCell when the coarse cell itself was unseen); used_cell is unset.
+  // kNearestCell when the coarsest cell itself was unseen); used_cell is unset.
   std::optional<int> used_coarse_cell;
+  // Which coarse model used_coarse_cell belongs to: 1 for the model's
+  // Coarse(), 2 for Coarse()->Coarse(), ...; 0 without a back-off.
+  int backoff_level = 0;
   double trans_mm_s = 0.0;
   double rot_deg_s = 0.0;
 };
@@ -100,13 +103,21 @@ class Policy {
   PolicyDecision Draw(PolicyDecision decision, const CellGaussians& g);
 
   std::shared_ptr<const FeatureModelInterface> model_;
+  // One level of the back-off chain: Coarse(), Coarse()->Coarse(), ...
+  struct CoarseLevel {
+    std::shared_ptr<const FeatureModelInterface> model;
+    std::vector<int64_t> samples;  // per cell
+    std::vector<CellGaussians> gaussians;
+    // The last level only: per cell the seen cell used, -1 = stop.
+    std::vector<int> used;
+  };
+
   std::shared_ptr<const FeatureModelInterface> coarse_;  // null: no back-off
   CellTable table_;
   PolicyOptions options_;
   std::vector<int> used_cell_;  // per cell: seen cell used, -1 = stop (no coarse model)
   std::vector<CellGaussians> gaussians_;
-  std::vector<int> coarse_used_;  // per coarse cell: seen coarse cell used, -1 = stop
-  std::vector<CellGaussians> coarse_gaussians_;
+  std::vector<CoarseLevel> levels_;  // empty without a coarse model
   std::unique_ptr<CellTrackerInterface> tracker_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
