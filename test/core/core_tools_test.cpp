@@ -80,7 +80,8 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "side_weighted", "cones", "memory", "config", "mixture",
                                              "phase", "place", "config_side", "place_side", "config_place"}));
   // docs/models.md: memory, config, mixture, phase, place and config_place back off to paper,
-  // config_side and place_side to side_weighted; config, place and the three after it need odometry.
+  // place_side to side_weighted, config_side to side_heading and then side_weighted; config, place and the
+  // three after it need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
@@ -89,7 +90,10 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
                          name == "config_place";
     EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
     const bool wall = name == "config_side" || name == "place_side";
-    EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, wall) << line;
+    EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, name == "place_side") << line;
+    // config_side's chain: (side cell, heading) first, then the side cell alone.
+    EXPECT_EQ(line.find("; backs off to side_heading, then side_weighted") != std::string::npos,
+              name == "config_side") << line;
     EXPECT_EQ(line.find("; needs odometry") != std::string::npos,
               name == "config" || name == "place" || name == "config_place" || wall)
         << line;

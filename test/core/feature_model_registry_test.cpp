@@ -20,7 +20,7 @@ TEST(FeatureModelRegistryTest, EveryModelOfTheDocsIsRegisteredInOrder) {
   const std::vector<std::pair<std::string, int>> expected = {
       {"paper", 180}, {"side_weighted", 144}, {"cones", 729}, {"memory", 540},
       {"config", 23040}, {"mixture", 540}, {"phase", 5400}, {"place", 115200},
-      {"config_side", 18432}, {"place_side", 92304}, {"config_place", 121860}};
+      {"config_side", 97344}, {"place_side", 92304}, {"config_place", 121860}};
   const std::vector<const FeatureModelRegistration*> all = FeatureModelRegistry::Instance().All();
   ASSERT_EQ(all.size(), expected.size());
   for (size_t i = 0; i < all.size(); ++i) {

@@ -32,34 +32,58 @@ StepContext At(double x, double y, double theta) {
 TEST(ConfigSideFeatureModelTest, NameCountCoarse) {
   const ConfigSideFeatureModel model;
   EXPECT_EQ(model.Name(), "config_side");
-  EXPECT_EQ(model.CellCount(), 18432);  // 144 * 128
+  EXPECT_EQ(model.CellCount(), 97344);  // 144 * 13 * 13 * 4
   EXPECT_TRUE(model.NeedsOdometry());
+  // The chain: (S, heading) = 4 S + hb, then S.
   ASSERT_NE(model.Coarse(), nullptr);
-  EXPECT_EQ(model.Coarse()->Name(), "side_weighted");
-  EXPECT_EQ(model.CoarseCell(10495), 81);  // 10495 = 128 * 81 + 127
-  EXPECT_EQ(model.CoarseCell(127), 0);
-  EXPECT_EQ(model.CoarseCell(128), 1);
-  EXPECT_EQ(model.CoarseCell(18431), 143);
+  EXPECT_EQ(model.Coarse()->Name(), "side_heading");
+  EXPECT_EQ(model.Coarse()->CellCount(), 576);
+  ASSERT_NE(model.Coarse()->Coarse(), nullptr);
+  EXPECT_EQ(model.Coarse()->Coarse()->Name(), "side_weighted");
+  EXPECT_EQ(model.Coarse()->Coarse()->Coarse(), nullptr);
+  // 59258 = 676 * 87 + 446, pose 446 = 52 * 8 + 4 * 7 + 2: 4 * 87 + 2 = 350, then 87.
+  EXPECT_EQ(model.CoarseCell(59258), 350);
+  EXPECT_EQ(model.Coarse()->CoarseCell(350), 87);
+  // 93059 = 676 * 137 + 447 (hb 3): 4 * 137 + 3 = 551.
+  EXPECT_EQ(model.CoarseCell(93059), 551);
+  EXPECT_EQ(model.CoarseCell(675), 3);       // S 0, the last pose bin (hb 3)
+  EXPECT_EQ(model.CoarseCell(97343), 575);   // S 143, pose 675
+  EXPECT_EQ(model.Coarse()->CoarseCell(575), 143);
   EXPECT_EQ(CreateFeatureModel("config_side")->Name(), "config_side");
+  EXPECT_FALSE(model.Parameters().empty());
 }
 
 TEST(ConfigSideFeatureModelTest, HandComputedCells) {
   const ConfigSideFeatureModel model;
-  // S = 137 (no readings); pose x 1500, y 500, -90 deg: 16 * 1 + 4 * 0 + 3 = 19;
-  // 128 * 137 + 19 = 17536 + 19 = 17555.
-  EXPECT_EQ(model.Cell(Readings(), At(1500, 500, -90)), 17555);
-  // S = 89 (r[160] = 450) at the odometry's origin: pose 0; 128 * 89 = 11392.
-  EXPECT_EQ(model.Cell(Readings({{160, 450}}), At(0, 0, 0)), 11392);
-  // S = 81 (wall parallel at 450 mm); x 7500, y 3500, -90 deg:
-  // 16 * 7 + 4 * 3 + 3 = 127; 128 * 81 + 127 = 10368 + 127 = 10495.
-  EXPECT_EQ(model.Cell(LeftWall(450, 0), At(7500, 3500, -90)), 10495);
-  // S = 57 (the same wall, turned 10 deg towards it) left of and below a
-  // RosAria-style origin: both clamp to bin 0, heading 10 deg is east: 128 * 57 = 7296.
-  EXPECT_EQ(model.Cell(LeftWall(450, 10), At(-300, -200, 10)), 7296);
-  // S = 87 (wall at 400 mm, turned 10 deg away), x 2000, y 1000, 180 deg:
-  // 16 * 2 + 4 * 1 + 2 = 38; 128 * 87 + 38 = 11136 + 38 = 11174.
-  EXPECT_EQ(model.Cell(LeftWall(400, -10), At(2000, 1000, 180)), 11174);
-  // Without odometry, with a non-finite pose, or without a scan cell: none.
+  // A lone step: the wall frame of that scan alone (WallAlignedOdometry::Aligned).
+  // S = 137 (no readings, no wall: the odometry as it is); x 1500, y 500,
+  // -90 deg: xb = floor(8000 / 1000) = 8, yb = floor(7000 / 1000) = 7, hb 3:
+  // 52 * 8 + 4 * 7 + 3 = 447; 676 * 137 + 447 = 92612 + 447 = 93059.
+  EXPECT_EQ(model.Cell(Readings(), At(1500, 500, -90)), 93059);
+  // S = 89 (r[160] = 450: one reading, no wall) at the odometry's origin: the
+  // centre square, xb = yb = 6: 52 * 6 + 4 * 6 = 336; 676 * 89 + 336 = 60164 + 336 = 60500.
+  EXPECT_EQ(model.Cell(Readings({{160, 450}}), At(0, 0, 0)), 60500);
+  // S = 81 (wall parallel at 450 mm: the walls' heading is 0 modulo 90, the
+  // odometry's -90, correction 0); x 7500, y 3500: xb = floor(14000 / 1000)
+  // = 14, clamped 12, yb = 10, hb 3: 624 + 40 + 3 = 667; 676 * 81 + 667 = 54756 + 667 = 55423.
+  EXPECT_EQ(model.Cell(LeftWall(450, 0), At(7500, 3500, -90)), 55423);
+  // S = 57 (the same wall, turned 10 deg towards it: heading 10 modulo 90,
+  // as the odometry says, correction 0) left of and below a RosAria-style
+  // origin: xb = floor(6200 / 1000) = 6, yb = floor(6300 / 1000) = 6, hb 0:
+  // 336; 676 * 57 + 336 = 38532 + 336 = 38868.
+  EXPECT_EQ(model.Cell(LeftWall(450, 10), At(-300, -200, 10)), 38868);
+  // The same scan, the odometry at (3000, 0, 0): the walls say 10 modulo 90,
+  // so the correction is +10 and the pose (3000 cos 10, 3000 sin 10, 10) =
+  // (2954.4, 520.9, 10): xb = 9, yb = floor(7020.9 / 1000) = 7 (the raw
+  // odometry would give 6), hb 0: 468 + 28 = 496; 38532 + 496 = 39028.
+  EXPECT_EQ(model.Cell(LeftWall(450, 10), At(3000, 0, 0)), 39028);
+  // S = 87 (wall at 400 mm, turned 10 deg away: heading -10 modulo 90), the
+  // odometry at (2000, 1000, 180): correction wrap(-10 - 180) = -10, pose
+  // (2000 cos 10 + 1000 sin 10, -2000 sin 10 + 1000 cos 10, 170) =
+  // (2143.3, 637.5, 170): xb 8, yb 7, hb lround(1.89) = 2: 416 + 28 + 2 = 446;
+  // 676 * 87 + 446 = 58812 + 446 = 59258.
+  EXPECT_EQ(model.Cell(LeftWall(400, -10), At(2000, 1000, 180)), 59258);
+  // Without odometry, with a non-finite pose or without a scan cell: none.
   EXPECT_EQ(model.Cell(Readings()), std::nullopt);
   EXPECT_EQ(model.Cell(Readings(), StepContext{}), std::nullopt);
   EXPECT_EQ(model.Cell(Readings(), At(std::numeric_limits<double>::quiet_NaN(), 0, 0)), std::nullopt);
@@ -68,12 +92,50 @@ TEST(ConfigSideFeatureModelTest, HandComputedCells) {
   EXPECT_EQ(model.Cell(half, At(0, 0, 0)), std::nullopt);  // 80 valid readings
 }
 
+TEST(ConfigSideFeatureModelTest, TheRunsWallFrameKeysTheCells) {
+  const ConfigSideFeatureModel model;
+  const CellTable table(model.CellCount());
+  const std::unique_ptr<CellTrackerInterface> tracker = model.NewTracker(table);
+  StepContext c = At(0, 0, 0);
+  c.run_time_s = 0.0;
+  // Switched on turned 10 deg towards a wall: correction +10, pose (0, 0, 10): 38868 (above).
+  EXPECT_EQ(tracker->Update(LeftWall(450, 10), c), 38868);
+  EXPECT_EQ(tracker->Describe(), "wall frame: odometry heading +10.0 deg");
+  // 1.5 s later (past settling) in open space (S = 137, no wall), the
+  // odometry at (3000, 0, 0): the increment turned by the correction in
+  // force, pose (2954.4, 520.9, 10): 496; 676 * 137 + 496 = 92612 + 496 = 93108.
+  // A lone step there has no wall and keys the raw odometry: xb 9, yb 6, 492: 93104.
+  c = At(3000, 0, 0);
+  c.run_time_s = 1.5;
+  EXPECT_EQ(tracker->Update(Readings(), c), 93108);
+  EXPECT_EQ(model.Cell(Readings(), c), 93104);
+  // Learning keys the same cells (its own frame over the taught steps).
+  const std::unique_ptr<FeatureLearnerInterface> learner = model.NewFeatureLearner();
+  ASSERT_NE(learner, nullptr);
+  c = At(0, 0, 0);
+  EXPECT_EQ(learner->Cell(LeftWall(450, 10), c), 38868);
+  c = At(3000, 0, 0);
+  c.run_time_s = 1.5;
+  EXPECT_EQ(learner->Cell(Readings(), c), 93108);
+  EXPECT_EQ(learner->Learned()->Name(), "config_side");
+  EXPECT_EQ(learner->Learned()->LearnedText(), "");  // nothing beside the CPT
+  // A new run (the run time starts again) with no wall: no correction, the
+  // centre bin 336: 92612 + 336 = 92948.
+  c = At(0, 0, 0);
+  EXPECT_EQ(tracker->Update(Readings(), c), 92948);
+  EXPECT_EQ(tracker->Describe(), "wall frame: odometry heading +0.0 deg (no wall seen yet)");
+}
+
 TEST(ConfigSideFeatureModelTest, DescribeCell) {
   const ConfigSideFeatureModel model;
-  EXPECT_EQ(model.DescribeCell(10495),
-            "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | pose x 7000+ mm, y 3000+ mm, heading south");
-  EXPECT_NE(model.DescribeCell(18432).find("invalid"), std::string::npos);
+  EXPECT_EQ(model.DescribeCell(55423),
+            "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | wall frame x 5500.. mm, y 3500..4499 mm, heading -y");
+  EXPECT_EQ(model.DescribeCell(676 * 81 + 1),  // xb 0, yb 0, hb 1
+            "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | wall frame x ..-5501 mm, y ..-5501 mm, heading +y");
+  EXPECT_EQ(model.Coarse()->DescribeCell(4 * 81 + 1), "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | wall frame heading +y");
+  EXPECT_NE(model.DescribeCell(97344).find("invalid"), std::string::npos);
   EXPECT_NE(model.DescribeCell(-1).find("invalid"), std::string::npos);
+  EXPECT_NE(model.Coarse()->DescribeCell(576).find("invalid"), std::string::npos);
 }
 
 // ---------------------------------------------------------------- place_side

@@ -1,10 +1,93 @@
 #include "bayes_imitation/core/features/config_side_feature_model.h"
 
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/wall_compass.h"
 
 namespace bayes_imitation {
+namespace {
+
+using CS = ConfigSideFeatureModel;
+constexpr int kH = CS::kHeadings;
+const char* const kHeadingNames[kH] = {"+x", "+y", "-x", "-y"};
+
+// clamp(floor((v + 6500) / 1000), 0, 12), clamped as a double so that huge
+// values never overflow the int.
+int SquareOf(double v_mm) {
+  const double square = std::floor((v_mm + CS::kOffsetMm) / CS::kSquareMm);
+  return static_cast<int>(std::clamp(square, 0.0, static_cast<double>(CS::kSquares - 1)));
+}
+
+// "-1500..-501", the first square "..-5501" and the last "5500..".
+std::string SquareText(int square) {
+  const int from = square * static_cast<int>(CS::kSquareMm) - static_cast<int>(CS::kOffsetMm);
+  const int to = from + static_cast<int>(CS::kSquareMm) - 1;
+  if (square == 0) return ".." + std::to_string(to);
+  if (square == CS::kSquares - 1) return std::to_string(from) + "..";
+  return std::to_string(from) + ".." + std::to_string(to);
+}
+
+// Running: one wall frame per run sequence, its correction in the state line.
+class WallFrameTracker : public CellTrackerInterface {
+ public:
+  explicit WallFrameTracker(const CS& model) : model_(model) {}
+  std::optional<int> Update(const Scan& scan, const StepContext& context) override {
+    return model_.CellAt(scan, frame_.Update(scan, context));
+  }
+  std::string Describe() const override {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(1) << "wall frame: odometry heading "
+        << (frame_.correction_deg() >= 0 ? "+" : "") << frame_.correction_deg() << " deg";
+    if (!frame_.aligned()) out << " (no wall seen yet)";
+    return out.str();
+  }
+
+ private:
+  const CS& model_;
+  WallAlignedOdometry frame_;
+};
+
+// Learning: the same frame over the taught steps, in order. Nothing is
+// learned beside the CPT.
+class WallFrameLearner : public FeatureLearnerInterface {
+ public:
+  explicit WallFrameLearner(std::shared_ptr<const CS> model) : model_(std::move(model)) {}
+  std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
+    return model_->CellAt(scan, frame_.Update(scan, context));
+  }
+  std::shared_ptr<const FeatureModelInterface> Learned() const override { return model_; }
+
+ private:
+  std::shared_ptr<const CS> model_;
+  WallAlignedOdometry frame_;
+};
+
+}  // namespace
+
+ConfigSideFeatureModel::ConfigSideFeatureModel() : heading_(std::make_shared<SideHeadingFeatureModel>()) {}
+
+std::optional<int> ConfigSideFeatureModel::PoseBin(const Pose2D& pose) {
+  if (!std::isfinite(pose.x_mm) || !std::isfinite(pose.y_mm) || !std::isfinite(pose.theta_deg)) {
+    return std::nullopt;
+  }
+  // As config: fmod by a full turn keeps lround in range and the sign.
+  const long step = std::lround(std::fmod(pose.theta_deg, 360.0) / (360.0 / kHeadings));
+  const int hb = static_cast<int>((step % kHeadings + kHeadings) % kHeadings);
+  return kSquares * kHeadings * SquareOf(pose.x_mm) + kHeadings * SquareOf(pose.y_mm) + hb;
+}
+
+std::optional<int> ConfigSideFeatureModel::CellAt(const Scan& scan, const std::optional<Pose2D>& pose) const {
+  if (!pose) return std::nullopt;
+  const std::optional<int> bin = PoseBin(*pose);
+  if (!bin) return std::nullopt;
+  const std::optional<int> side = side_->Cell(scan);
+  if (!side) return std::nullopt;
+  return kPoseBins * *side + *bin;
+}
 
 std::optional<int> ConfigSideFeatureModel::Cell(const Scan& scan) const {
   (void)scan;
@@ -13,11 +96,7 @@ std::optional<int> ConfigSideFeatureModel::Cell(const Scan& scan) const {
 
 std::optional<int> ConfigSideFeatureModel::Cell(const Scan& scan, const StepContext& context) const {
   if (!context.odometry) return std::nullopt;
-  const std::optional<int> pose = ConfigFeatureModel::PoseBin(*context.odometry);
-  if (!pose) return std::nullopt;
-  const std::optional<int> side = side_->Cell(scan);
-  if (!side) return std::nullopt;
-  return kPoseBins * *side + *pose;
+  return CellAt(scan, WallAlignedOdometry::Aligned(scan, *context.odometry));
 }
 
 std::string ConfigSideFeatureModel::DescribeCell(int cell) const {
@@ -26,14 +105,50 @@ std::string ConfigSideFeatureModel::DescribeCell(int cell) const {
     out << "invalid cell " << cell;
     return out.str();
   }
-  // config's description of the same pose bin (its paper part dropped), so
-  // both models name a pose alike.
-  const std::string config = config_.DescribeCell(cell % kPoseBins);
-  out << side_->DescribeCell(CoarseCell(cell)) << config.substr(config.find(" | "));
+  const int pose = cell % kPoseBins;
+  const int xb = pose / (kSquares * kHeadings), yb = pose / kHeadings % kSquares, hb = pose % kHeadings;
+  out << side_->DescribeCell(cell / kPoseBins) << " | wall frame x " << SquareText(xb) << " mm, y "
+      << SquareText(yb) << " mm, heading " << kHeadingNames[hb];
+  return out.str();
+}
+
+std::unique_ptr<CellTrackerInterface> ConfigSideFeatureModel::NewTracker(const CellTable& table) const {
+  (void)table;
+  return std::make_unique<WallFrameTracker>(*this);
+}
+
+std::unique_ptr<FeatureLearnerInterface> ConfigSideFeatureModel::NewFeatureLearner() const {
+  return std::make_unique<WallFrameLearner>(std::make_shared<ConfigSideFeatureModel>());
+}
+
+std::vector<FeatureModelParameter> ConfigSideFeatureModel::Parameters() const {
+  using G = WallCompassGeometry;
+  using W = WallAlignedOdometry;
+  return {{"squares", kSquares},          {"headings", kHeadings},        {"square_mm", kSquareMm},
+          {"offset_mm", kOffsetMm},       {"chord_mm", G::kChordMm},
+          {"flat_mm", G::kFlatMm},        {"settle_s", W::kSettleS},      {"gain", W::kGain},
+          {"gate_deg", W::kGateDeg}};
+}
+
+// ---------------------------------------------------------------- the back-off level
+
+std::optional<int> SideHeadingFeatureModel::Cell(const Scan& scan) const {
+  (void)scan;
+  return std::nullopt;
+}
+
+std::string SideHeadingFeatureModel::DescribeCell(int cell) const {
+  std::ostringstream out;
+  if (cell < 0 || cell >= kCells) {
+    out << "invalid cell " << cell;
+    return out.str();
+  }
+  out << side_->DescribeCell(cell / kH) << " | wall frame heading " << kHeadingNames[cell % kH];
   return out.str();
 }
 
 BAYES_IMITATION_REGISTER_FEATURE_MODEL(ConfigSideFeatureModel, "config_side", 8,
-                                       "side_weighted's cell x config's odometry pose = 18432 cells")
+                                       "side_weighted's cell x a pose bin of the wall-aligned odometry = "
+                                       "97344 cells")
 
 }  // namespace bayes_imitation

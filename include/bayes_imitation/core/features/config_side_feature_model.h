@@ -4,43 +4,90 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "bayes_imitation/core/features/config_feature_model.h"
 #include "bayes_imitation/core/features/feature_model.h"
+#include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/features/side_weighted_feature_model.h"
 #include "bayes_imitation/core/features/step_context.h"
 
 namespace bayes_imitation {
 
-// side_weighted's cell refined by config's coarse odometry pose
-// (docs/models.md, "config_side"): cell = 128 S + pose, 144 x 128 = 18432
-// cells, backing off to side_weighted (S = cell / 128). The scan part keeps
-// the left wall's fine distance and orientation (no zigzag along a wall);
-// the pose tells apart places whose scans look alike.
+// side_weighted's cell S refined by a pose bin of the wall-aligned odometry
+// (docs/models.md, "config_side"). The odometry is first turned into the
+// walls' frame (WallAlignedOdometry: the nearest wall axis to the run's
+// start heading is +x, the heading is held on the walls), so a robot
+// switched on at an angle, or one whose heading drifts, keeps its pose bins
+// where teaching put them. Its origin is the odometry's (RosAria's: the
+// run's start), so the squares are counted from -6.5 m, 13 x 13 of them,
+// and the start lies at a square's centre:
+//   xb = clamp(floor((x + 6500) / 1000), 0, 12), yb likewise,
+//   hb = lround(theta / 90) mod 4 (halves away from zero),
+//   pose = 52 xb + 4 yb + hb (676 bins), cell = 676 S + pose,
+//   144 x 676 = 97344 cells.
+// The scan part keeps the left wall's fine distance and orientation (no
+// zigzag along a wall); the pose tells apart places whose scans look alike.
+// Thin cells back off along a chain that keeps S at every level: first to
+// (S, heading) (SideHeadingFeatureModel), then to S.
 class ConfigSideFeatureModel : public FeatureModelInterface {
  public:
-  static constexpr int kPoseBins = ConfigFeatureModel::kPoseBins;
+  static constexpr int kSquares = 13;  // per axis
+  static constexpr int kHeadings = 4;  // 0 +x, 1 +y, 2 -x, 3 -y of the wall frame
+  static constexpr double kSquareMm = 1000.0;
+  static constexpr double kOffsetMm = 6500.0;  // the first square starts at -6.5 m
+  static constexpr int kPoseBins = kSquares * kSquares * kHeadings;
   static constexpr int kCells = SideWeightedFeatureModel::kCells * kPoseBins;
+
+  ConfigSideFeatureModel();
+
+  // 52 xb + 4 yb + hb of a pose in the wall frame; nullopt for a non-finite one.
+  static std::optional<int> PoseBin(const Pose2D& pose);
+  // 676 S + PoseBin(pose); nullopt without a pose, a pose bin or an S.
+  std::optional<int> CellAt(const Scan& scan, const std::optional<Pose2D>& pose) const;
 
   std::string Name() const override { return "config_side"; }
   int CellCount() const override { return kCells; }
   // Always nullopt: the cell needs the odometry.
   std::optional<int> Cell(const Scan& scan) const override;
-  // 128 S + ConfigFeatureModel::PoseBin(odometry); nullopt without odometry
-  // or without a side_weighted cell.
+  // A lone step (tools reading a log, no run history): the cell at
+  // WallAlignedOdometry::Aligned(scan, odometry). Learning and running
+  // use the run's WallAlignedOdometry (NewFeatureLearner, NewTracker).
   std::optional<int> Cell(const Scan& scan, const StepContext& context) const override;
-  // e.g. "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | pose x 7000+ mm, y 3000+ mm,
-  // heading south".
+  // e.g. "LD=4 (400-499 mm) LO=parallel FD=mid RD=far | wall frame x -500..499 mm,
+  // y 1500..2499 mm, heading +y".
   std::string DescribeCell(int cell) const override;
 
-  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return side_; }
-  int CoarseCell(int cell) const override { return cell / kPoseBins; }
+  // The first level of the back-off chain: (S, heading), 4 S + hb.
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return heading_; }
+  int CoarseCell(int cell) const override { return kHeadings * (cell / kPoseBins) + cell % kHeadings; }
   bool NeedsOdometry() const override { return true; }
+
+  std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const override;
+  std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const override;
+  std::vector<FeatureModelParameter> Parameters() const override;
 
  private:
   std::shared_ptr<const SideWeightedFeatureModel> side_ = std::make_shared<SideWeightedFeatureModel>();
-  ConfigFeatureModel config_;
+  std::shared_ptr<const FeatureModelInterface> heading_;
+};
+
+// config_side's back-off level between it and side_weighted (not
+// registered: it is reached only through config_side's Coarse()): S and
+// the wall-frame heading alone, cell = 4 S + hb, 576 cells.
+class SideHeadingFeatureModel : public FeatureModelInterface {
+ public:
+  static constexpr int kCells = SideWeightedFeatureModel::kCells * ConfigSideFeatureModel::kHeadings;
+
+  std::string Name() const override { return "side_heading"; }
+  int CellCount() const override { return kCells; }
+  std::optional<int> Cell(const Scan& scan) const override;
+  std::string DescribeCell(int cell) const override;
+  std::shared_ptr<const FeatureModelInterface> Coarse() const override { return side_; }
+  int CoarseCell(int cell) const override { return cell / ConfigSideFeatureModel::kHeadings; }
+
+ private:
+  std::shared_ptr<const SideWeightedFeatureModel> side_ = std::make_shared<SideWeightedFeatureModel>();
 };
 
 }  // namespace bayes_imitation
