@@ -156,7 +156,9 @@ bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterfac
 // otherwise: the one that measured best over the three scenarios and their
 // variants with RosAria-style odometry (docs/results/odometry/README.md):
 // config_side, scenarios 1 / 2 / 3 at 40 min from varied starts 51 / 83 /
-// 100 % lapped (wall sd 19 mm) against config's 47 / 53 / 93 % (91 mm).
+// 100 % lapped (wall sd 19 mm) against config's 47 / 53 / 93 % (91 mm);
+// keyed since on the wall-aligned odometry: 75 / 98 / 100 % (20 mm) against
+// the former definition's 48 / 81 / 100 % (3 seeds x 50, docs/models.md).
 inline constexpr const char* kDefaultFeatureModel = "config_side";
 
 }  // namespace bayes_imitation
