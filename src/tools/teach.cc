@@ -50,7 +50,7 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
 %ODOMETRY%  --lost-no-progress S   lost after S s without route progress (default 8)
   --lost-off-route MM    lost farther than MM from the route (default 450)
   --lost-touch MM        lost when the footprint is closer than MM to a wall (default 60)
-  --feature-model NAME   feature model of docs/models.md (default: config, the best measured):
+  --feature-model NAME   feature model of docs/models.md (default: %DEFAULT%, the best measured):
 )";
 // Then the registered models (FeatureModelChoices), then:
 constexpr char kUsageTail[] = R"(  --backoff N            models with a coarse model: in the autonomous runs a cell
@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
   spec.name = "teach";
   spec.usage = std::string(kUsage) + FeatureModelChoices(25) + kUsageTail;
   spec.usage.replace(spec.usage.find("%ODOMETRY%"), 10, OdometryUsage(25));
+  spec.usage.replace(spec.usage.find("%DEFAULT%"), 9, bayes_imitation::kDefaultFeatureModel);
   spec.value_options = {"--world", "--out", "--budgets", "--seed", "--log", "--laser-noise", "--dropout",
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
                         "--lost-off-route", "--lost-touch", "--feature-model", "--backoff", "--varied-starts"};
