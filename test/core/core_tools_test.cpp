@@ -81,8 +81,8 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
                                              "phase", "place", "config_side", "place_side", "config_place",
                                              "trail"}));
   // docs/models.md: memory, config, mixture, phase, place and config_place back off to paper,
-  // config_side and place_side to side_weighted; trail has no coarse model (its nearest fallback
-  // is its back-off); config, place and the four after it need odometry.
+  // place_side to side_weighted, config_side to side_heading and then side_weighted; trail has no
+  // coarse model (its nearest fallback is its back-off); config, place and the four after it need odometry.
   std::istringstream again(run.out);
   for (std::string line; std::getline(again, line);) {
     const std::string name = line.substr(0, line.find("  "));
@@ -91,7 +91,10 @@ TEST_F(ToolsTest, LearnListsTheRegisteredModels) {
                          name == "config_place";
     EXPECT_EQ(line.find("; backs off to paper") != std::string::npos, refines) << line;
     const bool wall = name == "config_side" || name == "place_side";
-    EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, wall) << line;
+    EXPECT_EQ(line.find("; backs off to side_weighted") != std::string::npos, name == "place_side") << line;
+    // config_side's chain: (side cell, heading) first, then the side cell alone.
+    EXPECT_EQ(line.find("; backs off to side_heading, then side_weighted") != std::string::npos,
+              name == "config_side") << line;
     EXPECT_EQ(line.find("; needs odometry") != std::string::npos,
               name == "config" || name == "place" || name == "config_place" || name == "trail" || wall)
         << line;
