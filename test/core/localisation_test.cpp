@@ -13,6 +13,7 @@
 #include "bayes_imitation/core/features/config_place_feature_model.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
+#include "bayes_imitation/core/features/trail_feature_model.h"
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/learning/learner.h"
@@ -520,6 +521,47 @@ TEST(LocalisationTest, TheLearnedMapRidesInTheModelFile) {
             PlaceMap::FromText(model.features().LearnedText()).field.occupied_cells());
   // An unlearned place model (and any other model) has no learned section.
   EXPECT_TRUE(PlaceFeatureModel().LearnedText().empty());
+}
+
+TEST(LocalisationTest, TrailCarriesThePlaceByTheOdometryWhileTheMapperRelocalises) {
+  // One run along y = 500 (the odometry exact, zero at its start). After
+  // x = 2000 the robot drives alone for 5 s (not taught: a gap in the run
+  // clock, which continues) and the operator takes over at x = 2600: the
+  // mapper localises the takeover anew and places none of its first steps;
+  // trail's learner keys them with the last place carried by the odometry
+  // increment, here exactly the true place's cell.
+  const TrailFeatureModel empty;
+  const std::unique_ptr<FeatureLearnerInterface> learner = empty.NewFeatureLearner();
+  PlaceMapper mapper(PlaceMap(), PlaceFeatureModel::kLaserXMm);  // the same steps, the mapper alone
+  const Pose2D start{500.0, 500.0, 0.0};
+  const auto step = [&](double x, double t, bool* mapped) {
+    const Pose2D truth{x, 500.0, 0.0};
+    StepContext context;
+    context.odometry = Between(start, truth);
+    context.run_time_s = t;
+    const Scan scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
+    *mapped = mapper.Observe(scan, context).has_value();
+    const std::optional<int> cell = learner->Cell(scan, context);
+    learner->ObserveTruth(truth);
+    return std::make_pair(cell, scan);
+  };
+  bool mapped = false;
+  double t = 0.0;
+  for (double x = 500.0; x <= 2000.0; x += 30.0, t += 0.1) ASSERT_TRUE(step(x, t, &mapped).first) << x;
+  t += 5.0;
+  int unmapped = 0, carried = 0;
+  for (double x = 2600.0; x <= 2900.0; x += 30.0, t += 0.1) {
+    const auto [cell, scan] = step(x, t, &mapped);
+    if (mapped) continue;
+    ++unmapped;
+    if (!cell) continue;
+    ++carried;
+    const std::shared_ptr<const FeatureModelInterface> learned = learner->Learned();
+    const PlaceMap& map = dynamic_cast<const TrailFeatureModel&>(*learned).map();
+    EXPECT_EQ(*cell, TrailFeatureModel::PlaceCell(map, Between(start, Pose2D{x, 500.0, 0.0}), scan)) << x;
+  }
+  EXPECT_GE(unmapped, 3);
+  EXPECT_EQ(carried, unmapped);
 }
 
 }  // namespace

@@ -185,6 +185,7 @@ Removal RemoveContribution(Model* model, const ContributionId& id) {
     removal.records = segment->records;
     input->records -= segment->records;
     input->skipped_no_cell -= segment->skipped_no_cell;
+    input->skipped_not_localised -= segment->skipped_not_localised;
     const int segment_id = segment->id;
     input->segments.erase(
         std::remove_if(input->segments.begin(), input->segments.end(),
@@ -201,6 +202,14 @@ int MergeModelInto(Model* model, const Model& other) {
                                 std::to_string(other.table.CellCount()) + " cells) differs from '" +
                                 model->feature_model_name() + "' (" +
                                 std::to_string(model->table.CellCount()) + " cells)");
+  }
+  // Two maps number their places apart: a cell of one is not the same place
+  // as that cell of the other, so adding their samples would mix places.
+  if (!SameLearnedState(other.features(), model->features())) {
+    throw std::invalid_argument("what the models learned beside the CPT (feature_model.learned: the " +
+                                model->feature_model_name() +
+                                " model's map) differs, so their cells do not mean the same places; "
+                                "learn all their logs into one model instead (learn LOG... or learn --add)");
   }
   if (!model->has_provenance || !other.has_provenance) {
     model->table.Merge(other.table);
@@ -279,7 +288,7 @@ std::string CheckProvenance(const Model& model) {
       return "session " + std::to_string(input.session) + " appears twice";
     }
     std::set<int> ids;
-    int64_t records = 0, no_cell = 0;
+    int64_t records = 0, no_cell = 0, not_localised = 0;
     for (const ModelSegment& s : input.segments) {
       if (s.id < 1) return "session " + std::to_string(input.session) + ": segment id < 1";
       if (!ids.insert(s.id).second) {
@@ -288,6 +297,16 @@ std::string CheckProvenance(const Model& model) {
       }
       records += s.records;
       no_cell += s.skipped_no_cell;
+      not_localised += s.skipped_not_localised;
+      if (s.skipped_not_localised > s.skipped_no_cell) {
+        return "session " + std::to_string(input.session) + ": segment " + std::to_string(s.id) +
+               " has more records not localised than without a cell";
+      }
+    }
+    if (not_localised != input.skipped_not_localised) {
+      return "session " + std::to_string(input.session) + ": its segments have " +
+             std::to_string(not_localised) + " records not localised, the session " +
+             std::to_string(input.skipped_not_localised);
     }
     if (records != input.records || no_cell != input.skipped_no_cell) {
       return "session " + std::to_string(input.session) + ": its segments have " +

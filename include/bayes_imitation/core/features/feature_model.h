@@ -130,6 +130,10 @@ class CellTrackerInterface {
   // A localising model's belief about the robot's place after the last
   // Update; nullopt for models that do not localise.
   virtual std::optional<PlaceEstimate> Place() const { return std::nullopt; }
+  // Whether the last Update had no place (a localising model whose filter
+  // has no estimate yet), so a missing cell is the place's doing, not the
+  // scan's. Default: false.
+  virtual bool PlaceUnknown() const { return false; }
 };
 
 // One learning pass of a model that learns beside the CPT (NewFeatureLearner).
@@ -146,11 +150,23 @@ class FeatureLearnerInterface {
   // The feature model with what was learned so far: same name, cells and
   // parameters as the one that started the pass.
   virtual std::shared_ptr<const FeatureModelInterface> Learned() const = 0;
+  // Whether the last Cell() found no place for its step (a localising
+  // model's pass before it localised the run): a missing cell that is the
+  // place's doing, not the scan's. learn counts such steps apart ("not
+  // localised") from scans with too few valid readings. Default: false.
+  virtual bool PlaceUnknown() const { return false; }
 };
 
 // Whether two instances are the same model: same registered name, cell
-// count and parameters (their cells mean the same).
+// count and parameters. What they learned beside the CPT is not compared (a
+// model that learned more is still the same model: learn --add, a learning
+// pass's Learned()); for a model whose cells depend on it (place's cells name
+// nodes of its map) two instances' cells mean the same only when
+// SameLearnedState holds too.
 bool SameFeatureModel(const FeatureModelInterface& a, const FeatureModelInterface& b);
+// Whether two instances learned the same beside the CPT (equal LearnedText;
+// true for two models that learn nothing there).
+bool SameLearnedState(const FeatureModelInterface& a, const FeatureModelInterface& b);
 
 // The model `learn`, `teach`, learn.launch and robot.launch use unless told
 // otherwise: the one that measured best over the three scenarios and their
