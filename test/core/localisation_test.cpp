@@ -409,7 +409,9 @@ TEST(LocalisationTest, ATakeoverAgainstTheTaughtWayAddsNothingToTheMap) {
   PlaceMapper east(PlaceMap(), 100.0);
   TeachRunEast(&east);
   for (const Pose2D& n : east.map().nodes) {
-    if (std::fabs(n.theta_deg) > 1.0) ASSERT_GT(Compose(*east.map().anchor, n).x_mm, 3400.0);
+    if (std::fabs(n.theta_deg) > 1.0) {
+      ASSERT_GT(Compose(*east.map().anchor, n).x_mm, 3400.0);
+    }
   }
   EXPECT_GE(TakeoverPlaced(&east, {1500.0, 500.0, 0.0}, 15.0), 25);
   EXPECT_TRUE(east.growing());

@@ -128,13 +128,15 @@ std::optional<Pose2D> PlaceMapper::Observe(const Scan& scan, const StepContext& 
   const FilterEstimate e = filter_.Estimate();
   if (!tracking_) {
     ++localising_steps_;
-    const bool converged = localising_steps_ >= kMinLocalisingSteps && e.spread_mm < kConvergedMm &&
+    const int min_steps = localising_run_start_ ? kStartMinLocalisingSteps : kMinLocalisingSteps;
+    const int held_steps = localising_run_start_ ? kStartConvergedSteps : kConvergedSteps;
+    const bool converged = localising_steps_ >= min_steps && e.spread_mm < kConvergedMm &&
                            e.spread_deg < kConvergedDeg && e.cluster_weight > kConvergedWeight &&
                            filter_.PoseLikelihood(e.pose, scan) > kConvergedLikelihood;
     // Held while the cloud is still roughened: a direction the scans do not
     // pin (along a corridor) spreads out again and breaks it.
     converged_steps_ = converged ? converged_steps_ + 1 : 0;
-    if (converged_steps_ < kConvergedSteps) return std::nullopt;
+    if (converged_steps_ < held_steps) return std::nullopt;
     tracking_ = true;
     // A run found from its start prior, or not against the taught way where
     // it converged, may grow the map; any other (a takeover placed against

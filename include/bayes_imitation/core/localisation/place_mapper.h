@@ -33,6 +33,12 @@ class PlaceMapper {
   static constexpr double kConvergedLikelihood = 0.8;
   static constexpr int kMinLocalisingSteps = 10;
   static constexpr int kConvergedSteps = 10;  // the criteria above held this many steps running
+  // The same for a run's start (its first taught step within kStartWithinS
+  // of the run's start), localised from the taught starts. As many as for
+  // any other run: 3 + 3 let scenario 2's starts converge on look-alikes
+  // (localised 85 % of the steps of the learned robot's trials instead of 97.5 %).
+  static constexpr int kStartMinLocalisingSteps = kMinLocalisingSteps;
+  static constexpr int kStartConvergedSteps = kConvergedSteps;
   // While localising the cloud is roughened by this much per scan.
   static constexpr double kRoughenMm = 15.0;
   static constexpr double kRoughenDeg = 1.5;
