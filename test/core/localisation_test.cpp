@@ -557,6 +557,68 @@ TEST(LocalisationTest, TrailCarriesThePlaceByTheOdometryWhileTheMapperRelocalise
   EXPECT_EQ(carried, unmapped);
 }
 
+TEST(LocalisationTest, TrailKeysARunsFirstStepsByATightEstimateThatExplainsTheScan) {
+  // Run 1 along y = 500 makes the map (its steps are always placed); run 2
+  // starts 200 mm north, turned 20 deg, its odometry at zero and its clock
+  // restarted. The mapper places none of run 2's first 19 steps
+  // (it localises the new run from its priors); trail's learner keys the
+  // steps with the mapper filter's estimate when it is tight and
+  // explains the scan (likelihood > 0.8). For most of them the tight
+  // estimate is 1.4 m off along the box (its far wall is beyond the laser's
+  // 4 m at first) and the scan test rejects it: the steps it keys (3 here)
+  // lie within 500 mm of the true place's node, the bearing bin within one
+  // of the true place's at that node, the near class the scan's.
+  const TrailFeatureModel empty;
+  const std::unique_ptr<FeatureLearnerInterface> learner = empty.NewFeatureLearner();
+  PlaceMapper mapper(PlaceMap(), PlaceFeatureModel::kLaserXMm);  // the same steps, the mapper alone
+  const Pose2D start1{500.0, 500.0, 0.0};
+  double t = 0.0;
+  for (double x = 500.0; x <= 3500.0; x += 30.0) {
+    const Pose2D truth{x, 500.0, 0.0};
+    StepContext context;
+    context.odometry = Between(start1, truth);
+    context.run_time_s = t;
+    t += 0.1;
+    const Scan scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
+    ASSERT_TRUE(learner->Cell(scan, context)) << x;
+    learner->ObserveTruth(truth);
+    mapper.Observe(scan, context);
+  }
+  const Pose2D start2{500.0, 700.0, 20.0};
+  int early_mapper = 0, early_trail = 0;
+  for (int k = 0; k < 19; ++k) {
+    const Pose2D truth = Compose(start2, Pose2D{15.0 * k, 0.0, 0.0});
+    StepContext context;
+    context.odometry = Between(start2, truth);
+    context.run_time_s = 0.1 * k;
+    const Scan scan = CastScan(truth, PlaceFeatureModel::kLaserXMm);
+    early_mapper += mapper.Observe(scan, context).has_value();
+    const std::optional<int> cell = learner->Cell(scan, context);
+    if (!cell) continue;
+    ++early_trail;
+    // The true place in the taught frame: run 1's start is its origin.
+    const Pose2D place = Between(start1, truth);
+    const std::shared_ptr<const FeatureModelInterface> learned = learner->Learned();
+    const PlaceMap& map = dynamic_cast<const TrailFeatureModel&>(*learned).map();
+    const TrailFeatureModel::TrailBins got = TrailFeatureModel::BinsOfCell(*cell);
+    ASSERT_LT(got.node, static_cast<int>(map.nodes.size()));
+    const Pose2D& node = map.nodes[static_cast<size_t>(got.node)];
+    EXPECT_LE(std::hypot(node.x_mm - place.x_mm, node.y_mm - place.y_mm), 500.0) << k;
+    const std::optional<TrailFeatureModel::TrailBins> at_node = TrailFeatureModel::BinsOf(
+        map, place, *TrailFeatureModel::NearClass(scan));
+    ASSERT_TRUE(at_node);
+    // The true place's bearing to the trail ahead of the cell's node.
+    const double a = DegToRad(node.theta_deg);
+    const Pose2D ahead = Between(place, Pose2D{node.x_mm + TrailFeatureModel::kAheadMm * std::cos(a),
+                                               node.y_mm + TrailFeatureModel::kAheadMm * std::sin(a), 0.0});
+    const int bearing = TrailFeatureModel::BearingBin(std::atan2(ahead.y_mm, ahead.x_mm) * 180.0 / M_PI);
+    EXPECT_LE(std::abs(got.bearing - bearing), 1) << k;
+    EXPECT_EQ(got.near, at_node->near) << k;
+  }
+  EXPECT_EQ(early_mapper, 0);
+  EXPECT_GE(early_trail, 2);
+}
+
 }  // namespace
 }  // namespace localisation
 }  // namespace bayes_imitation

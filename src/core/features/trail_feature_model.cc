@@ -46,6 +46,13 @@ std::string RangeText(int b, double bin, int bins, int precision) {
   return out.str();
 }
 
+// A step the mapper has not placed yet (a run's first scans) keys the
+// mapper filter's estimate when it is tight and explains the scan as well
+// as the mapper asks of a converged run (docs/models.md, "trail").
+constexpr double kProvisionalSpreadMm = 150.0;
+constexpr double kProvisionalSpreadDeg = 10.0;
+constexpr double kProvisionalWeight = 0.5;
+
 // One learning pass: localises each taught step in the map it builds (the
 // place model's mapper), then bins the place against the map so far.
 class TrailLearner : public FeatureLearnerInterface {
@@ -62,6 +69,14 @@ class TrailLearner : public FeatureLearnerInterface {
     // the odometry's frame; a new run starts unplaced.
     if (!place && !new_run && carried_ && last_odometry_ && context.odometry) {
       place = localisation::Compose(*carried_, localisation::Between(*last_odometry_, *context.odometry));
+    }
+    if (!place && context.odometry && !mapper_.map().nodes.empty()) {
+      const localisation::FilterEstimate e = mapper_.filter().Estimate();
+      if (e.spread_mm <= kProvisionalSpreadMm && e.spread_deg <= kProvisionalSpreadDeg &&
+          e.cluster_weight >= kProvisionalWeight &&
+          mapper_.filter().PoseLikelihood(e.pose, scan) > localisation::PlaceMapper::kConvergedLikelihood) {
+        place = e.pose;
+      }
     }
     carried_ = new_run && !place ? std::nullopt : place;
     last_odometry_ = context.odometry;
