@@ -13,6 +13,7 @@
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/io/scan_log.h"
 #include "bayes_imitation/core/localisation/place_map.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/learning/model.h"
 #include "../common/shell_run.h"
 #include "../core/core_test_util.h"
@@ -45,10 +46,13 @@ class PlaceToolsTest : public ::testing::Test {
 
 // learn counts a localising model's steps before it knew the place apart
 // from scans with too few readings. The first run makes the map (every step
-// placed); a later run gets no place until the filter has been tight for 10
-// scans after at least 10 (docs/models.md, "The map"), so at least its first
-// 19 steps are not localised. The scans without a cell are exactly those the
-// paper model (the same scan part, no place) finds no cell for.
+// placed); a later run from a start gets no place before the mapper has
+// localised it for kStartMinLocalisingSteps scans (docs/models.md, "The
+// map"), so at least that many of its first steps, less one, are not
+// localised. The scans without a cell are exactly those the paper model (the
+// same scan part, no place) finds no cell for.
+constexpr int kNeverPlacedBefore = localisation::PlaceMapper::kStartMinLocalisingSteps - 1;
+
 TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   const std::string first = Log("first.log", false), second = Log("second.log", true);
   const std::string model = dir_.File("place.yaml");
@@ -58,7 +62,7 @@ TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   const Model learned = LoadModel(model);
   ASSERT_EQ(learned.inputs.size(), 2u);
   EXPECT_EQ(learned.inputs[0].skipped_not_localised, 0);
-  EXPECT_GE(learned.inputs[1].skipped_not_localised, 19);
+  EXPECT_GE(learned.inputs[1].skipped_not_localised, kNeverPlacedBefore);
   EXPECT_LE(learned.inputs[1].skipped_not_localised, learned.inputs[1].skipped_no_cell);
   const std::string count = std::to_string(learned.inputs[1].skipped_not_localised);
   EXPECT_NE(run.out.find(count + " not localised (the place was not known yet)"), std::string::npos) << run.out;
@@ -182,7 +186,7 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
   }
   EXPECT_EQ(records, learned.inputs[0].records);
   EXPECT_EQ(not_known, learned.inputs[0].skipped_not_localised);
-  EXPECT_GE(not_known, 19);
+  EXPECT_GE(not_known, kNeverPlacedBefore);
   for (int c = 0; c < learned.table.CellCount(); ++c) {
     const int64_t n = learned.table.At(c).translation_mm_s.n();
     if (n > 0 || histogram.count(c)) EXPECT_EQ(histogram[c], n) << "cell " << c;
@@ -206,12 +210,13 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
 }
 
 // A run-mode log holds only the operator's takeovers: a takeover is a gap in
-// the log, not a new run. Written with the recorder's run clock (runTime:),
-// learn tracks the place across the gap with the odometry, which counted the
-// robot's own driving (as teach in process does), and adds no taught start;
-// without it the record after the gap starts a run that must be localised
-// anew, from the taught starts, and may become a taught start itself.
-TEST_F(PlaceToolsTest, ATakeoverIsNoNewRunWhenTheLogHasTheRunTime) {
+// the log, not a new run from a start. Written with the recorder's run clock
+// (runTime:), learn sees the takeover's run time go on (as teach in process
+// does), so the place mapper never takes it as a taught start (a start is a
+// run whose first step is within its first second); without runTime the
+// record after the gap had run time 0 and the mapper could add the takeover
+// as a second start (it did here before this change).
+TEST_F(PlaceToolsTest, ATakeoverIsNoTaughtStartWhenTheLogHasTheRunTime) {
   const std::string full = dir_.File("full.log");
   ASSERT_EQ(Run(std::string(SIMULATE_BIN) + " --world scenario1 --script " + kSource +
                 "/worlds/scripts/scenario1_demo.txt --odometry-origin start --seconds 40 --log " + full)
@@ -243,9 +248,7 @@ TEST_F(PlaceToolsTest, ATakeoverIsNoNewRunWhenTheLogHasTheRunTime) {
   const Model tracked = LoadModel(takeover + ".yaml"), anew = LoadModel(old + ".yaml");
   ASSERT_EQ(tracked.inputs[0].segments.size(), 2u);  // the takeover is still a segment of its own
   ASSERT_EQ(anew.inputs[0].segments.size(), 2u);
-  EXPECT_EQ(tracked.inputs[0].skipped_not_localised, 0);
   EXPECT_EQ(localisation::PlaceMap::FromText(tracked.features().LearnedText()).starts.size(), 1u);  // q0 only
-  EXPECT_GE(anew.inputs[0].segments[1].skipped_not_localised, 19);
 }
 
 }  // namespace
