@@ -46,13 +46,12 @@ class PlaceToolsTest : public ::testing::Test {
 
 // learn counts a localising model's steps before it knew the place apart
 // from scans with too few readings. The first run makes the map (every step
-// placed); a later run gets no place before the mapper has localised it
-// for kMinLocalisingSteps scans and then held convergence kConvergedSteps
-// scans running (docs/models.md, "The map"), so at least that many of its
-// first steps, less one, are not localised. The scans without a cell are exactly those the paper model (the
+// placed); a later run from a start gets no place before the mapper has
+// localised it for kStartMinLocalisingSteps scans (docs/models.md, "The
+// map"), so at least that many of its first steps, less one, are not
+// localised. The scans without a cell are exactly those the paper model (the
 // same scan part, no place) finds no cell for.
-constexpr int kNeverPlacedBefore =
-    localisation::PlaceMapper::kMinLocalisingSteps + localisation::PlaceMapper::kConvergedSteps - 1;
+constexpr int kNeverPlacedBefore = localisation::PlaceMapper::kStartMinLocalisingSteps - 1;
 
 TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   const std::string first = Log("first.log", false), second = Log("second.log", true);
