@@ -189,7 +189,9 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
   EXPECT_GE(not_known, kNeverPlacedBefore);
   for (int c = 0; c < learned.table.CellCount(); ++c) {
     const int64_t n = learned.table.At(c).translation_mm_s.n();
-    if (n > 0 || histogram.count(c)) EXPECT_EQ(histogram[c], n) << "cell " << c;
+    if (n > 0 || histogram.count(c)) {
+      EXPECT_EQ(histogram[c], n) << "cell " << c;
+    }
   }
 
   // The tracker in the learned map: from the second run's first scan on it
