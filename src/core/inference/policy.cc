@@ -113,15 +113,14 @@ Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable tab
     return g;
   };
   gaussians_ = gaussians_of(table_);
-  coarse_ = model_->Coarse();
   // Resolve the fallback once per cell so Decide() is a table look-up. With
   // a coarse model the fallback happens among the (few) cells of the
   // coarsest model of the chain; the levels between draw from a cell with
   // at least backoff_min_samples.
-  if (coarse_) {
+  if (model_->Coarse()) {
     std::shared_ptr<const FeatureModelInterface> finer = model_;
     CellTable finer_table(0);  // the level before (the fine table: table_)
-    for (std::shared_ptr<const FeatureModelInterface> level = coarse_; level; level = level->Coarse()) {
+    for (std::shared_ptr<const FeatureModelInterface> level = model_->Coarse(); level; level = level->Coarse()) {
       CellTable level_table = CoarseTable(*finer, finer == model_ ? table_ : finer_table);
       CoarseLevel l;
       l.model = level;
@@ -142,7 +141,7 @@ std::optional<int> Policy::CellUsedFor(int cell) const {
   if (cell < 0 || cell >= table_.CellCount()) {
     throw std::out_of_range("cell " + std::to_string(cell) + " outside the model");
   }
-  if (coarse_) {
+  if (!levels_.empty()) {
     if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) return cell;
     return std::nullopt;
   }
@@ -194,7 +193,7 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
     return decision;
   }
   const int cell = DrawComponent(*decision.scan_cell);
-  if (coarse_) {
+  if (!levels_.empty()) {
     if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) {
       decision.source = PolicyDecision::Source::kCell;
       decision.used_cell = cell;

@@ -112,12 +112,11 @@ class Policy {
     std::vector<int> used;
   };
 
-  std::shared_ptr<const FeatureModelInterface> coarse_;  // null: no back-off
   CellTable table_;
   PolicyOptions options_;
   std::vector<int> used_cell_;  // per cell: seen cell used, -1 = stop (no coarse model)
   std::vector<CellGaussians> gaussians_;
-  std::vector<CoarseLevel> levels_;  // empty without a coarse model
+  std::vector<CoarseLevel> levels_;  // Coarse() chain; empty: no back-off
   std::unique_ptr<CellTrackerInterface> tracker_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
