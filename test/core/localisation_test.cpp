@@ -202,6 +202,47 @@ TEST(LocalisationTest, KldSamplingShrinksAConvergedCloud) {
   EXPECT_EQ(fixed.particles().size(), 200u);
 }
 
+// The filter keeps each particle's heading cos and sin from the sensor update
+// for the next motion update: that must move every particle as Move() does,
+// also after the resampling has reordered the cloud.
+TEST(LocalisationTest, MotionAfterASensorUpdateMovesEachParticleByItsOwnHeading) {
+  WallAhead world;
+  FilterOptions options;
+  options.recovery = false;
+  options.min_xy_mm = options.trans_noise = options.min_deg = options.rot_noise = 0.0;
+  options.drift_noise_deg_per_mm = 0.0;  // no motion noise: the motion is the increment
+  const Pose2D forward_left{100.0, 0.0, 10.0};
+  // Two particles are never resampled (n_eff >= 1 = N / 2). A = (0, 500, 0) moves to
+  // (100, 500, 10); B = (1000, 800, 90) to (1000 - sin 90 * 0, 800 + sin 90 * 100, 100) = (1000, 900, 100).
+  options.particles = 2;
+  ParticleFilter two(&world.field, options, 1);
+  two.Reset({{0.0, 500.0, 0.0}, {1000.0, 800.0, 90.0}}, false);
+  two.Correct(world.scan, {});
+  two.Predict(forward_left);
+  ASSERT_EQ(two.particles().size(), 2u);
+  EXPECT_NEAR(two.particles()[0].pose.x_mm, 100.0, 1e-9);
+  EXPECT_NEAR(two.particles()[0].pose.y_mm, 500.0, 1e-9);
+  EXPECT_NEAR(two.particles()[0].pose.theta_deg, 10.0, 1e-9);
+  EXPECT_NEAR(two.particles()[1].pose.x_mm, 1000.0, 1e-9);
+  EXPECT_NEAR(two.particles()[1].pose.y_mm, 900.0, 1e-9);
+  EXPECT_NEAR(two.particles()[1].pose.theta_deg, 100.0, 1e-9);
+  // Three: A explains the wall, B and B' = (1000, 800, 90) do not (each 0.0222 of A's weight: see
+  // KldSamplingShrinksAConvergedCloud), n_eff = 1.09 < 1.5, so the cloud is resampled and every
+  // pointer picks A: all three then move to (100, 500, 10), not by B's heading to (0, 600, 100).
+  options.particles = 3;
+  ParticleFilter three(&world.field, options, 1);
+  three.Reset({{1000.0, 800.0, 90.0}, {0.0, 500.0, 0.0}, {1000.0, 800.0, 90.0}}, false);
+  three.Correct(world.scan, {});
+  three.Predict(forward_left);
+  ASSERT_EQ(three.particles().size(), 3u);
+  for (const Particle& p : three.particles()) {
+    EXPECT_NEAR(p.pose.x_mm, 100.0, 1e-9);
+    EXPECT_NEAR(p.pose.y_mm, 500.0, 1e-9);
+    EXPECT_NEAR(p.pose.theta_deg, 10.0, 1e-9);
+  }
+  EXPECT_NEAR(three.Estimate().pose.x_mm, 100.0, 1e-9);
+}
+
 TEST(LocalisationTest, PlaceCellByHand) {
   PlaceMap map;
   map.nodes = {{0.0, 0.0, 0.0}, {1000.0, 0.0, 90.0}};

@@ -14,6 +14,48 @@ namespace {
 
 bool UsableRange(double r) { return std::isfinite(r) && r >= kMinValidRangeMm && r < kMaxRangeMm; }
 
+// The weight per histogram bin of one cloud (non-negative keys): open
+// addressing with linear probing in a table of at least twice the particles.
+// Hand-written because sorting the keys (what this replaces) cost a tenth of a
+// decision at 200 particles, the standard unordered_map allocates per bin,
+// and Debian 12's Boost (1.74) has no flat hash map yet.
+class BinTable {
+ public:
+  explicit BinTable(size_t n) {
+    size_t capacity = 16;
+    while (capacity < 2 * n) capacity *= 2;
+    shift_ = 64;
+    for (size_t c = capacity; c > 1; c /= 2) --shift_;
+    keys_.assign(capacity, -1);
+    weights_.assign(capacity, 0.0);
+  }
+  void Add(int64_t key, double weight) {
+    size_t slot = static_cast<size_t>((static_cast<uint64_t>(key) * 0x9e3779b97f4a7c15ULL) >> shift_);
+    while (keys_[slot] != key && keys_[slot] >= 0) slot = (slot + 1) & (keys_.size() - 1);
+    if (keys_[slot] < 0) keys_[slot] = key, ++bins_;
+    weights_[slot] += weight;
+  }
+  int bins() const { return bins_; }
+  // The heaviest bin's key; of equally heavy ones the smallest key.
+  int64_t Heaviest() const {
+    int64_t best_key = -1;
+    double best_w = -1.0;
+    for (size_t k = 0; k < keys_.size(); ++k) {
+      if (keys_[k] < 0) continue;
+      if (weights_[k] > best_w || (weights_[k] == best_w && keys_[k] < best_key)) {
+        best_w = weights_[k], best_key = keys_[k];
+      }
+    }
+    return best_key;
+  }
+
+ private:
+  std::vector<int64_t> keys_;  // -1: empty
+  std::vector<double> weights_;
+  int shift_ = 60;
+  int bins_ = 0;
+};
+
 }  // namespace
 
 ParticleFilter::ParticleFilter(const LikelihoodField* field, const FilterOptions& options, uint64_t seed)
@@ -47,6 +89,7 @@ void ParticleFilter::Reset(const std::vector<Pose2D>& poses, bool jitter) {
                          options_.prior_sd_deg * normal_(rng_));
     particles_[i] = Particle{p, w};
   }
+  headings_valid_ = false;
   w_slow_ = w_fast_ = 0.0;
 }
 
@@ -60,9 +103,33 @@ void ParticleFilter::Predict(const Pose2D& increment) {
   const double sd_xy = options_.min_xy_mm + options_.trans_noise * l;
   const double sd_t = options_.min_deg + options_.rot_noise * std::fabs(increment.theta_deg) +
                       options_.drift_noise_deg_per_mm * l;
-  for (Particle& p : particles_) {
-    p.pose = Move(p.pose, increment, sd_xy * normal_(rng_), sd_xy * normal_(rng_), sd_t * normal_(rng_));
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    Pose2D& p = particles_[i].pose;
+    // Drawn in the order in which GCC evaluated the arguments of the
+    // Move(p, increment, sd nx, sd ny, sd nt) this replaces (right to left),
+    // so that a run draws exactly what it drew before.
+    const double nt = sd_t * normal_(rng_), ny = sd_xy * normal_(rng_), nx = sd_xy * normal_(rng_);
+    if (!headings_valid_) {
+      p = Move(p, increment, nx, ny, nt);
+      continue;
+    }
+    // Move() with the heading's cos and sin from the last sensor update.
+    const double dx = increment.x_mm + nx, dy = increment.y_mm + ny;
+    p = {p.x_mm + cos_[i] * dx - sin_[i] * dy, p.y_mm + sin_[i] * dx + cos_[i] * dy,
+         NormalizeDeg(p.theta_deg + (increment.theta_deg + nt))};
   }
+  headings_valid_ = false;
+}
+
+void ParticleFilter::ComputeHeadings() {
+  const size_t n = particles_.size();
+  cos_.resize(n);
+  sin_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    cos_[i] = std::cos(DegToRad(particles_[i].pose.theta_deg));
+    sin_[i] = std::sin(DegToRad(particles_[i].pose.theta_deg));
+  }
+  headings_valid_ = true;
 }
 
 std::vector<ParticleFilter::BeamPoint> ParticleFilter::BeamPoints(const Scan& scan) const {
@@ -76,23 +143,28 @@ std::vector<ParticleFilter::BeamPoint> ParticleFilter::BeamPoints(const Scan& sc
   return points;
 }
 
-double ParticleFilter::LogWeight(const Pose2D& pose, const std::vector<BeamPoint>& points) const {
-  const double c = std::cos(DegToRad(pose.theta_deg)), s = std::sin(DegToRad(pose.theta_deg));
+double ParticleFilter::LogWeight(const Pose2D& pose, double cos_t, double sin_t,
+                                 const std::vector<BeamPoint>& points) const {
+  // The pose in the field's cell units, so each beam costs two products and sums.
+  const GridGeometry& g = field_->geometry();
+  const double k = field_->inverse_resolution();
+  const double c = k * cos_t, s = k * sin_t;
+  const double gx = (pose.x_mm - g.origin_x_mm) * k, gy = (pose.y_mm - g.origin_y_mm) * k;
   double sum = 0.0;
-  for (const BeamPoint& b : points) {
-    sum += field_->LogLikelihood(pose.x_mm + c * b.x - s * b.y, pose.y_mm + s * b.x + c * b.y);
-  }
+  for (const BeamPoint& b : points) sum += field_->LogLikelihoodInCells(gx + c * b.x - s * b.y, gy + s * b.x + c * b.y);
   return sum / options_.beam_temperature;
 }
 
 double ParticleFilter::ScanLogWeight(const Pose2D& pose, const Scan& scan) const {
-  return LogWeight(pose, BeamPoints(scan));
+  const double t = DegToRad(pose.theta_deg);
+  return LogWeight(pose, std::cos(t), std::sin(t), BeamPoints(scan));
 }
 
 double ParticleFilter::PoseLikelihood(const Pose2D& pose, const Scan& scan) const {
   const std::vector<BeamPoint> points = BeamPoints(scan);
   if (points.empty()) return 0.0;
-  return std::exp(LogWeight(pose, points) * options_.beam_temperature / static_cast<double>(points.size()));
+  const double t = DegToRad(pose.theta_deg);
+  return std::exp(LogWeight(pose, std::cos(t), std::sin(t), points) * options_.beam_temperature / static_cast<double>(points.size()));
 }
 
 void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors, double prior_sd_mm,
@@ -100,10 +172,11 @@ void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors
   const std::vector<BeamPoint> points = BeamPoints(scan);
   const double usable = static_cast<double>(points.size());
   if (points.empty()) return;  // nothing to weigh by
+  if (!headings_valid_) ComputeHeadings();
   std::vector<double> log_w(particles_.size());
   double max_log = -1e300, likelihood = 0.0;
   for (size_t i = 0; i < particles_.size(); ++i) {
-    log_w[i] = LogWeight(particles_[i].pose, points);
+    log_w[i] = LogWeight(particles_[i].pose, cos_[i], sin_[i], points);
     max_log = std::max(max_log, log_w[i]);
     // exp(mean log p) per beam, averaged with the prior weights.
     likelihood += particles_[i].weight * std::exp(log_w[i] * options_.beam_temperature / usable);
@@ -136,6 +209,7 @@ void ParticleFilter::Correct(const Scan& scan, const std::vector<Pose2D>& priors
 
 void ParticleFilter::Roughen(double sd_mm, double sd_deg) {
   for (Particle& p : particles_) p.pose = Jitter(p.pose, sd_mm, sd_deg);
+  headings_valid_ = false;
 }
 
 std::vector<int> ParticleFilter::LowVarianceSelect(const std::vector<double>& weights, double r) {
@@ -166,16 +240,14 @@ int ParticleFilter::KldParticles(int k, double epsilon, double z) {
 }
 
 int ParticleFilter::KldBins(const std::vector<Pose2D>& poses) const {
-  std::vector<int64_t> keys;
-  keys.reserve(poses.size());
+  BinTable bins(poses.size());
   for (const Pose2D& p : poses) {
     const int64_t i = static_cast<int64_t>(std::floor(p.x_mm / options_.kld_bin_mm)) & 0xfffff;
     const int64_t j = static_cast<int64_t>(std::floor(p.y_mm / options_.kld_bin_mm)) & 0xfffff;
     const int64_t t = static_cast<int64_t>(std::floor((NormalizeDeg(p.theta_deg) + 180.0) / options_.kld_bin_deg));
-    keys.push_back((i << 32) | (j << 12) | t);
+    bins.Add((i << 32) | (j << 12) | t, 0.0);
   }
-  std::sort(keys.begin(), keys.end());
-  return static_cast<int>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  return bins.bins();
 }
 
 Pose2D ParticleFilter::DrawPrior(const std::vector<Pose2D>& priors, double sd_mm, double sd_deg) {
@@ -192,10 +264,21 @@ void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_p
   // then keeps an evenly strided subset of the count its bins ask for.
   const size_t m = options_.min_particles > 0 ? static_cast<size_t>(options_.particles) : n;
   const std::vector<int> pick = LowVarianceSelect(w, uniform_(rng_) / static_cast<double>(m), m);
+  // Each candidate's heading unit vector: a copy of its particle's, computed for a drawn one.
   std::vector<Pose2D> candidates(m);
+  std::vector<double> cand_cos(m), cand_sin(m);
   for (size_t k = 0; k < m; ++k) {
     const bool inject = inject_probability > 0.0 && uniform_(rng_) < inject_probability;
-    candidates[k] = inject ? DrawPrior(priors, sd_mm, sd_deg) : particles_[static_cast<size_t>(pick[k])].pose;
+    if (inject) {
+      candidates[k] = DrawPrior(priors, sd_mm, sd_deg);
+      cand_cos[k] = std::cos(DegToRad(candidates[k].theta_deg));
+      cand_sin[k] = std::sin(DegToRad(candidates[k].theta_deg));
+    } else {
+      const size_t i = static_cast<size_t>(pick[k]);
+      candidates[k] = particles_[i].pose;
+      cand_cos[k] = cos_[i];
+      cand_sin[k] = sin_[i];
+    }
   }
   size_t keep = m;
   if (options_.min_particles > 0) {
@@ -203,18 +286,22 @@ void ParticleFilter::Resample(const std::vector<Pose2D>& priors, double inject_p
     keep = static_cast<size_t>(std::clamp(kld, options_.min_particles, options_.particles));
   }
   particles_.resize(keep);
+  cos_.resize(keep);
+  sin_.resize(keep);
   for (size_t k = 0; k < keep; ++k) {
     // Candidate floor((k + 1/2) m / keep): all of them when keep == m.
     const size_t c = keep == m ? k : std::min(m - 1, (2 * k + 1) * m / (2 * keep));
     particles_[k] = Particle{candidates[c], 1.0 / static_cast<double>(keep)};
+    cos_[k] = cand_cos[c];
+    sin_[k] = cand_sin[c];
   }
 }
 
 FilterEstimate ParticleFilter::Estimate() const {
-  // The mode: the heaviest histogram cell (a sorted key list: no hashing,
-  // deterministic), then its weighted mean.
+  // The mode: the heaviest histogram cell (deterministic: ties go to the
+  // smallest key), then its weighted mean.
   const size_t n = particles_.size();
-  std::vector<std::pair<int64_t, double>> cells(n);
+  BinTable cells(n);
   std::vector<int64_t> keys(n);
   for (size_t q = 0; q < n; ++q) {
     const Pose2D& p = particles_[q].pose;
@@ -222,25 +309,25 @@ FilterEstimate ParticleFilter::Estimate() const {
     const int64_t j = static_cast<int64_t>(std::floor(p.y_mm / options_.cluster_mm)) & 0xfffff;
     const int64_t k = static_cast<int64_t>(std::floor((NormalizeDeg(p.theta_deg) + 180.0) / options_.cluster_deg));
     keys[q] = (i << 28) | (j << 8) | k;
-    cells[q] = {keys[q], particles_[q].weight};
+    cells.Add(keys[q], particles_[q].weight);
   }
-  std::sort(cells.begin(), cells.end());
-  int64_t best_key = cells[0].first;
-  double best_w = -1.0;
-  for (size_t a = 0; a < cells.size();) {
-    size_t b = a;
-    double w = 0.0;
-    while (b < cells.size() && cells[b].first == cells[a].first) w += cells[b++].second;
-    if (w > best_w) best_w = w, best_key = cells[a].first;
-    a = b;
-  }
+  const int64_t best_key = cells.Heaviest();
   double mw = 0, mx = 0, my = 0, mc = 0, ms = 0;
-  // Each particle's heading as a unit vector, once (the mean needs it twice).
-  std::vector<double> cos_t(n), sin_t(n);
+  // Each particle's heading as a unit vector, once (the mean needs it twice):
+  // the sensor update's when the poses have not moved since.
+  std::vector<double> own_cos, own_sin;
+  if (!headings_valid_) {
+    own_cos.resize(n);
+    own_sin.resize(n);
+    for (size_t q = 0; q < n; ++q) {
+      own_cos[q] = std::cos(DegToRad(particles_[q].pose.theta_deg));
+      own_sin[q] = std::sin(DegToRad(particles_[q].pose.theta_deg));
+    }
+  }
+  const std::vector<double>& cos_t = headings_valid_ ? cos_ : own_cos;
+  const std::vector<double>& sin_t = headings_valid_ ? sin_ : own_sin;
   for (size_t q = 0; q < n; ++q) {
     const Particle& p = particles_[q];
-    cos_t[q] = std::cos(DegToRad(p.pose.theta_deg));
-    sin_t[q] = std::sin(DegToRad(p.pose.theta_deg));
     if (keys[q] != best_key) continue;
     mw += p.weight;
     mx += p.weight * p.pose.x_mm;

@@ -49,13 +49,18 @@ class LikelihoodField {
   // log p(d) at (x, y); log p(max_distance_mm) outside the grid.
   // Inline: the filter calls it for every particle and beam.
   float LogLikelihood(double x_mm, double y_mm) const {
-    const double fi = (x_mm - geometry_.origin_x_mm) * inverse_resolution_;
-    const double fj = (y_mm - geometry_.origin_y_mm) * inverse_resolution_;
+    return LogLikelihoodInCells((x_mm - geometry_.origin_x_mm) * inverse_resolution_,
+                                (y_mm - geometry_.origin_y_mm) * inverse_resolution_);
+  }
+  // The same at (origin_x + fi r, origin_y + fj r): in cell units, so that a
+  // caller scoring many points of one pose converts the pose once, not each point.
+  float LogLikelihoodInCells(double fi, double fj) const {
     // Truncation is floor for the non-negative values inside; false for NaN.
     if (!(fi >= 0.0 && fj >= 0.0 && fi < geometry_.width && fj < geometry_.height)) return far_log_p_;
     return log_p_[static_cast<size_t>(static_cast<int>(fj)) * static_cast<size_t>(geometry_.width) +
                   static_cast<size_t>(static_cast<int>(fi))];
   }
+  double inverse_resolution() const { return inverse_resolution_; }
   // log p(d) of a distance, for tests and the far value.
   double LogLikelihoodOfDistance(double d_mm) const;
 

@@ -139,7 +139,10 @@ class ParticleFilter {
     double x, y;
   };
   std::vector<BeamPoint> BeamPoints(const Scan& scan) const;
-  double LogWeight(const Pose2D& pose, const std::vector<BeamPoint>& points) const;
+  // c, s: cos and sin of the pose's heading.
+  double LogWeight(const Pose2D& pose, double c, double s, const std::vector<BeamPoint>& points) const;
+  // Fills cos_ and sin_ for the current particles.
+  void ComputeHeadings();
   Pose2D DrawPrior(const std::vector<Pose2D>& priors, double sd_mm, double sd_deg);
 
   const LikelihoodField* field_;
@@ -148,6 +151,11 @@ class ParticleFilter {
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::vector<Particle> particles_;
+  // The particles' heading unit vectors, valid (headings_valid_) from a
+  // sensor update until the poses move: the weights, the resampling, the
+  // estimate and the next motion update share one cos and sin per particle.
+  std::vector<double> cos_, sin_;
+  bool headings_valid_ = false;
   std::vector<int> beams_;
   std::vector<double> beam_cos_, beam_sin_;
   double laser_x_mm_ = 0.0;

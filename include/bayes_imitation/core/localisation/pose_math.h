@@ -14,6 +14,9 @@ constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 
 // An angle in (-180, 180] degrees.
 inline double NormalizeDeg(double deg) {
+  // Most angles are in range already: the same value without the fmod,
+  // which was a tenth of a particle filter step.
+  if (deg > -180.0 && deg <= 180.0) return deg;
   double a = std::fmod(deg, 360.0);
   if (a <= -180.0) a += 360.0;
   if (a > 180.0) a -= 360.0;
