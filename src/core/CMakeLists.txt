@@ -39,6 +39,7 @@ add_library(bayes_imitation_core SHARED
   learning/welford.cc
   # inference/: the policy: a decision from a scan and a model
   inference/policy.cc
+  inference/backoff_chain.cc
   # explain/: why a decision was taken, where teachers disagree
   explain/conflict.cc
   explain/explain.cc

@@ -6,11 +6,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bayes_imitation/core/explain/conflict.h"
 #include "bayes_imitation/core/explain/explain.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/inference/backoff_chain.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/provenance.h"
 #include "bayes_imitation/core/io/scan_log.h"
@@ -171,33 +173,26 @@ int Explain(const ParsedArgs& args) {
   }
   std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
-  if (model.features().Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
-    // Back-off: the robot draws from the merge of the coarse cell's fine
-    // cells, level by level down the chain (Coarse(), Coarse()->Coarse(),
-    // ...) until a level's cell has enough samples or the chain ends.
-    std::shared_ptr<const FeatureModelInterface> finer = model.shared_features();
-    CellTable table = model.table;
-    int level_cell = cell;
-    for (int level = 1;; ++level) {
-      const std::shared_ptr<const FeatureModelInterface> coarse = finer->Coarse();
-      table = CoarseTable(*finer, table);
-      level_cell = finer->CoarseCell(level_cell);
-      const CellStats& c = table.At(level_cell);
-      const bool last = !coarse->Coarse();
-      if (!last && c.translation_mm_s.n() < defaults.backoff_min_samples) {
-        std::printf("fewer than %d sample(s) in back-off level %d too (cell %d, %s)\n", defaults.backoff_min_samples,
-                    level, level_cell, coarse->DescribeCell(level_cell).c_str());
-        finer = coarse;
-        continue;
-      }
-      std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
-                  "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
-                  defaults.backoff_min_samples, level_cell, coarse->DescribeCell(level_cell).c_str(),
-                  static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
-                  std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
-                  std::sqrt(c.rotation_deg_s.Variance()));
-      break;
+  // Back-off: the robot draws from the merge of the coarse cell's fine
+  // cells, level by level down the chain until a level's cell has enough
+  // samples or the chain ends: the policy's own walk (ResolveBackOff).
+  const std::vector<BackOffLevel> chain = BackOffChain(model.shared_features(), model.table);
+  std::vector<BackOffStep> passed;
+  const BackOffStep at =
+      ResolveBackOff(model.features(), model.table, chain, cell, defaults.backoff_min_samples, &passed);
+  if (at.level > 0) {
+    for (const BackOffStep& thin : passed) {
+      std::printf("fewer than %d sample(s) in back-off level %d too (cell %d, %s)\n", defaults.backoff_min_samples,
+                  thin.level, thin.cell, chain[static_cast<size_t>(thin.level - 1)].model->DescribeCell(thin.cell).c_str());
     }
+    const BackOffLevel& level = chain[static_cast<size_t>(at.level - 1)];
+    const CellStats& c = level.table.At(at.cell);
+    std::printf("fewer than %d sample(s): the robot backs off to coarse cell %d (%s), the merge of its fine cells: "
+                "n %lld; translation %.1f mm/s (sd %.1f); rotation %.1f deg/s (sd %.1f)\n",
+                defaults.backoff_min_samples, at.cell, level.model->DescribeCell(at.cell).c_str(),
+                static_cast<long long>(c.translation_mm_s.n()), c.translation_mm_s.mean(),
+                std::sqrt(c.translation_mm_s.Variance()), c.rotation_deg_s.mean(),
+                std::sqrt(c.rotation_deg_s.Variance()));
   } else if (model.table.At(cell).translation_mm_s.n() == 0) {
     // What the robot does there instead: the nearest seen cell's Gaussians.
     const Policy policy(model.shared_features(), model.table, PolicyOptions());

@@ -14,6 +14,7 @@
 #include "bayes_imitation/core/learning/learn_from_source.h"
 #include "bayes_imitation/core/learning/learner.h"
 #include "bayes_imitation/core/features/paper_feature_model.h"
+#include "bayes_imitation/core/inference/backoff_chain.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "core_test_util.h"
@@ -285,6 +286,47 @@ TEST(BackOffTest, AThinMiddleLevelBacksOffToTheTop) {
   // all the policy stops.
   Policy empty(std::make_shared<ChainModel>(), CellTable(4), PolicyOptions());
   EXPECT_EQ(empty.Decide(KeyScan(1)).source, PolicyDecision::Source::kStopUnseenCell);
+}
+
+// The shared walk (policy and explain): the chain's tables by hand and which
+// level each key resolves to, with the thin levels walked past.
+TEST(BackOffTest, TheChainAndItsWalkByHand) {
+  const auto model = std::make_shared<ChainModel>();
+  const std::vector<BackOffLevel> chain = BackOffChain(model, ChainTable());
+  ASSERT_EQ(chain.size(), 2u);
+  EXPECT_EQ(chain[0].model->Name(), "middle2");
+  EXPECT_EQ(chain[1].model->Name(), "top1");
+  // Middle cell 0 = fine 0 + 1 (one sample), middle 1 = fine 2 + 3 (three); top 0 = all four.
+  EXPECT_EQ(chain[0].table.At(0).translation_mm_s.n(), 1);
+  EXPECT_EQ(chain[0].table.At(1).translation_mm_s.n(), 3);
+  EXPECT_EQ(chain[1].table.At(0).translation_mm_s.n(), 4);
+  EXPECT_DOUBLE_EQ(chain[1].table.At(0).translation_mm_s.mean(), 250.0);
+  std::vector<BackOffStep> passed;
+  // At least 2: key 2 (3 samples) is its own cell; key 3 (0) backs off to middle 1 (3);
+  // key 0 (1) passes middle 0 (1, thin) and ends at the top cell.
+  BackOffStep at = ResolveBackOff(*model, ChainTable(), chain, 2, 2, &passed);
+  EXPECT_EQ(at.level, 0);
+  EXPECT_EQ(at.cell, 2);
+  at = ResolveBackOff(*model, ChainTable(), chain, 3, 2, &passed);
+  EXPECT_EQ(at.level, 1);
+  EXPECT_EQ(at.cell, 1);
+  EXPECT_TRUE(passed.empty());
+  at = ResolveBackOff(*model, ChainTable(), chain, 0, 2, &passed);
+  EXPECT_EQ(at.level, 2);
+  EXPECT_EQ(at.cell, 0);
+  ASSERT_EQ(passed.size(), 1u);
+  EXPECT_EQ(passed[0].level, 1);
+  EXPECT_EQ(passed[0].cell, 0);
+  // The last level is where the walk ends, seen or not (the caller's fallback decides there).
+  passed.clear();
+  at = ResolveBackOff(*model, CellTable(4), BackOffChain(model, CellTable(4)), 1, 1, &passed);
+  EXPECT_EQ(at.level, 2);
+  EXPECT_EQ(passed.size(), 1u);
+  // A model without a coarse model has no chain: every cell is its own.
+  EXPECT_TRUE(BackOffChain(std::make_shared<TopModel>(), CellTable(1)).empty());
+  at = ResolveBackOff(TopModel(), CellTable(1), {}, 0, 5);
+  EXPECT_EQ(at.level, 0);
+  EXPECT_EQ(at.cell, 0);
 }
 
 TEST(BackOffTest, RejectsMinSamplesBelowOne) {

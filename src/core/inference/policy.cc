@@ -117,20 +117,10 @@ Policy::Policy(std::shared_ptr<const FeatureModelInterface> model, CellTable tab
   // a coarse model the fallback happens among the (few) cells of the
   // coarsest model of the chain; the levels between draw from a cell with
   // at least backoff_min_samples.
-  if (model_->Coarse()) {
-    std::shared_ptr<const FeatureModelInterface> finer = model_;
-    CellTable finer_table(0);  // the level before (the fine table: table_)
-    for (std::shared_ptr<const FeatureModelInterface> level = model_->Coarse(); level; level = level->Coarse()) {
-      CellTable level_table = CoarseTable(*finer, finer == model_ ? table_ : finer_table);
-      CoarseLevel l;
-      l.model = level;
-      l.gaussians = gaussians_of(level_table);
-      for (int c = 0; c < level_table.CellCount(); ++c) l.samples.push_back(level_table.At(c).translation_mm_s.n());
-      if (!level->Coarse()) l.used = ResolveFallback(*level, level_table, options_.fallback);
-      levels_.push_back(std::move(l));
-      finer = level;
-      finer_table = std::move(level_table);
-    }
+  chain_ = BackOffChain(model_, table_);
+  if (!chain_.empty()) {
+    for (const BackOffLevel& level : chain_) level_gaussians_.push_back(gaussians_of(level.table));
+    last_level_used_ = ResolveFallback(*chain_.back().model, chain_.back().table, options_.fallback);
   } else {
     used_cell_ = ResolveFallback(*model_, table_, options_.fallback);
   }
@@ -141,7 +131,7 @@ std::optional<int> Policy::CellUsedFor(int cell) const {
   if (cell < 0 || cell >= table_.CellCount()) {
     throw std::out_of_range("cell " + std::to_string(cell) + " outside the model");
   }
-  if (!levels_.empty()) {
+  if (!chain_.empty()) {
     if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) return cell;
     return std::nullopt;
   }
@@ -193,35 +183,29 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
     return decision;
   }
   const int cell = DrawComponent(*decision.scan_cell);
-  if (!levels_.empty()) {
-    if (table_.At(cell).translation_mm_s.n() >= options_.backoff_min_samples) {
+  if (!chain_.empty()) {
+    const BackOffStep at = ResolveBackOff(*model_, table_, chain_, cell, options_.backoff_min_samples);
+    if (at.level == 0) {
       decision.source = PolicyDecision::Source::kCell;
       decision.used_cell = cell;
       return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
     }
-    int level_cell = cell;
-    const FeatureModelInterface* finer = model_.get();
-    for (size_t k = 0; k < levels_.size(); ++k) {
-      const CoarseLevel& level = levels_[k];
-      level_cell = finer->CoarseCell(level_cell);
-      finer = level.model.get();
-      decision.backoff_level = static_cast<int>(k) + 1;
-      if (k + 1 < levels_.size()) {
-        if (level.samples[static_cast<size_t>(level_cell)] < options_.backoff_min_samples) continue;
-        decision.source = PolicyDecision::Source::kBackOff;
-        decision.used_coarse_cell = level_cell;
-        return Draw(decision, level.gaussians[static_cast<size_t>(level_cell)]);
-      }
-      const int used = level.used[static_cast<size_t>(level_cell)];
-      if (used < 0) {
-        decision.source = PolicyDecision::Source::kStopUnseenCell;
-        return decision;
-      }
-      decision.source = used == level_cell ? PolicyDecision::Source::kBackOff : PolicyDecision::Source::kNearestCell;
-      decision.used_coarse_cell = used;
-      return Draw(decision, level.gaussians[static_cast<size_t>(used)]);
+    decision.backoff_level = at.level;
+    const std::vector<CellGaussians>& level_gaussians = level_gaussians_[static_cast<size_t>(at.level - 1)];
+    if (static_cast<size_t>(at.level) < chain_.size()) {  // a level between with enough samples
+      decision.source = PolicyDecision::Source::kBackOff;
+      decision.used_coarse_cell = at.cell;
+      return Draw(decision, level_gaussians[static_cast<size_t>(at.cell)]);
     }
-    return decision;  // not reached: the chain has a last level
+    // The last level: its cell, or the fallback among its cells.
+    const int used = last_level_used_[static_cast<size_t>(at.cell)];
+    if (used < 0) {
+      decision.source = PolicyDecision::Source::kStopUnseenCell;
+      return decision;
+    }
+    decision.source = used == at.cell ? PolicyDecision::Source::kBackOff : PolicyDecision::Source::kNearestCell;
+    decision.used_coarse_cell = used;
+    return Draw(decision, level_gaussians[static_cast<size_t>(used)]);
   }
   const int used = used_cell_[static_cast<size_t>(cell)];
   if (used < 0) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bayes_imitation/core/inference/backoff_chain.h"
 #include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/features/pose.h"
@@ -103,20 +104,14 @@ class Policy {
   PolicyDecision Draw(PolicyDecision decision, const CellGaussians& g);
 
   std::shared_ptr<const FeatureModelInterface> model_;
-  // One level of the back-off chain: Coarse(), Coarse()->Coarse(), ...
-  struct CoarseLevel {
-    std::shared_ptr<const FeatureModelInterface> model;
-    std::vector<int64_t> samples;  // per cell
-    std::vector<CellGaussians> gaussians;
-    // The last level only: per cell the seen cell used, -1 = stop.
-    std::vector<int> used;
-  };
 
   CellTable table_;
   PolicyOptions options_;
   std::vector<int> used_cell_;  // per cell: seen cell used, -1 = stop (no coarse model)
   std::vector<CellGaussians> gaussians_;
-  std::vector<CoarseLevel> levels_;  // Coarse() chain; empty: no back-off
+  std::vector<BackOffLevel> chain_;  // Coarse() chain; empty: no back-off
+  std::vector<std::vector<CellGaussians>> level_gaussians_;  // per level of chain_
+  std::vector<int> last_level_used_;  // the chain's last level: per cell the seen cell used, -1 = stop
   std::unique_ptr<CellTrackerInterface> tracker_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
