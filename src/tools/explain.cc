@@ -138,7 +138,7 @@ int Explain(const ParsedArgs& args) {
     // CPT: place and the models built on it) gets them as the runtime does:
     // its tracker, seeded as a policy of seed 0, over every record up to K.
     const std::unique_ptr<CellTrackerInterface> tracker =
-        model.features().NewFeatureLearner() ? model.features().NewTracker(model.table, 0) : nullptr;
+        model.features().HasFeatureLearner() ? model.features().NewTracker(model.table, 0) : nullptr;
     std::optional<int> tracked_cell;
     bool found = false;
     while (reader.Next(&record)) {

@@ -3,6 +3,7 @@
 // names and double registrations.
 #include "bayes_imitation/core/features/feature_model_registry.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,19 @@ TEST(FeatureModelRegistryTest, EveryModelOfTheDocsIsRegisteredInOrder) {
     EXPECT_EQ(model->CellCount(), expected[i].second);
     // Only the paper's own cells are its cone grid; the refining models reach it through Coarse().
     EXPECT_EQ(model->ConeView() != nullptr, expected[i].first == "paper");
+  }
+}
+
+TEST(FeatureModelRegistryTest, HasFeatureLearnerSaysWhatNewFeatureLearnerDoes) {
+  // docs/models.md: the models that learn a map beside the CPT (place and those built on it, trail) or
+  // keep a per-run frame while learning (config_side's walls' frame) have a learning pass in order.
+  const std::vector<std::string> in_order = {"place", "config_side", "place_side", "config_place", "trail"};
+  for (const FeatureModelRegistration* r : FeatureModelRegistry::Instance().All()) {
+    SCOPED_TRACE(r->name);
+    const auto model = r->create();
+    const bool expected = std::find(in_order.begin(), in_order.end(), r->name) != in_order.end();
+    EXPECT_EQ(model->HasFeatureLearner(), expected);
+    EXPECT_EQ(model->NewFeatureLearner() != nullptr, expected);
   }
 }
 

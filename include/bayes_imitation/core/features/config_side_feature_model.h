@@ -65,6 +65,7 @@ class ConfigSideFeatureModel : public FeatureModelInterface {
 
   std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const override;
   std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const override;
+  bool HasFeatureLearner() const override { return true; }
   std::vector<FeatureModelParameter> Parameters() const override;
 
  private:

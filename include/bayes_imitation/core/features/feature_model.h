@@ -96,6 +96,11 @@ class FeatureModelInterface {
   // A learning pass over taught steps, in order; nullptr (the default) when
   // the cell of a taught step is Cell(scan, context).
   virtual std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const { return nullptr; }
+  // Whether NewFeatureLearner() returns a learner, without building one (a
+  // learner may copy a learned map): a model whose cells need the steps in
+  // order. A model that overrides NewFeatureLearner overrides this too
+  // (feature_model_registry_test checks every registered model).
+  virtual bool HasFeatureLearner() const { return false; }
   // What the model learned beside the CPT, as text for the model file; ""
   // (the default) when nothing.
   virtual std::string LearnedText() const { return ""; }

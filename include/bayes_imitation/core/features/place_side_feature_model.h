@@ -61,6 +61,7 @@ class PlaceSideFeatureModel : public FeatureModelInterface {
   std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const override;
   std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table, uint64_t seed) const override;
   std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const override;
+  bool HasFeatureLearner() const override { return true; }
   std::string LearnedText() const override { return place_->LearnedText(); }
   std::shared_ptr<const FeatureModelInterface> WithLearnedText(const std::string& text) const override;
   std::vector<FeatureModelParameter> Parameters() const override;
