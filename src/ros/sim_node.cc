@@ -138,8 +138,7 @@ bool SimNode::OnReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& 
   return true;
 }
 
-void SimNode::PublishScan() {
-  const Scan scan = *sim_->LatestScan();
+void SimNode::PublishScan(const Scan& scan) {
   const LaserParams& laser = world_.robot.laser;
   scan_pub_.publish(LaserScanFromScan(scan, start_stamp_ + ros::Duration(scan.time_s), laser.frame,
                                       laser.min_range_mm, laser.max_range_mm, laser.rate_hz));
@@ -212,10 +211,7 @@ void SimNode::Run() {
       clock_pub_.publish(clock);
     }
     if (sim_->steps() % steps_per_odom_ == 0) PublishOdometry();
-    if (sim_->scan_count() > published_scans_) {
-      published_scans_ = sim_->scan_count();
-      PublishScan();
-    }
+    if (const std::optional<Scan> scan = scan_feed_.Next(*sim_)) PublishScan(*scan);
     PublishBumps();
     if (pacer) pacer->WaitUntil(sim_->time_s());
   }

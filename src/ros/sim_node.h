@@ -14,6 +14,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "bayes_imitation/sim/pacer.h"
+#include "bayes_imitation/sim/scan_feed.h"
 #include "bayes_imitation/sim/simulator.h"
 
 namespace bayes_imitation {
@@ -56,7 +57,7 @@ class SimNode {
   bool LiftAndReplace(const Pose2D& pose, std::string* message);
 
   ros::Time Stamp() const;
-  void PublishScan();
+  void PublishScan(const Scan& scan);
   void PublishOdometry();
   void PublishBumps();
 
@@ -68,7 +69,7 @@ class SimNode {
   ros::Time start_stamp_;
   double last_cmd_time_s_ = -1e9;
   bool moving_by_cmd_ = false;
-  int64_t published_scans_ = 0;
+  sim::ScanFeed scan_feed_;  // each new scan once, one per stamp
   size_t published_bumps_ = 0;
   bool last_bumped_ = false;
   std::mt19937_64 start_rng_;  // varied starts for reset to a start region

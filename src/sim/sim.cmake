@@ -5,6 +5,7 @@ add_library(bayes_imitation_sim
   ${PROJECT_SOURCE_DIR}/src/sim/diff_drive.cc
   ${PROJECT_SOURCE_DIR}/src/sim/laser.cc
   ${PROJECT_SOURCE_DIR}/src/sim/pacer.cc
+  ${PROJECT_SOURCE_DIR}/src/sim/scan_feed.cc
   ${PROJECT_SOURCE_DIR}/src/sim/simulator.cc
   ${PROJECT_SOURCE_DIR}/src/sim/urdf_mount.cc
   ${PROJECT_SOURCE_DIR}/src/sim/velocity_script.cc

@@ -1,4 +1,5 @@
 #include "bayes_imitation/sim/simulator.h"
+#include "bayes_imitation/sim/scan_feed.h"
 
 #include <cmath>
 #include <cstring>
@@ -218,6 +219,46 @@ TEST(SimulatorTest, PlacementTakesTheNextScanAtTheNewPose) {
   EXPECT_FALSE(sim.PlaceRobot(Pose2D{50, 1000, 0}));
   EXPECT_EQ(sim.scan_count(), before + 1);
   EXPECT_NEAR(sim.LatestScan()->ranges_mm[80], 1900, 1.0);
+}
+
+// sim_node's loop (callbacks, a step, then the scan topic): a placement
+// right after a step that took a scheduled scan is stamped with that scan's
+// time; the topic must not get a second scan with that stamp. The box world
+// steps 10 ms, the laser scans at 10 Hz: scheduled scans at 0.1, 0.2, ... s.
+TEST(SimulatorTest, TheScanFeedGivesEachScanOnceAndOneScanPerStamp) {
+  Simulator sim(BoxWorld(), SimOptions());
+  ScanFeed feed;
+  std::vector<double> stamps, forward_mm;
+  const auto tick = [&]() {  // one iteration of sim_node's loop after its callbacks
+    sim.Step();
+    if (const std::optional<Scan> scan = feed.Next(sim)) {
+      stamps.push_back(scan->time_s);
+      forward_mm.push_back(scan->ranges_mm[80]);
+    }
+  };
+  for (int i = 0; i < 10; ++i) tick();  // the first scan (0 s), then the scheduled one at 0.1 s
+  ASSERT_EQ(stamps.size(), 2u);
+  EXPECT_NEAR(stamps[1], 0.1, 1e-9);
+  // set_pose in the next iteration's callbacks: the placement scan is stamped 0.1 s too.
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{1000, 800, 90}));
+  EXPECT_NEAR(sim.LatestScan()->time_s, 0.1, 1e-9);
+  tick();
+  EXPECT_EQ(stamps.size(), 2u);  // left out: its stamp is out already
+  // A placement between two scheduled scans (at 0.12 s) gets its own stamp
+  // and shows the placed robot: forward 3000 - 900 = 2100 mm (see above);
+  // from the start (2000, 1500, 0) it was 1900 mm.
+  EXPECT_NEAR(forward_mm[1], 1900, 1.0);
+  tick();
+  ASSERT_TRUE(sim.PlaceRobot(Pose2D{1000, 800, 90}));
+  tick();
+  ASSERT_EQ(stamps.size(), 3u);
+  EXPECT_NEAR(stamps[2], 0.12, 1e-9);
+  EXPECT_NEAR(forward_mm[2], 2100, 1.0);
+  for (int i = 0; i < 7; ++i) tick();  // to 0.2 s: the next scheduled scan
+  ASSERT_EQ(stamps.size(), 4u);
+  EXPECT_NEAR(stamps[3], 0.2, 1e-9);
+  // No step between two calls: nothing new.
+  EXPECT_FALSE(feed.Next(sim));
 }
 
 TEST(SimulatorTest, SampledStartsAreFreeInsideTheRegionAndNotFacingAWall) {
