@@ -24,6 +24,8 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
+# Header-only Boost.Random: the particle filter's ziggurat normal draws.
+find_package(Boost REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(box2d REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -39,7 +41,7 @@ catkin_package(
             bayes_imitation_urg bayes_imitation_arcos
   CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_runtime nav_msgs rosbag roscpp sensor_msgs std_msgs
                  std_srvs tf2 tf2_ros visualization_msgs
-  DEPENDS EIGEN3 YAML_CPP
+  DEPENDS EIGEN3 YAML_CPP Boost
 )
 
 # One library per module; dependencies point one way: core <- hal <- sim <- experiments,

@@ -25,6 +25,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>boost</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>box2d</depend>

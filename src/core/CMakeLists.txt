@@ -1,6 +1,7 @@
 # bayes_imitation_core: features, CPT, policy, logs, model files, one folder per
 # concern (src/core/X/ beside include/bayes_imitation/core/X/).
-# C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
+# C++17 standard library, Eigen, yaml-cpp and header-only Boost.Random only: no
+# catkin include or library.
 # SHARED, never static: the feature models register themselves from static
 # initialisers, which a static archive would drop with the unreferenced objects.
 add_library(bayes_imitation_core SHARED
@@ -59,7 +60,7 @@ add_library(bayes_imitation_core SHARED
   runtime/velocity_limiter.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp Boost::headers)
 
 install(TARGETS bayes_imitation_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -105,10 +105,7 @@ void ParticleFilter::Predict(const Pose2D& increment) {
                       options_.drift_noise_deg_per_mm * l;
   for (size_t i = 0; i < particles_.size(); ++i) {
     Pose2D& p = particles_[i].pose;
-    // Drawn in the order in which GCC evaluated the arguments of the
-    // Move(p, increment, sd nx, sd ny, sd nt) this replaces (right to left),
-    // so that a run draws exactly what it drew before.
-    const double nt = sd_t * normal_(rng_), ny = sd_xy * normal_(rng_), nx = sd_xy * normal_(rng_);
+    const double nx = sd_xy * normal_(rng_), ny = sd_xy * normal_(rng_), nt = sd_t * normal_(rng_);
     if (!headings_valid_) {
       p = Move(p, increment, nx, ny, nt);
       continue;

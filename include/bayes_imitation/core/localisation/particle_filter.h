@@ -5,6 +5,8 @@
 #include <random>
 #include <vector>
 
+#include <boost/random/normal_distribution.hpp>
+
 #include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/localisation/likelihood_field.h"
@@ -148,7 +150,11 @@ class ParticleFilter {
   const LikelihoodField* field_;
   FilterOptions options_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  // Boost's ziggurat (Marsaglia and Tsang 2000): the same N(0, 1) as the
+  // standard library's polar method at a fraction of its cost (the motion
+  // update's three draws per particle were a third of a decision at 200
+  // particles); other draws than before, so a run is not bit-identical.
+  boost::random::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::vector<Particle> particles_;
   // The particles' heading unit vectors, valid (headings_valid_) from a
