@@ -217,7 +217,8 @@ class TeachingSession {
       record.scan.time_s = record.time_s;
       log_->Write(record);
     }
-    if (!learner_.Add(record, step.context)) ++stats_.skipped_no_cell;
+    learner_.Add(record, step.context);
+    stats_.skipped_no_cell = learner_.skipped_no_cell();  // less the steps placed late
     learner_.ObserveTruth(true_pose_);  // the simulator knows where the taught frame lies in the world
     ++stats_.operator_samples;
     stats_.operator_s = stats_.operator_samples / world_.robot.laser.rate_hz;

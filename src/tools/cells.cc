@@ -1,8 +1,10 @@
 // cells: prints the Distance, Angle and cell of every record of a scan log.
+#include <deque>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/learning/learn_from_source.h"
@@ -66,6 +68,10 @@ class RecordCells {
     // The cell the record is learned into (for a mixture: its component).
     return LearningCell(*model_, learner_.get(), record.scan, context, {record.trans_mm_s, record.rot_deg_s});
   }
+  // The cells the learning pass gave earlier records late (steps back from the last one).
+  std::vector<FeatureLearnerInterface::LateCell> TakeLateCells() {
+    return learner_ ? learner_->TakeLateCells() : std::vector<FeatureLearnerInterface::LateCell>();
+  }
   // Why the last record had no cell.
   bool PlaceUnknown() const {
     return tracker_ ? tracker_->PlaceUnknown() : learner_ && learner_->PlaceUnknown();
@@ -89,23 +95,47 @@ int Cells(const ParsedArgs& args) {
   if (csv) std::cout << "scan_id,distance,angle,cell\n";
   ScanLogRecord record;
   LogContext context;  // previous action, run time, odometry (docs/models.md)
+  // A record's line waits while its place is not known: the learning pass
+  // may give it its cell late (as learn does), within far fewer records than kHeld.
+  struct Row {
+    int64_t scan_id;
+    std::optional<int> cell;
+    bool place_unknown, late;
+  };
+  constexpr size_t kHeld = 1000;
+  std::deque<Row> rows;
+  int64_t next_row = 0;  // the index of rows.front() among all rows
+  const auto print = [&](const Row& row) {
+    const int distance = PaperDistanceOf(*model, row.cell);
+    const int angle = PaperAngleOf(*model, row.cell);
+    if (csv) {
+      std::cout << row.scan_id << "," << distance << "," << angle << "," << row.cell.value_or(-1) << "\n";
+    } else if (row.cell) {
+      std::cout << "scan " << row.scan_id << ": cell " << *row.cell << "  " << model->DescribeCell(*row.cell)
+                << (row.late ? " (placed late)" : "") << "\n";
+    } else if (row.place_unknown) {
+      std::cout << "scan " << row.scan_id << ": no cell (place not known yet)\n";
+    } else {
+      std::cout << "scan " << row.scan_id << ": no cell (fewer than half of the readings valid)\n";
+    }
+  };
   while (reader.Next(&record)) {
     const std::optional<int> cell = cells.Next(record, context.Next(record));
-    const int distance = PaperDistanceOf(*model, cell);
-    const int angle = PaperAngleOf(*model, cell);
-    if (csv) {
-      std::cout << record.scan_id << "," << distance << "," << angle << "," << cell.value_or(-1)
-                << "\n";
-    } else if (cell) {
-      std::cout << "scan " << record.scan_id << ": cell " << *cell << "  "
-                << model->DescribeCell(*cell) << "\n";
-    } else if (cells.PlaceUnknown()) {
-      std::cout << "scan " << record.scan_id << ": no cell (place not known yet)\n";
-    } else {
-      std::cout << "scan " << record.scan_id
-                << ": no cell (fewer than half of the readings valid)\n";
+    rows.push_back({record.scan_id, cell, !cell && cells.PlaceUnknown(), false});
+    const int64_t last = next_row + static_cast<int64_t>(rows.size()) - 1;
+    for (const FeatureLearnerInterface::LateCell& late : cells.TakeLateCells()) {
+      const int64_t k = last - late.steps_back - next_row;
+      if (k < 0 || k >= static_cast<int64_t>(rows.size())) continue;
+      Row& row = rows[static_cast<size_t>(k)];
+      if (row.place_unknown) row = {row.scan_id, late.cell, false, true};
+    }
+    while (!rows.empty() && (!rows.front().place_unknown || rows.size() > kHeld)) {
+      print(rows.front());
+      rows.pop_front();
+      ++next_row;
     }
   }
+  for (const Row& row : rows) print(row);
   for (const std::string& message : reader.bad_record_messages()) {
     std::cerr << "cells: skipped bad record: " << message << "\n";
   }

@@ -4,6 +4,7 @@
 // built from scans of a box world ray-cast here.
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -375,6 +376,67 @@ TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) 
     EXPECT_NEAR(NormalizeDeg(world.theta_deg - truth.theta_deg), 0.0, 3.0) << k;
   }
   EXPECT_GE(placed, 25);  // placed from the 20th step at the earliest (10 steps, then held 10)
+}
+
+// A taught run that the mapper cannot place at once (a second run whose
+// odometry starts at zero elsewhere) keeps its first steps: once the run is
+// placed they are learned late, keyed by the place carried back along the
+// odometry. Checked against an independent key: each step's cell from its
+// true pose in the taught frame (run 1's odometry starts at its start pose).
+TEST(LocalisationTest, AStepLearnedBeforeItsRunWasPlacedGetsItsCellLate) {
+  SessionLearner learner(Model::Named("place"), "test", SessionTotals::kRecordOrder);
+  // Run 2 starts 200 mm north, 15 deg off run 1 (inside its nodes' heading bin -20..20).
+  const Pose2D start1{500.0, 500.0, 0.0}, start2{500.0, 700.0, 15.0};
+  std::vector<std::pair<Pose2D, Scan>> run2;  // truth, scan
+  int64_t id = 0;
+  double t = 0.0;
+  const auto teach = [&](const Pose2D& truth, const Pose2D& odometry, double run_time_s) {
+    ScanLogRecord record;
+    record.scan_id = ++id;
+    record.time_s = t;
+    t += 0.1;
+    record.run_time_s = run_time_s;
+    record.trans_mm_s = 300.0;
+    record.robot_global = odometry;
+    record.scan = CastScan(truth, 100.0);
+    StepContext context;
+    context.odometry = odometry;
+    context.run_time_s = run_time_s;
+    learner.Add(record, context);
+    return record.scan;
+  };
+  for (int k = 0; k <= 100; ++k) {
+    const Pose2D truth{500.0 + 30.0 * k, 500.0, 0.0};
+    teach(truth, Between(start1, truth), 0.1 * k);
+  }
+  const CellTable run1 = learner.table();
+  t += 5.0;  // a gap: a new segment and a new run
+  for (int k = 0; k < 60; ++k) {
+    const Pose2D truth = Compose(start2, Pose2D{15.0 * k, 0.0, 0.0});
+    run2.push_back({truth, teach(truth, Between(start2, truth), 0.1 * k)});
+  }
+  const Model model = learner.Snapshot();
+  ASSERT_EQ(model.inputs.size(), 1u);
+  // Every step of run 2 has a clean scan: none is left without a cell.
+  EXPECT_EQ(model.inputs[0].skipped_no_cell, 0);
+  EXPECT_EQ(model.inputs[0].skipped_not_localised, 0);
+  int64_t samples = 0;
+  for (int c = 0; c < model.table.CellCount(); ++c) samples += model.table.At(c).translation_mm_s.n();
+  EXPECT_EQ(samples, 161);
+  // What run 2 added, against its scans and true headings: per paper cell
+  // as many samples as its scans have (each waiting step learned with its
+  // own scan), all in the relative heading bin -20..20 (its 15 deg against
+  // run 1's nodes at 0 deg, 0 against its own).
+  const PaperFeatureModel paper;
+  std::map<int, int64_t> expected, added;
+  for (const auto& [truth, scan] : run2) ++expected[*paper.Cell(scan)];
+  for (int c = 0; c < model.table.CellCount(); ++c) {
+    const int64_t n = model.table.At(c).translation_mm_s.n() - run1.At(c).translation_mm_s.n();
+    if (n == 0) continue;
+    added[c / PlaceFeatureModel::kPlaceBins] += n;
+    EXPECT_EQ(c % PlaceFeatureModel::kHeadings, 2) << "cell " << c;
+  }
+  EXPECT_EQ(added, expected);
 }
 
 TEST(LocalisationTest, NodeNearByHand) {

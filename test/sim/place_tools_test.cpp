@@ -30,11 +30,12 @@ class PlaceToolsTest : public ::testing::Test {
   // A log of the demonstration script: from q0 (the first run, 20 s) or from
   // the varied start region (a second run; it bumps after a few seconds,
   // which ends the log), optionally with beam dropouts.
-  std::string Log(const std::string& name, bool varied, double dropout = 0.0) {
+  std::string Log(const std::string& name, bool varied, double dropout = 0.0, double varied_s = 10.0) {
     const std::string path = dir_.File(name);
     std::string command = std::string(SIMULATE_BIN) + " --world scenario1 --script " + kSource +
                           "/worlds/scripts/scenario1_demo.txt --odometry-origin start --log " + path;
-    command += varied ? " --seconds 10 --start-region around_q0 --seed 3" : " --seconds 20";
+    command += varied ? " --seconds " + std::to_string(varied_s) + " --start-region around_q0 --seed 3"
+                      : " --seconds 20";
     if (dropout > 0) command += " --dropout " + std::to_string(dropout);
     const testing_util::ShellRun run = Run(command);
     EXPECT_EQ(run.status, 0) << run.out << run.err;
@@ -44,11 +45,13 @@ class PlaceToolsTest : public ::testing::Test {
   testing_util::TempDir dir_;
 };
 
-// learn counts a localising model's steps before it knew the place apart
+// learn counts a localising model's steps that never got a place apart
 // from scans with too few readings. The first run makes the map (every step
 // placed); a later run gets no place before the mapper has localised it for
 // kMinLocalisingSteps scans (docs/models.md, "The map"), so at least that
-// many of its first steps, less one, are not localised. The scans without a
+// many of its first steps, less one, wait; once it is placed they are learned
+// late (their place carried back by the odometry). A run that ends before
+// (0.8 s: 8 scans) leaves all its steps not localised. The scans without a
 // cell are exactly those the paper model (the same scan part, no place)
 // finds no cell for.
 constexpr int kNeverPlacedBefore = localisation::PlaceMapper::kMinLocalisingSteps - 1;
@@ -59,10 +62,19 @@ TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   testing_util::ShellRun run = Run(std::string(LEARN_BIN) + " " + first + " " + second +
                                    " --feature-model place -o " + model);
   ASSERT_EQ(run.status, 0) << run.out << run.err;
-  const Model learned = LoadModel(model);
+  Model learned = LoadModel(model);
   ASSERT_EQ(learned.inputs.size(), 2u);
   EXPECT_EQ(learned.inputs[0].skipped_not_localised, 0);
-  EXPECT_GE(learned.inputs[1].skipped_not_localised, kNeverPlacedBefore);
+  EXPECT_EQ(learned.inputs[1].skipped_not_localised, 0);  // its first steps were learned late
+  EXPECT_EQ(run.out.find("not localised"), std::string::npos) << run.out;
+
+  const std::string brief = Log("brief.log", true, 0.0, 0.8);
+  run = Run(std::string(LEARN_BIN) + " " + first + " " + brief + " --feature-model place -o " + model);
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  learned = LoadModel(model);
+  ASSERT_EQ(learned.inputs.size(), 2u);
+  EXPECT_GE(learned.inputs[1].records, 8);
+  EXPECT_EQ(learned.inputs[1].skipped_not_localised, learned.inputs[1].records);
   EXPECT_LE(learned.inputs[1].skipped_not_localised, learned.inputs[1].skipped_no_cell);
   const std::string count = std::to_string(learned.inputs[1].skipped_not_localised);
   EXPECT_NE(run.out.find(count + " not localised (the place was not known yet)"), std::string::npos) << run.out;
@@ -81,7 +93,6 @@ TEST_F(PlaceToolsTest, LearnCountsNotLocalisedApartFromScansWithoutACell) {
   ASSERT_EQ(run.status, 0) << run.err;
   const Model paper = LoadModel(dir_.File("paper.yaml"));
   ASSERT_GT(paper.inputs[1].skipped_no_cell, 5);
-  EXPECT_GT(place.inputs[1].skipped_not_localised, 0);
   EXPECT_EQ(place.inputs[1].skipped_no_cell - place.inputs[1].skipped_not_localised, paper.inputs[1].skipped_no_cell);
   EXPECT_EQ(paper.inputs[1].skipped_not_localised, 0);
   EXPECT_NE(run.out.find(std::to_string(paper.inputs[1].skipped_no_cell) + " without a cell"), std::string::npos);
@@ -169,7 +180,7 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
   testing_util::ShellRun run = Run(std::string(CELLS_BIN) + " " + both + " --feature-model place");
   ASSERT_EQ(run.status, 0) << run.err;
   std::map<int, int64_t> histogram;
-  int64_t not_known = 0, records = 0;
+  int64_t not_known = 0, records = 0, late = 0;
   std::istringstream in(run.out);
   std::string line;
   while (std::getline(in, line)) {
@@ -182,11 +193,13 @@ TEST_F(PlaceToolsTest, CellsAndExplainShowThePlaceCells) {
     const size_t at = line.find(": cell ");
     ASSERT_NE(at, std::string::npos) << line;
     ++histogram[std::stoi(line.substr(at + 7))];
+    if (line.find("(placed late)") != std::string::npos) ++late;
     EXPECT_NE(line.find("| place node "), std::string::npos) << line;
   }
   EXPECT_EQ(records, learned.inputs[0].records);
   EXPECT_EQ(not_known, learned.inputs[0].skipped_not_localised);
-  EXPECT_GE(not_known, kNeverPlacedBefore);
+  EXPECT_GE(not_known + late, kNeverPlacedBefore);  // the second run's first steps waited for its place
+  EXPECT_GT(late, 0);
   for (int c = 0; c < learned.table.CellCount(); ++c) {
     const int64_t n = learned.table.At(c).translation_mm_s.n();
     if (n > 0 || histogram.count(c)) {

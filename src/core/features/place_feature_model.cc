@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -20,21 +21,48 @@ namespace {
 using localisation::PlaceMap;
 
 // One learning pass: localises each taught step in the map it builds.
+// The steps of a run that the mapper has not placed yet (a takeover's
+// first seconds while its cloud converges: a quarter of a takeover's steps
+// in scenario 1) wait, and get their cells late once it has: the place
+// carried back by the odometry increments, for at most kWaitSteps steps
+// (6 s, 1.8 m at 300 mm/s: about 40 mm from a 2 % scale error).
 class PlaceLearner : public FeatureLearnerInterface {
  public:
+  static constexpr size_t kWaitSteps = 60;
+
   explicit PlaceLearner(const PlaceMap& start) : mapper_(start, PlaceFeatureModel::kLaserXMm) {}
 
   std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
+    ++steps_;
+    late_.clear();  // those of the last call, if nobody took them
+    // A new run, as the mapper tells them apart: what waits belongs to the last one.
+    const bool new_run = !last_run_time_s_ || context.run_time_s <= *last_run_time_s_ ||
+                         context.run_time_s > *last_run_time_s_ + localisation::PlaceMapper::kRunGapS;
+    last_run_time_s_ = context.run_time_s;
+    if (new_run) waiting_.clear();
     const std::optional<Pose2D> place = mapper_.Observe(scan, context);
     const std::optional<int> paper = paper_.Cell(scan);
     // A scan with too few readings has no cell whatever the place.
     place_unknown_ = !place && paper;
+    if (place_unknown_ && context.odometry) {
+      waiting_.push_back({steps_, *paper, *context.odometry});
+      if (waiting_.size() > kWaitSteps) waiting_.pop_front();
+    }
+    if (place && context.odometry) {
+      for (const Waiting& w : waiting_) {
+        const Pose2D then = localisation::Compose(*place, localisation::Between(*context.odometry, w.odometry));
+        const std::optional<int> cell = PlaceFeatureModel::PlaceCell(mapper_.map(), then, w.paper);
+        if (cell) late_.push_back({static_cast<int>(steps_ - w.step), *cell});
+      }
+      waiting_.clear();
+    }
     if (!place || !paper) return std::nullopt;
     return PlaceFeatureModel::PlaceCell(mapper_.map(), *place, *paper);
   }
 
   void ObserveTruth(const Pose2D& world_pose) override { mapper_.ObserveTruth(world_pose); }
   bool PlaceUnknown() const override { return place_unknown_; }
+  std::vector<LateCell> TakeLateCells() override { return std::exchange(late_, {}); }
 
   std::shared_ptr<const FeatureModelInterface> Learned() const override {
     // A new instance (with a copy of the map) only when the map changed.
@@ -46,9 +74,18 @@ class PlaceLearner : public FeatureLearnerInterface {
   }
 
  private:
+  struct Waiting {
+    int64_t step;  // its Cell() call
+    int paper;
+    Pose2D odometry;
+  };
   PaperFeatureModel paper_;
   localisation::PlaceMapper mapper_;
   bool place_unknown_ = false;
+  int64_t steps_ = 0;
+  std::optional<double> last_run_time_s_;
+  std::deque<Waiting> waiting_;
+  std::vector<LateCell> late_;
   mutable std::shared_ptr<const FeatureModelInterface> learned_;
   mutable int64_t learned_version_ = -1;
 };

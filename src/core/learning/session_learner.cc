@@ -66,31 +66,57 @@ bool SessionLearner::Add(const ScanLogRecord& record, const StepContext& context
   const std::optional<int> cell =
       LearningCell(model_.features(), feature_learner_.get(), record.scan, context,
                    {record.trans_mm_s, record.rot_deg_s});
+  const Sample sample{record.scan_id, record.time_s, record.trans_mm_s, record.rot_deg_s};
+  const int64_t call = feature_learner_ ? learner_calls_++ : -1;
   if (!cell) {
     ++segment_.skipped_no_cell;
     ++input_.skipped_no_cell;
     if (feature_learner_ && feature_learner_->PlaceUnknown()) {
       ++segment_.skipped_not_localised;
       ++input_.skipped_not_localised;
+      waiting_.push_back({call, sample});
     }
-    return false;
+  } else {
+    AddSample(*cell, sample);
   }
-  CellStats& stats = segment_cells_[static_cast<size_t>(*cell)];
-  ContributionRange& range = segment_ranges_[static_cast<size_t>(*cell)];
+  if (feature_learner_) AddLateCells(call);
+  return cell.has_value();
+}
+
+void SessionLearner::AddLateCells(int64_t call) {
+  // Steps of the open segment that waited for their place and got it now.
+  for (const FeatureLearnerInterface::LateCell& late : feature_learner_->TakeLateCells()) {
+    const int64_t wanted = call - late.steps_back;
+    const auto it = std::find_if(waiting_.begin(), waiting_.end(),
+                                 [wanted](const WaitingSample& w) { return w.call == wanted; });
+    if (it == waiting_.end()) continue;  // of a closed segment, or no sample
+    AddSample(late.cell, it->sample);
+    --segment_.skipped_no_cell;
+    --input_.skipped_no_cell;
+    --segment_.skipped_not_localised;
+    --input_.skipped_not_localised;
+    waiting_.erase(it);
+  }
+}
+
+void SessionLearner::AddSample(int cell, const Sample& sample) {
+  CellStats& stats = segment_cells_[static_cast<size_t>(cell)];
+  ContributionRange& range = segment_ranges_[static_cast<size_t>(cell)];
   if (stats.translation_mm_s.n() == 0) {
-    segment_touched_.push_back(*cell);
-    range.first_s = record.time_s;
-    range.first_scan_id = record.scan_id;
+    segment_touched_.push_back(cell);
+    range.first_s = range.last_s = sample.time_s;
+    range.first_scan_id = range.last_scan_id = sample.scan_id;
   }
-  range.last_s = record.time_s;
-  range.last_scan_id = record.scan_id;
-  stats.translation_mm_s.Add(record.trans_mm_s);
-  stats.rotation_deg_s.Add(record.rot_deg_s);
-  if (totals_ == SessionTotals::kRecordOrder) live_.Add(*cell, record.trans_mm_s, record.rot_deg_s);
-  return true;
+  // A late sample may come before the cell's others.
+  if (sample.time_s < range.first_s) range.first_s = sample.time_s, range.first_scan_id = sample.scan_id;
+  if (sample.time_s >= range.last_s) range.last_s = sample.time_s, range.last_scan_id = sample.scan_id;
+  stats.translation_mm_s.Add(sample.trans_mm_s);
+  stats.rotation_deg_s.Add(sample.rot_deg_s);
+  if (totals_ == SessionTotals::kRecordOrder) live_.Add(cell, sample.trans_mm_s, sample.rot_deg_s);
 }
 
 void SessionLearner::CloseSegment() {
+  waiting_.clear();
   if (segment_.id == 0) return;
   for (int cell : segment_touched_) {
     CellContribution c;

@@ -160,6 +160,16 @@ class FeatureLearnerInterface {
   // place's doing, not the scan's. learn counts such steps apart ("not
   // localised") from scans with too few valid readings. Default: false.
   virtual bool PlaceUnknown() const { return false; }
+  // A cell that an earlier step gets late: a pass that could not place a
+  // run's steps when they came (PlaceUnknown) and has placed the run since
+  // keys them by carrying the place back along the odometry. `steps_back`:
+  // the step that many Cell() calls before the last one (>= 1).
+  struct LateCell {
+    int steps_back = 0;
+    int cell = 0;
+  };
+  // The late cells found by the last Cell(), once. Default: none.
+  virtual std::vector<LateCell> TakeLateCells() { return {}; }
 };
 
 // Whether two instances are the same model: same registered name, cell

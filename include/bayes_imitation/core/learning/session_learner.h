@@ -81,7 +81,15 @@ class SessionLearner {
   Model Finish(uint64_t bytes = 0, int64_t skipped_bad = 0) &&;
 
  private:
+  struct Sample {
+    int64_t scan_id;
+    double time_s;
+    double trans_mm_s, rot_deg_s;
+  };
   void CloseSegment();
+  void AddSample(int cell, const Sample& sample);
+  // The feature learner's late cells after its call number `call`.
+  void AddLateCells(int64_t call);
 
   Model model_;
   std::string path_;
@@ -100,6 +108,14 @@ class SessionLearner {
   // The learning pass of a model that learns beside the CPT (null for the
   // others); shared by Snapshot's copies, which only read what it learned.
   std::shared_ptr<FeatureLearnerInterface> feature_learner_;
+  // Records of the open segment the feature learner could not place yet
+  // (FeatureLearnerInterface::TakeLateCells), by its call number.
+  struct WaitingSample {
+    int64_t call;
+    Sample sample;
+  };
+  std::vector<WaitingSample> waiting_;
+  int64_t learner_calls_ = 0;
 };
 
 }  // namespace bayes_imitation
