@@ -27,6 +27,9 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(box2d REQUIRED)
 find_package(urdfdom REQUIRED)
+# The map's registration (core/localisation: pose graph, scan matching).
+find_package(Ceres REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(benchmark QUIET)
 
 # p3dx_base_node's bumper_state, shaped as RosAria's rosaria/BumperState.

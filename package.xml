@@ -29,6 +29,8 @@
   <depend>yaml-cpp</depend>
   <depend>box2d</depend>
   <depend>urdfdom</depend>
+  <depend>libceres-dev</depend>
+  <depend>libnanoflann-dev</depend>
 
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rospy</exec_depend>

@@ -1,6 +1,7 @@
 # bayes_imitation_core: features, CPT, policy, logs, model files, one folder per
 # concern (src/core/X/ beside include/bayes_imitation/core/X/).
-# C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
+# C++17 standard library, Eigen, yaml-cpp, Ceres and nanoflann only (the last two
+# privately: the map's registration): no catkin include or library.
 # SHARED, never static: the feature models register themselves from static
 # initialisers, which a static archive would drop with the unreferenced objects.
 add_library(bayes_imitation_core SHARED
@@ -29,6 +30,8 @@ add_library(bayes_imitation_core SHARED
   localisation/place_localiser.cc
   localisation/place_map.cc
   localisation/place_mapper.cc
+  localisation/pose_graph.cc
+  localisation/scan_matcher.cc
   # learning/: the CPT (Welford accumulators per cell), learning and provenance
   learning/cell_table.cc
   learning/learn_from_source.cc
@@ -58,7 +61,7 @@ add_library(bayes_imitation_core SHARED
   runtime/velocity_limiter.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Ceres::ceres nanoflann::nanoflann)
 
 install(TARGETS bayes_imitation_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

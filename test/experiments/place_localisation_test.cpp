@@ -2,6 +2,7 @@
 // the odometry corrupted here as a real robot's is (zero at the run's start,
 // 2 % scale error, 1 deg/m heading drift): the map built from demonstrations
 // and the run-time filter must follow the truth.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -123,8 +124,10 @@ Pose2D VariedStart(const sim::WorldSpec& world, uint64_t seed) {
 
 // Builds a map from `runs` demonstrations (the first from q0, the others from
 // varied starts); returns the map and the mapping errors.
-localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors) {
-  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm);
+localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors,
+                                std::vector<localisation::PlaceMapper::KeyframeView>* keyframes = nullptr,
+                                bool register_runs = true) {
+  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1, register_runs);
   for (int run = 0; run < runs; ++run) {
     const Pose2D start = run == 0 ? world.start_poses.front().second : VariedStart(world, 100 + run);
     Drive(world, start, 10 + run, [&](const Scan& scan, const StepContext& context, const Pose2D& truth, double) {
@@ -140,7 +143,64 @@ localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* e
       }
     });
   }
-  return mapper.map();
+  if (keyframes) *keyframes = mapper.Keyframes();
+  return mapper.OptimisedMap();
+}
+
+// The keyframes' errors against the truth (world = anchor o pose): median
+// mm, the share within 150 mm and 10 degrees, the share wrong (beyond 300 mm
+// or 30 degrees: a twin, a corridor's repeat), of the filter's placements
+// or of the optimised graph.
+struct KeyframeErrors {
+  double median_mm = 0.0, within = 0.0, wrong = 0.0;
+  int count = 0;
+};
+KeyframeErrors ErrorsOf(const std::vector<localisation::PlaceMapper::KeyframeView>& keyframes, const Pose2D& anchor,
+                        bool optimised) {
+  std::vector<double> mm;
+  KeyframeErrors e;
+  for (const auto& k : keyframes) {
+    if (!k.truth) continue;
+    const Pose2D w = Compose(anchor, optimised ? k.optimised : k.placed);
+    const double d = std::hypot(w.x_mm - k.truth->x_mm, w.y_mm - k.truth->y_mm);
+    const double h = std::fabs(NormalizeDeg(w.theta_deg - k.truth->theta_deg));
+    mm.push_back(d);
+    if (d <= 150.0 && h <= 10.0) e.within += 1.0;
+    if (d > 300.0 || h > 30.0) e.wrong += 1.0;
+  }
+  e.count = static_cast<int>(mm.size());
+  if (mm.empty()) return e;
+  std::sort(mm.begin(), mm.end());
+  e.median_mm = mm[mm.size() / 2];
+  e.within /= e.count;
+  e.wrong /= e.count;
+  return e;
+}
+
+// The registration's effect on the map itself, in both point-symmetric
+// scenarios: the optimised keyframes lie nearer the truth than the filter
+// placed them, and no nearer without registration (the same drives).
+TEST(PlaceLocalisationTest, RegisteringTheRunsBringsTheMapNearerTheTruth) {
+  const int runs = std::getenv("PLACE_MAP_RUNS") ? std::atoi(std::getenv("PLACE_MAP_RUNS")) : 4;
+  for (const char* name : {"scenario1", "scenario2"}) {
+    const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
+    KeyframeErrors e[3];
+    for (const bool on : {false, true}) {
+      Errors steps;
+      std::vector<localisation::PlaceMapper::KeyframeView> keyframes;
+      const localisation::PlaceMap map = BuildMap(world, runs, &steps, &keyframes, on);
+      ASSERT_TRUE(map.anchor);
+      if (!on) e[0] = ErrorsOf(keyframes, *map.anchor, false);
+      if (on) e[1] = ErrorsOf(keyframes, *map.anchor, false), e[2] = ErrorsOf(keyframes, *map.anchor, true);
+    }
+    const char* what[3] = {"unregistered", "registered, as placed", "registered, optimised"};
+    for (int i = 0; i < 3; ++i) {
+      std::printf("%s %d runs, %s: %d keyframes, median %.0f mm, %.1f %% within 150 mm / 10 deg, %.1f %% wrong\n",
+                  name, runs, what[i], e[i].count, e[i].median_mm, 100.0 * e[i].within, 100.0 * e[i].wrong);
+    }
+    EXPECT_LT(e[2].median_mm, e[0].median_mm) << name;
+    EXPECT_GE(e[2].within, e[0].within) << name;
+  }
 }
 
 TEST(PlaceLocalisationTest, MapFromDemonstrationsWithCorruptedOdometryFollowsTheTruth) {

@@ -60,7 +60,7 @@ class ConfigPlaceLearner : public FeatureLearnerInterface {
     // A new instance (with a copy of the map) only when the map changed.
     if (!learned_ || learned_version_ != mapper_.version()) {
       learned_ = std::make_shared<ConfigPlaceFeatureModel>(
-          std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(mapper_.map())));
+          std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(mapper_.OptimisedMap())));
       learned_version_ = mapper_.version();
     }
     return learned_;

@@ -39,7 +39,7 @@ class PlaceLearner : public FeatureLearnerInterface {
   std::shared_ptr<const FeatureModelInterface> Learned() const override {
     // A new instance (with a copy of the map) only when the map changed.
     if (!learned_ || learned_version_ != mapper_.version()) {
-      learned_ = std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(mapper_.map()));
+      learned_ = std::make_shared<PlaceFeatureModel>(std::make_shared<PlaceMap>(mapper_.OptimisedMap()));
       learned_version_ = mapper_.version();
     }
     return learned_;

@@ -4,12 +4,16 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "bayes_imitation/core/features/pose.h"
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/features/step_context.h"
 #include "bayes_imitation/core/localisation/particle_filter.h"
 #include "bayes_imitation/core/localisation/place_map.h"
+#include "bayes_imitation/core/localisation/pose_graph.h"
 
 namespace bayes_imitation {
 namespace localisation {
@@ -23,6 +27,15 @@ namespace localisation {
 // three priors: where the last run's odometry says it is, where taught runs
 // began, and the taught poses; its steps get no place, and add nothing to
 // the map, until the filter has converged.
+//
+// The runs are registered to each other (issue 17): the placed steps of
+// growing runs leave keyframes every kKeyframeMm / kKeyframeDeg; each
+// keyframe is tied to the run's previous one by its odometry increment and
+// by a scan match (ScanMatcher), and to keyframes of other runs it overlaps
+// by verified scan matches (robust loss: a wrong one is outvoted). Before a
+// new run is localised (and when a run is lost) the pose graph is optimised
+// (Ceres) and the map's scans, nodes and starts are put again where their
+// keyframes now lie; OptimisedMap() does the same for what was learned.
 class PlaceMapper {
  public:
   // Convergence of a new run: the mode cluster this tight, this heavy, and
@@ -61,9 +74,35 @@ class PlaceMapper {
   // Lost while tracking: the scan explained this badly this many steps running.
   static constexpr double kLostLikelihood = 0.4;
   static constexpr int kLostSteps = 10;
+  // Registration: a keyframe this far or this much turned from the run's last.
+  static constexpr double kKeyframeMm = 400.0;
+  static constexpr double kKeyframeDeg = 20.0;
+  // Keyframes of other runs (or of this run, this many keyframes back)
+  // within this distance and heading are matched, the nearest few.
+  static constexpr double kLoopRadiusMm = 1000.0;
+  static constexpr double kLoopHeadingDeg = 45.0;
+  static constexpr int kLoopSkipKeyframes = 20;
+  static constexpr int kMaxLoopMatches = 2;
+  // The odometry's sd per increment: base + share of the distance, and the
+  // heading's base + degrees per metre (RosAria's 2 % and 1 deg/m, with room).
+  static constexpr double kOdometryBaseMm = 10.0;
+  static constexpr double kOdometryShare = 0.03;
+  static constexpr double kOdometryBaseDeg = 0.5;
+  static constexpr double kOdometryDegPerM = 1.5;
+
+  // A keyframe of the pose graph, for diagnostics: where the filter placed
+  // it, where the graph puts it now, and the truth where it was told.
+  struct KeyframeView {
+    int run = 0;
+    Pose2D placed;
+    Pose2D optimised;
+    std::optional<Pose2D> truth;
+  };
 
   // `laser_x_mm`: the laser's position forward of the base's centre.
-  explicit PlaceMapper(PlaceMap initial = PlaceMap(), double laser_x_mm = 0.0, uint64_t seed = 1);
+  // `register_runs` false: the map as the filter placed it (no pose graph).
+  explicit PlaceMapper(PlaceMap initial = PlaceMap(), double laser_x_mm = 0.0, uint64_t seed = 1,
+                       bool register_runs = true);
   PlaceMapper(const PlaceMapper&) = delete;
   PlaceMapper& operator=(const PlaceMapper&) = delete;
 
@@ -74,7 +113,13 @@ class PlaceMapper {
   // fixes the map's anchor (world = anchor o place) at the first localised step.
   void ObserveTruth(const Pose2D& world_pose);
 
+  // The map as built so far (registered up to the last run's start).
   const PlaceMap& map() const { return *map_; }
+  // The map with the pose graph of everything observed optimised (a copy:
+  // the mapping goes on undisturbed); map() when nothing is to register.
+  PlaceMap OptimisedMap() const;
+  std::vector<KeyframeView> Keyframes() const;
+  const PoseGraph& graph() const { return graph_; }
   // Changes whenever the map does.
   int64_t version() const { return version_; }
   bool tracking() const { return tracking_; }
@@ -87,6 +132,26 @@ class PlaceMapper {
  private:
   void StartLocalising(const Scan& scan, const Pose2D& odometry, bool run_start);
   void Insert(const Scan& scan, const Pose2D& pose);
+  // Registration (see the class comment).
+  struct Attachment {
+    int keyframe = -1;  // -1: not on a keyframe (an initial map's)
+    Pose2D relative;    // in the keyframe's frame
+  };
+  struct Keyframe {
+    int run = 0;
+    Pose2D placed;
+    Pose2D odometry;
+    std::vector<Eigen::Vector2d> points;
+    std::optional<Pose2D> truth;
+  };
+  struct MapScan {
+    Attachment at;
+    std::vector<float> ranges_mm;
+  };
+  void MaybeAddKeyframe(const Scan& scan, const Pose2D& odometry, const Pose2D& pose);
+  Attachment AttachToKeyframe(const Pose2D& pose) const;
+  void Optimise();
+  void Rebuild(const std::vector<Pose2D>& keyframe_poses, PlaceMap* map) const;
 
   std::unique_ptr<PlaceMap> map_;  // on the heap: the filter points into it
   ParticleFilter filter_;
@@ -105,6 +170,18 @@ class PlaceMapper {
   int bad_steps_ = 0;
   int64_t version_ = 0;
   double laser_x_mm_;
+  bool register_runs_;
+  PoseGraph graph_;  // its nodes are the keyframes
+  std::vector<Keyframe> keyframes_;
+  std::vector<MapScan> map_scans_;
+  std::vector<Attachment> node_at_, start_at_;  // per map node / start
+  LikelihoodField initial_field_;
+  int run_ = 0;
+  int run_keyframe_ = -1;      // the current run's last keyframe
+  int segment_keyframe_ = -1;  // the same since the run was last localised
+  size_t optimised_constraints_ = 0;
+  bool keyframe_last_ = false;
+  std::optional<Pose2D> pending_start_;  // a run start found at convergence, added on its keyframe  // the last Observe made a keyframe
 };
 
 }  // namespace localisation
