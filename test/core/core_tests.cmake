@@ -13,6 +13,7 @@ foreach(unit
     paper_feature_model
     policy
     provenance
+    registration
     scan_log
     scan_resampling
     trail_feature_model

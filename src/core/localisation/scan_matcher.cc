@@ -225,7 +225,7 @@ MatchResult ScanMatcher::Match(const std::vector<Eigen::Vector2d>& source, const
                             delta.dot(best.information * delta) > 16.0;
       if (distinct && other.inlier_share >= options_.ambiguous_share * best.inlier_share &&
           other.rms_mm <= options_.max_rms_mm) {
-        best.rejected_why = "ambiguous";
+        best.rejected_why = other.inlier_share > best.inlier_share + 0.02 ? "a better fit elsewhere" : "ambiguous";
         return best;
       }
     }
