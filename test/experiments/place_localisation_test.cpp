@@ -8,12 +8,14 @@
 #include <cstdlib>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -177,6 +179,73 @@ KeyframeErrors ErrorsOf(const std::vector<localisation::PlaceMapper::KeyframeVie
   return e;
 }
 
+// The learned map against the world: each occupied cell's centre, put in
+// the world by the map's anchor, and its distance to the nearest wall or
+// obstacle edge of the world file (an independent check: the world's
+// geometry, not the mapper's poses).
+struct CellTruth {
+  int cells = 0;
+  double within_50 = 0.0, within_100 = 0.0, ghost = 0.0;  // ghost: beyond 200 mm
+  double median_mm = 0.0;
+};
+double SegmentDistance(double px, double py, const sim::PointMm& a, const sim::PointMm& b) {
+  const double dx = b.x_mm - a.x_mm, dy = b.y_mm - a.y_mm;
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((px - a.x_mm) * dx + (py - a.y_mm) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - a.x_mm - t * dx, py - a.y_mm - t * dy);
+}
+CellTruth MapCellTruth(const sim::WorldSpec& world, const localisation::PlaceMap& map) {
+  std::vector<sim::Obstacle> all = world.obstacles;
+  for (const sim::Obstacle& o : sim::ArenaWalls(world)) all.push_back(o);
+  const localisation::GridGeometry& g = map.field.geometry();
+  std::vector<double> d;
+  for (const int32_t cell : map.field.occupied_cells()) {
+    const Pose2D local{g.origin_x_mm + (cell % g.width + 0.5) * g.resolution_mm,
+                       g.origin_y_mm + (cell / g.width + 0.5) * g.resolution_mm, 0.0};
+    const Pose2D w = Compose(*map.anchor, local);
+    double best = 1e9;
+    for (const sim::Obstacle& o : all) {
+      for (size_t i = 0; i < o.vertices.size(); ++i) {
+        best = std::min(best, SegmentDistance(w.x_mm, w.y_mm, o.vertices[i], o.vertices[(i + 1) % o.vertices.size()]));
+      }
+    }
+    d.push_back(best);
+  }
+  CellTruth t;
+  t.cells = static_cast<int>(d.size());
+  if (d.empty()) return t;
+  for (const double x : d) {
+    t.within_50 += x <= 50.0;
+    t.within_100 += x <= 100.0;
+    t.ghost += x > 200.0;
+  }
+  t.within_50 /= t.cells;
+  t.within_100 /= t.cells;
+  t.ghost /= t.cells;
+  std::sort(d.begin(), d.end());
+  t.median_mm = d[d.size() / 2];
+  return t;
+}
+
+// Diagnostic: MAP_TRUTH="WORLD_YAML MODEL_YAML..." prints each model's map
+// against the world (campaign models before and after a change).
+TEST(PlaceLocalisationTest, LearnedMapsAgainstTheWorldOnRequest) {
+  const char* spec = std::getenv("MAP_TRUTH");
+  if (!spec) GTEST_SKIP() << "set MAP_TRUTH=\"WORLD_YAML MODEL_YAML...\"";
+  std::istringstream in(spec);
+  std::string world_path, model_path;
+  in >> world_path;
+  const sim::WorldSpec world = sim::LoadWorld(world_path);
+  while (in >> model_path) {
+    const Model model = LoadModel(model_path);
+    const localisation::PlaceMap map = localisation::PlaceMap::FromText(model.features().LearnedText());
+    ASSERT_TRUE(map.anchor) << model_path;
+    const CellTruth t = MapCellTruth(world, map);
+    std::printf("%s: %d cells, median %.0f mm from a wall, %.1f %% within 50 mm, %.1f %% within 100 mm, %.1f %% beyond 200 mm\n",
+                model_path.c_str(), t.cells, t.median_mm, 100.0 * t.within_50, 100.0 * t.within_100, 100.0 * t.ghost);
+  }
+}
+
 // The registration's effect on the map itself, in both point-symmetric
 // scenarios: the optimised keyframes lie nearer the truth than the filter
 // placed them, and no nearer without registration (the same drives).
@@ -185,11 +254,13 @@ TEST(PlaceLocalisationTest, RegisteringTheRunsBringsTheMapNearerTheTruth) {
   for (const char* name : {"scenario1", "scenario2"}) {
     const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
     KeyframeErrors e[3];
+    localisation::PlaceMap maps[2];
     for (const bool on : {false, true}) {
       Errors steps;
       std::vector<localisation::PlaceMapper::KeyframeView> keyframes;
       const localisation::PlaceMap map = BuildMap(world, runs, &steps, &keyframes, on);
       ASSERT_TRUE(map.anchor);
+      maps[on ? 1 : 0] = map;
       if (!on) e[0] = ErrorsOf(keyframes, *map.anchor, false);
       if (on) e[1] = ErrorsOf(keyframes, *map.anchor, false), e[2] = ErrorsOf(keyframes, *map.anchor, true);
     }
@@ -200,6 +271,13 @@ TEST(PlaceLocalisationTest, RegisteringTheRunsBringsTheMapNearerTheTruth) {
     }
     EXPECT_LT(e[2].median_mm, e[0].median_mm) << name;
     EXPECT_GE(e[2].within, e[0].within) << name;
+    // And the map's cells against the world's walls: no ghost walls.
+    EXPECT_EQ(MapCellTruth(world, maps[1]).ghost, 0.0) << name;
+    for (int i = 0; i < 2; ++i) {
+      const CellTruth t = MapCellTruth(world, maps[i]);
+      std::printf("%s %s map: %d cells, median %.0f mm from a wall, %.1f %% within 50 mm, %.1f %% beyond 200 mm\n", name,
+                  i ? "registered" : "unregistered", t.cells, t.median_mm, 100.0 * t.within_50, 100.0 * t.ghost);
+    }
   }
 }
 

@@ -120,8 +120,9 @@ void PlaceMapper::Rebuild(const std::vector<Pose2D>& keyframe_poses, PlaceMap* m
 }
 
 void PlaceMapper::Optimise() {
-  if (!register_runs_ || graph_.constraints().size() == optimised_constraints_) return;
-  optimised_constraints_ = graph_.constraints().size();
+  // Not for a handful of new keyframes: each solve covers the whole graph.
+  if (!register_runs_ || graph_.poses().size() < optimised_keyframes_ + kOptimiseEveryKeyframes) return;
+  optimised_keyframes_ = graph_.poses().size();
   std::optional<Pose2D> last_rel;
   if (last_place_ && run_keyframe_ >= 0) last_rel = Between(graph_.poses()[static_cast<size_t>(run_keyframe_)], *last_place_);
   if (!graph_.Optimise(0)) return;
@@ -132,7 +133,7 @@ void PlaceMapper::Optimise() {
 
 PlaceMap PlaceMapper::OptimisedMap() const {
   PlaceMap out = *map_;
-  if (!register_runs_ || graph_.constraints().size() == optimised_constraints_) return out;
+  if (!register_runs_ || graph_.poses().size() == optimised_keyframes_) return out;
   PoseGraph graph = graph_;
   if (graph.Optimise(0)) Rebuild(graph.poses(), &out);
   return out;
@@ -140,7 +141,7 @@ PlaceMap PlaceMapper::OptimisedMap() const {
 
 std::vector<PlaceMapper::KeyframeView> PlaceMapper::Keyframes() const {
   PoseGraph graph = graph_;
-  if (graph.constraints().size() != optimised_constraints_) graph.Optimise(0);
+  if (graph.poses().size() != optimised_keyframes_) graph.Optimise(0);
   std::vector<KeyframeView> out;
   for (size_t k = 0; k < keyframes_.size(); ++k) {
     out.push_back({keyframes_[k].run, keyframes_[k].placed, graph.poses()[k], keyframes_[k].truth});

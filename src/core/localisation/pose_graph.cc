@@ -92,7 +92,12 @@ bool PoseGraph::Optimise(int fixed, int max_iterations) {
   const size_t f = static_cast<size_t>(fixed);
   if (f < poses_.size() && problem.HasParameterBlock(&x[3 * f])) problem.SetParameterBlockConstant(&x[3 * f]);
   ceres::Solver::Options options;
+  // Eigen's sparse Cholesky: SuiteSparse's goes through OpenBLAS, whose
+  // threads spin (sched_yield) on the shared cores.
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  // Started from the last solution: a few iterations to a millimetre.
+  options.function_tolerance = 1e-5;
   options.max_num_iterations = max_iterations;
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;

@@ -121,13 +121,18 @@ MatchResult ScanMatcher::Align(const std::vector<Eigen::Vector2d>& source, const
     return result;
   }
   ceres::Solver::Options solver;
+  // Eigen, not LAPACK: Debian's OpenBLAS spins threads on a 3 x 3 system.
   solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = 10;
+  solver.dense_linear_algebra_library_type = ceres::EIGEN;
+  solver.num_threads = 1;
+  solver.max_num_iterations = 3;  // Gauss-Newton on fixed pairs: nearly linear
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   for (const double max_mm : options_.max_correspondence_mm) {
     for (int it = 0; it < options_.iterations_per_stage; ++it) {
-      ceres::Problem problem;
+      ceres::Problem::Options problem_options;
+      problem_options.disable_all_safety_checks = true;  // the blocks are built right here
+      ceres::Problem problem(problem_options);
       int residuals = 0;
       for (const Eigen::Vector2d& p : source) {
         size_t i;

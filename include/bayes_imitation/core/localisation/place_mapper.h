@@ -82,7 +82,10 @@ class PlaceMapper {
   static constexpr double kLoopRadiusMm = 1000.0;
   static constexpr double kLoopHeadingDeg = 45.0;
   static constexpr int kLoopSkipKeyframes = 20;
-  static constexpr int kMaxLoopMatches = 2;
+  static constexpr int kMaxLoopMatches = 1;
+  // A new run is localised in the map registered again only when the graph
+  // has grown by this many keyframes since the last optimisation.
+  static constexpr size_t kOptimiseEveryKeyframes = 20;
   // The odometry's sd per increment: base + share of the distance, and the
   // heading's base + degrees per metre (RosAria's 2 % and 1 deg/m, with room).
   static constexpr double kOdometryBaseMm = 10.0;
@@ -179,7 +182,7 @@ class PlaceMapper {
   int run_ = 0;
   int run_keyframe_ = -1;      // the current run's last keyframe
   int segment_keyframe_ = -1;  // the same since the run was last localised
-  size_t optimised_constraints_ = 0;
+  size_t optimised_keyframes_ = 0;  // the graph's size at the last optimisation
   bool keyframe_last_ = false;
   std::optional<Pose2D> pending_start_;  // a run start found at convergence, added on its keyframe  // the last Observe made a keyframe
 };

@@ -19,8 +19,8 @@ std::vector<Eigen::Vector2d> ScanEndPoints(const Scan& scan, double laser_x_mm);
 
 struct MatchOptions {
   // Correspondences farther apart than this are dropped; the stages shrink it.
-  std::vector<double> max_correspondence_mm = {300.0, 150.0, 80.0};
-  int iterations_per_stage = 8;
+  std::vector<double> max_correspondence_mm = {300.0, 100.0};
+  int iterations_per_stage = 6;
   // A source point is an inlier when its nearest target point lies this near.
   double inlier_mm = 60.0;
   // Verification: this share of the source points inliers, this RMS
