@@ -146,6 +146,16 @@ localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* e
     });
   }
   if (keyframes) *keyframes = mapper.Keyframes();
+  if (register_runs) {
+    int odometry = 0, loops = 0;
+    for (const auto& c : mapper.graph().constraints()) {
+      if (!c.robust) ++odometry;
+      else if (c.to != c.from + 1) ++loops;
+    }
+    std::printf("graph: %zu keyframes, %d odometry constraints, %d matches within runs, %d between\n",
+                mapper.graph().poses().size(), odometry,
+                static_cast<int>(mapper.graph().constraints().size()) - odometry - loops, loops);
+  }
   return mapper.OptimisedMap();
 }
 
