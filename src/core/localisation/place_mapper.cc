@@ -63,10 +63,14 @@ void PlaceMapper::MaybeAddKeyframe(const Scan& scan, const Pose2D& odometry, con
   kf.odometry = odometry;
   kf.points = ScanEndPoints(scan, laser_x_mm_);
   const int k = graph_.AddNode(pose);
-  // Tied to the run's previous keyframe by the odometry (continuous within a
-  // run, even across a re-localisation) and, where the scans agree, by a
-  // match started from the odometry's increment.
-  // Without registration the keyframes are kept for Keyframes() alone.
+  // Tied to the run's previous keyframe by the odometry and, where the
+  // scans agree, by a match started from the odometry's increment. Across a
+  // re-localisation the odometry goes on, but one of the two placements may
+  // be wrong (a twin, a corner turned by 90 degrees): plain constraints
+  // there dragged a rightly placed stretch 1.3 m away. So there they go in
+  // only when the placements agree with the odometry, the odometry with the
+  // robust loss. (Without registration the keyframes are kept for
+  // Keyframes() alone.)
   if (register_runs_ && run_keyframe_ >= 0) {
     const Keyframe& prev = keyframes_[static_cast<size_t>(run_keyframe_)];
     PoseConstraint odo;
@@ -75,9 +79,16 @@ void PlaceMapper::MaybeAddKeyframe(const Scan& scan, const Pose2D& odometry, con
     odo.relative = Between(prev.odometry, odometry);
     odo.information = OdometryInformation(odo.relative, kOdometryBaseMm, kOdometryShare, kOdometryBaseDeg,
                                           kOdometryDegPerM);
-    graph_.AddConstraint(odo);
-    const MatchResult m = ScanMatcher(prev.points).Match(kf.points, odo.relative, false);
-    if (m.accepted) graph_.AddConstraint({run_keyframe_, k, m.relative, m.information, true});
+    const bool same_segment = segment_keyframe_ == run_keyframe_;
+    const Pose2D disagree = Between(Between(graph_.poses()[static_cast<size_t>(run_keyframe_)], pose), odo.relative);
+    const bool agrees = std::hypot(disagree.x_mm, disagree.y_mm) < kSegmentAgreeMm &&
+                        std::fabs(disagree.theta_deg) < kSegmentAgreeDeg;
+    if (same_segment || agrees) {
+      odo.robust = !same_segment;
+      graph_.AddConstraint(odo);
+      const MatchResult m = ScanMatcher(prev.points).Match(kf.points, odo.relative, false);
+      if (m.accepted) graph_.AddConstraint({run_keyframe_, k, m.relative, m.information, true});
+    }
   }
   // Loop closures: the nearest keyframes of other runs (or long ago in this
   // one) that overlap, each match verified against the twins and repeats.

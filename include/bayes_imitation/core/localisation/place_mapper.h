@@ -92,6 +92,10 @@ class PlaceMapper {
   static constexpr double kOdometryShare = 0.03;
   static constexpr double kOdometryBaseDeg = 0.5;
   static constexpr double kOdometryDegPerM = 1.5;
+  // Across a re-localisation the odometry ties the two stretches only when
+  // their placements agree with it this well.
+  static constexpr double kSegmentAgreeMm = 300.0;
+  static constexpr double kSegmentAgreeDeg = 15.0;
 
   // A keyframe of the pose graph, for diagnostics: where the filter placed
   // it, where the graph puts it now, and the truth where it was told.
