@@ -1,4 +1,6 @@
-// place_bench: one decision per scan of the models issue 17 added - place,
+// place_bench: learning's cost per taught step with and without the map's
+// registration, a scan match and the pose graph's optimisation; and one
+// decision per scan of the models issue 17 added - place,
 // config_place and trail (particle filter + policy), config_side (side_weighted's
 // cell x config's pose bin + policy) - target <= 50 us on one core, beside
 // the config model's decision (its baseline: a look-up of the odometry's
@@ -18,7 +20,10 @@
 #include "bayes_imitation/core/features/trail_feature_model.h"
 #include "bayes_imitation/core/inference/policy.h"
 #include "bayes_imitation/core/learning/learner.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
+#include "bayes_imitation/core/localisation/pose_graph.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
+#include "bayes_imitation/core/localisation/scan_matcher.h"
 
 namespace bayes_imitation {
 namespace {
@@ -162,6 +167,68 @@ void BM_ConfigDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_ConfigDecision)->Unit(benchmark::kMicrosecond);
+
+// Learning's cost per taught step: the mapper observing laps of the loop,
+// each lap a new run (its clock starts again), registered (keyframes, scan
+// matches, the pose graph) or not, in the same run. A new mapper every
+// `kLaps` laps so the graph stays the size of a few minutes' teaching.
+void MapperSteps(benchmark::State& state, bool register_runs) {
+  static const std::vector<Step> steps = Loop();
+  constexpr int kLaps = 10;
+  auto mapper = std::make_unique<localisation::PlaceMapper>(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1,
+                                                            register_runs);
+  size_t i = 0;
+  int lap = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(mapper->Observe(steps[i].scan, steps[i].context));
+    if (++i == steps.size()) {
+      i = 0;
+      if (++lap == kLaps) {
+        state.PauseTiming();
+        mapper = std::make_unique<localisation::PlaceMapper>(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1,
+                                                             register_runs);
+        lap = 0;
+        state.ResumeTiming();
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_MapperStepRegistered(benchmark::State& state) { MapperSteps(state, true); }
+BENCHMARK(BM_MapperStepRegistered)->Unit(benchmark::kMicrosecond);
+void BM_MapperStepUnregistered(benchmark::State& state) { MapperSteps(state, false); }
+BENCHMARK(BM_MapperStepUnregistered)->Unit(benchmark::kMicrosecond);
+
+// One verified scan match of two scans 400 mm apart on the loop, with the
+// ambiguity restarts (a loop closure) and without (a run's next keyframe).
+void ScanMatch(benchmark::State& state, bool check_ambiguity) {
+  const Pose2D a{1000, 500, 0}, b{1400, 500, 5};
+  const localisation::ScanMatcher matcher(localisation::ScanEndPoints(CastScan(a), PlaceFeatureModel::kLaserXMm));
+  const std::vector<Eigen::Vector2d> source = localisation::ScanEndPoints(CastScan(b), PlaceFeatureModel::kLaserXMm);
+  const Pose2D guess = Compose(Between(a, b), Pose2D{30, -20, 2});
+  for (auto _ : state) benchmark::DoNotOptimize(matcher.Match(source, guess, check_ambiguity));
+}
+void BM_ScanMatchLoopClosure(benchmark::State& state) { ScanMatch(state, true); }
+BENCHMARK(BM_ScanMatchLoopClosure)->Unit(benchmark::kMicrosecond);
+void BM_ScanMatchNextKeyframe(benchmark::State& state) { ScanMatch(state, false); }
+BENCHMARK(BM_ScanMatchNextKeyframe)->Unit(benchmark::kMicrosecond);
+
+// The pose graph of 10 laps of the loop (a few minutes' teaching),
+// optimised from where the mapper left it.
+void BM_PoseGraphOptimise(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1, true);
+  for (int lap = 0; lap < 10; ++lap) {
+    for (const Step& s : steps) mapper.Observe(s.scan, s.context);
+  }
+  for (auto _ : state) {
+    localisation::PoseGraph graph = mapper.graph();
+    benchmark::DoNotOptimize(graph.Optimise(0));
+  }
+  state.counters["keyframes"] = static_cast<double>(mapper.graph().poses().size());
+  state.counters["constraints"] = static_cast<double>(mapper.graph().constraints().size());
+}
+BENCHMARK(BM_PoseGraphOptimise)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bayes_imitation
