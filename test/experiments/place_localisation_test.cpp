@@ -128,10 +128,12 @@ Pose2D VariedStart(const sim::WorldSpec& world, uint64_t seed) {
 // varied starts); returns the map and the mapping errors.
 localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors,
                                 std::vector<localisation::PlaceMapper::KeyframeView>* keyframes = nullptr,
-                                bool register_runs = true) {
+                                bool register_runs = true, double kidnap_last_run_at_s = -1.0) {
   localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1, register_runs);
   for (int run = 0; run < runs; ++run) {
     const Pose2D start = run == 0 ? world.start_poses.front().second : VariedStart(world, 100 + run);
+    const double kidnap_at = run == runs - 1 ? kidnap_last_run_at_s : -1.0;
+    const Pose2D kidnap_to{2550.0, 300.0, 0.0};  // on the route under the first obstacle, heading along it
     Drive(world, start, 10 + run, [&](const Scan& scan, const StepContext& context, const Pose2D& truth, double) {
       const std::optional<Pose2D> place = mapper.Observe(scan, context);
       mapper.ObserveTruth(truth);
@@ -143,7 +145,7 @@ localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* e
                     truth.x_mm, truth.y_mm, truth.theta_deg, world_pose ? "" : "none", world_pose ? world_pose->x_mm : 0,
                     world_pose ? world_pose->y_mm : 0, world_pose ? world_pose->theta_deg : 0, mapper.filter().last_likelihood());
       }
-    });
+    }, kidnap_at, kidnap_to);
   }
   if (keyframes) *keyframes = mapper.Keyframes();
   if (register_runs) {
@@ -254,6 +256,25 @@ TEST(PlaceLocalisationTest, LearnedMapsAgainstTheWorldOnRequest) {
     std::printf("%s: %d cells, median %.0f mm from a wall, %.1f %% within 50 mm, %.1f %% within 100 mm, %.1f %% beyond 200 mm\n",
                 model_path.c_str(), t.cells, t.median_mm, 100.0 * t.within_50, 100.0 * t.within_100, 100.0 * t.ghost);
   }
+}
+
+// A taught run carried 1-2 m in its middle, the odometry not told (as a
+// takeover placed wrong, or a lift): its odometry goes on across the gap but
+// no longer agrees with where the run is, so the graph must not tie its
+// stretch after the re-localisation to the one before by it. The optimised
+// keyframes stay as near the truth as the filter placed them.
+TEST(PlaceLocalisationTest, ARunCarriedInItsMiddleDragsNoKeyframe) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Errors steps;
+  std::vector<localisation::PlaceMapper::KeyframeView> keyframes;
+  const localisation::PlaceMap map = BuildMap(world, 3, &steps, &keyframes, true, 12.0);
+  ASSERT_TRUE(map.anchor);
+  const KeyframeErrors placed = ErrorsOf(keyframes, *map.anchor, false);
+  const KeyframeErrors optimised = ErrorsOf(keyframes, *map.anchor, true);
+  std::printf("carried run: %d keyframes; placed %.1f %% within 150 mm / 10 deg, %.1f %% wrong; optimised %.1f %%, %.1f %%\n",
+              placed.count, 100.0 * placed.within, 100.0 * placed.wrong, 100.0 * optimised.within, 100.0 * optimised.wrong);
+  EXPECT_GE(optimised.within, 0.95);
+  EXPECT_LE(optimised.wrong, placed.wrong);
 }
 
 // The registration's effect on the map itself, in both point-symmetric
