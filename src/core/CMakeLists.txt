@@ -12,6 +12,7 @@ add_library(bayes_imitation_core SHARED
   features/config_place_feature_model.cc
   features/config_side_feature_model.cc
   features/wall_compass.cc
+  features/anchored_wall_odometry.cc
   features/localised_tracker.cc
   features/memory_feature_model.cc
   features/mixture_feature_model.cc

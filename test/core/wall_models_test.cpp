@@ -118,7 +118,9 @@ TEST(ConfigSideFeatureModelTest, TheRunsWallFrameKeysTheCells) {
   c.run_time_s = 1.5;
   EXPECT_EQ(learner->Cell(Readings(), c), 93108);
   EXPECT_EQ(learner->Learned()->Name(), "config_side");
-  EXPECT_EQ(learner->Learned()->LearnedText(), "");  // nothing beside the CPT
+  // Beside the CPT it learns place's map: the first taught step, at the taught
+  // frame's origin, is its one node and its one taught start.
+  EXPECT_NE(learner->Learned()->LearnedText().find("nodes 1\n0 0 0\nstarts 1\n0 0 0\n"), std::string::npos);
   // A new run (the run time starts again) with no wall: no correction, the
   // centre bin 336: 92612 + 336 = 92948.
   c = At(0, 0, 0);

@@ -4,9 +4,14 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
+#include "bayes_imitation/core/features/anchored_wall_odometry.h"
 #include "bayes_imitation/core/features/feature_model_registry.h"
+#include "bayes_imitation/core/features/place_feature_model.h"
 #include "bayes_imitation/core/features/wall_compass.h"
+#include "bayes_imitation/core/localisation/place_mapper.h"
 
 namespace bayes_imitation {
 namespace {
@@ -31,44 +36,60 @@ std::string SquareText(int square) {
   return std::to_string(from) + ".." + std::to_string(to);
 }
 
-// Running: one wall frame per run sequence, its correction in the state line.
+// Running: one wall frame per run sequence, re-anchored from the place
+// filter after a kidnap (AnchoredWallOdometry); its state in the state line.
 class WallFrameTracker : public CellTrackerInterface {
  public:
-  explicit WallFrameTracker(const CS& model) : model_(model) {}
+  WallFrameTracker(const CS& model, std::shared_ptr<const localisation::PlaceMap> map, uint64_t seed)
+      : model_(model), frame_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
   std::optional<int> Update(const Scan& scan, const StepContext& context) override {
     return model_.CellAt(scan, frame_.Update(scan, context));
   }
-  std::string Describe() const override {
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(1) << "wall frame: odometry heading "
-        << (frame_.correction_deg() >= 0 ? "+" : "") << frame_.correction_deg() << " deg";
-    if (!frame_.aligned()) out << " (no wall seen yet)";
-    return out.str();
-  }
+  std::string Describe() const override { return frame_.Describe(); }
+  std::optional<PlaceEstimate> Place() const override { return frame_.Place(); }
 
  private:
   const CS& model_;
-  WallAlignedOdometry frame_;
+  AnchoredWallOdometry frame_;
 };
 
-// Learning: the same frame over the taught steps, in order. Nothing is
-// learned beside the CPT.
+// Learning: the same frame over the taught steps, in order (teaching has no
+// kidnaps: the cells come from WallAlignedOdometry alone), and place's map
+// of the taught world beside it.
 class WallFrameLearner : public FeatureLearnerInterface {
  public:
-  explicit WallFrameLearner(std::shared_ptr<const CS> model) : model_(std::move(model)) {}
+  explicit WallFrameLearner(const localisation::PlaceMap& start) : mapper_(start, PlaceFeatureModel::kLaserXMm) {}
   std::optional<int> Cell(const Scan& scan, const StepContext& context) override {
-    return model_->CellAt(scan, frame_.Update(scan, context));
+    if (context.odometry) mapper_.Observe(scan, context);
+    return model_.CellAt(scan, frame_.Update(scan, context));
   }
-  std::shared_ptr<const FeatureModelInterface> Learned() const override { return model_; }
+  void ObserveTruth(const Pose2D& world_pose) override { mapper_.ObserveTruth(world_pose); }
+  std::shared_ptr<const FeatureModelInterface> Learned() const override {
+    // A new instance (with a copy of the map) only when the map changed.
+    if (!learned_ || learned_version_ != mapper_.version()) {
+      learned_ = std::make_shared<CS>(std::make_shared<localisation::PlaceMap>(mapper_.map()));
+      learned_version_ = mapper_.version();
+    }
+    return learned_;
+  }
 
  private:
-  std::shared_ptr<const CS> model_;
+  CS model_;
   WallAlignedOdometry frame_;
+  localisation::PlaceMapper mapper_;
+  mutable std::shared_ptr<const FeatureModelInterface> learned_;
+  mutable int64_t learned_version_ = -1;
 };
 
 }  // namespace
 
-ConfigSideFeatureModel::ConfigSideFeatureModel() : heading_(std::make_shared<SideHeadingFeatureModel>()) {}
+ConfigSideFeatureModel::ConfigSideFeatureModel()
+    : heading_(std::make_shared<SideHeadingFeatureModel>()), map_(std::make_shared<localisation::PlaceMap>()) {}
+
+ConfigSideFeatureModel::ConfigSideFeatureModel(std::shared_ptr<const localisation::PlaceMap> map)
+    : heading_(std::make_shared<SideHeadingFeatureModel>()), map_(std::move(map)) {
+  if (!map_) throw std::invalid_argument("config_side feature model needs a map");
+}
 
 std::optional<int> ConfigSideFeatureModel::PoseBin(const Pose2D& pose) {
   if (!std::isfinite(pose.x_mm) || !std::isfinite(pose.y_mm) || !std::isfinite(pose.theta_deg)) {
@@ -113,12 +134,29 @@ std::string ConfigSideFeatureModel::DescribeCell(int cell) const {
 }
 
 std::unique_ptr<CellTrackerInterface> ConfigSideFeatureModel::NewTracker(const CellTable& table) const {
+  return NewTracker(table, 0);
+}
+
+std::unique_ptr<CellTrackerInterface> ConfigSideFeatureModel::NewTracker(const CellTable& table,
+                                                                         uint64_t seed) const {
   (void)table;
-  return std::make_unique<WallFrameTracker>(*this);
+  // Apart from the policy's own generator, which draws from the same seed
+  // (the same constant as place's tracker).
+  return std::make_unique<WallFrameTracker>(*this, map_, seed ^ 0x9e3779b97f4a7c15ULL);
 }
 
 std::unique_ptr<FeatureLearnerInterface> ConfigSideFeatureModel::NewFeatureLearner() const {
-  return std::make_unique<WallFrameLearner>(std::make_shared<ConfigSideFeatureModel>());
+  return std::make_unique<WallFrameLearner>(*map_);
+}
+
+std::string ConfigSideFeatureModel::LearnedText() const {
+  if (map_->nodes.empty() && map_->field.empty()) return "";
+  return map_->ToText();
+}
+
+std::shared_ptr<const FeatureModelInterface> ConfigSideFeatureModel::WithLearnedText(const std::string& text) const {
+  return std::make_shared<ConfigSideFeatureModel>(
+      std::make_shared<localisation::PlaceMap>(localisation::PlaceMap::FromText(text)));
 }
 
 std::vector<FeatureModelParameter> ConfigSideFeatureModel::Parameters() const {

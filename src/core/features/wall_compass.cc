@@ -140,4 +140,11 @@ std::optional<Pose2D> WallAlignedOdometry::Update(const Scan& scan, const StepCo
   return pose_;
 }
 
+Pose2D WallAlignedOdometry::Reanchor(const Pose2D& pose) {
+  if (last_odometry_) correction_deg_ = std::remainder(pose.theta_deg - last_odometry_->theta_deg, 360.0);
+  aligned_ = true;
+  pose_ = pose;
+  return pose_;
+}
+
 }  // namespace bayes_imitation

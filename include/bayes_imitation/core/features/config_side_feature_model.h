@@ -1,6 +1,7 @@
 #ifndef BAYES_IMITATION_CORE_FEATURES_CONFIG_SIDE_FEATURE_MODEL_H_
 #define BAYES_IMITATION_CORE_FEATURES_CONFIG_SIDE_FEATURE_MODEL_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "bayes_imitation/core/features/scan.h"
 #include "bayes_imitation/core/features/side_weighted_feature_model.h"
 #include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/localisation/place_map.h"
 
 namespace bayes_imitation {
 
@@ -30,6 +32,12 @@ namespace bayes_imitation {
 // zigzag along a wall); the pose tells apart places whose scans look alike.
 // Thin cells back off along a chain that keeps S at every level: first to
 // (S, heading) (SideHeadingFeatureModel), then to S.
+// Learning also builds place's map of the taught world (PlaceMapper, kept
+// in the model file as feature_model.learned); running tracks the place in
+// it beside the odometry and re-anchors the odometry's pose from it after a
+// kidnap or a lift (AnchoredWallOdometry). The cells are the same with or
+// without a map: a model file without one (older files) runs on the
+// odometry alone.
 class ConfigSideFeatureModel : public FeatureModelInterface {
  public:
   static constexpr int kSquares = 13;  // per axis
@@ -39,7 +47,10 @@ class ConfigSideFeatureModel : public FeatureModelInterface {
   static constexpr int kPoseBins = kSquares * kSquares * kHeadings;
   static constexpr int kCells = SideWeightedFeatureModel::kCells * kPoseBins;
 
+  // Nothing learned beside the CPT: no map.
   ConfigSideFeatureModel();
+  // With a learned map; throws std::invalid_argument for a null one.
+  explicit ConfigSideFeatureModel(std::shared_ptr<const localisation::PlaceMap> map);
 
   // 52 xb + 4 yb + hb of a pose in the wall frame; nullopt for a non-finite one.
   static std::optional<int> PoseBin(const Pose2D& pose);
@@ -64,12 +75,20 @@ class ConfigSideFeatureModel : public FeatureModelInterface {
   bool NeedsOdometry() const override { return true; }
 
   std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table) const override;
+  std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable& table, uint64_t seed) const override;
   std::unique_ptr<FeatureLearnerInterface> NewFeatureLearner() const override;
+  // The map's text ("" without a map), and back.
+  std::string LearnedText() const override;
+  std::shared_ptr<const FeatureModelInterface> WithLearnedText(const std::string& text) const override;
+  // Unchanged by the map (the same as before it), so older model files load.
   std::vector<FeatureModelParameter> Parameters() const override;
+
+  const localisation::PlaceMap& map() const { return *map_; }
 
  private:
   std::shared_ptr<const SideWeightedFeatureModel> side_ = std::make_shared<SideWeightedFeatureModel>();
   std::shared_ptr<const FeatureModelInterface> heading_;
+  std::shared_ptr<const localisation::PlaceMap> map_;
 };
 
 // config_side's back-off level between it and side_weighted (not

@@ -66,6 +66,12 @@ class WallAlignedOdometry {
   // The same for a lone step (tools reading a log): the pose as at a
   // settling step with no history.
   static std::optional<Pose2D> Aligned(const Scan& scan, const Pose2D& odometry);
+  // Puts the pose of the step just passed to Update at `pose` (a kidnap
+  // found by AnchoredWallOdometry): later steps integrate the odometry's
+  // increments from there, and the correction becomes the turn from the
+  // odometry's heading to pose's (no longer a wall residual modulo 90).
+  // Ends the settling. Returns the new pose.
+  Pose2D Reanchor(const Pose2D& pose);
 
   // The heading correction in force (deg, added to the odometry's heading).
   double correction_deg() const { return correction_deg_; }

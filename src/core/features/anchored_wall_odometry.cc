@@ -1,0 +1,104 @@
+#include "bayes_imitation/core/features/anchored_wall_odometry.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <utility>
+
+#include "bayes_imitation/core/localisation/pose_math.h"
+
+namespace bayes_imitation {
+
+using localisation::Between;
+using localisation::Compose;
+using localisation::FilterEstimate;
+using localisation::Inverse;
+using localisation::NormalizeDeg;
+
+AnchoredWallOdometry::AnchoredWallOdometry(std::shared_ptr<const localisation::PlaceMap> map,
+                                           const localisation::FilterOptions& options, uint64_t seed)
+    : map_(std::move(map)), options_(options), seed_(seed) {}
+
+bool AnchoredWallOdometry::Confident(const FilterEstimate& e) {
+  // Written so that a NaN is never confident.
+  return e.spread_mm <= kConfidentMm && e.spread_deg <= kConfidentDeg && e.cluster_weight >= kConfidentWeight;
+}
+
+bool AnchoredWallOdometry::Within(const Pose2D& a, const Pose2D& b, double mm, double deg) {
+  return std::hypot(a.x_mm - b.x_mm, a.y_mm - b.y_mm) <= mm && std::abs(NormalizeDeg(a.theta_deg - b.theta_deg)) <= deg;
+}
+
+Pose2D AnchoredWallOdometry::Blend(const Pose2D& a, const Pose2D& b, double gain) {
+  return {a.x_mm + gain * (b.x_mm - a.x_mm), a.y_mm + gain * (b.y_mm - a.y_mm),
+          NormalizeDeg(a.theta_deg + gain * NormalizeDeg(b.theta_deg - a.theta_deg))};
+}
+
+void AnchoredWallOdometry::StartRun() {
+  // A new filter per run (its start prior is the taught starts), seeded
+  // apart per run so runs of one tracker do not repeat their draws.
+  localiser_ = std::make_unique<localisation::PlaceLocaliser>(map_, options_, seed_ + static_cast<uint64_t>(runs_++));
+  estimate_.reset();
+  anchor_.reset();
+  scans_ = confident_steps_ = surprise_steps_ = 0;
+}
+
+std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepContext& context) {
+  // The same new-run rule as WallAlignedOdometry's (the run clock does not increase).
+  const bool new_run = !last_run_time_s_ || context.run_time_s <= *last_run_time_s_;
+  last_run_time_s_ = context.run_time_s;
+  if (new_run && map_ && !map_->nodes.empty()) StartRun();
+  const std::optional<Pose2D> w = frame_.Update(scan, context);
+  if (!w || !localiser_) return w;
+  estimate_ = localiser_->Update(scan, context.odometry);
+  if (!estimate_) return w;
+  // While the filter still draws from the taught starts its estimate may
+  // sit on a start that is not this run's: no anchor from it yet.
+  if (++scans_ <= localisation::PlaceLocaliser::kStartScans) return w;
+  const localisation::ParticleFilter& filter = localiser_->filter();
+  const Pose2D& m = estimate_->pose;
+  const bool explained = Confident(*estimate_) && filter.PoseLikelihood(m, scan) >= kFilterLikelihood;
+  confident_steps_ = explained ? confident_steps_ + 1 : 0;
+  if (!anchor_) {
+    if (confident_steps_ >= kAnchorSteps) anchor_ = Compose(m, Inverse(*w));
+    return w;
+  }
+  const Pose2D odometry_in_map = Compose(*anchor_, *w);
+  if (explained && Within(odometry_in_map, m, kAgreeMm, kAgreeDeg)) {
+    anchor_ = Blend(*anchor_, Compose(m, Inverse(*w)), kFollowGain);
+    surprise_steps_ = 0;
+    return w;
+  }
+  // In a corridor a pose displaced along it still explains the side walls,
+  // so the odometry's pose is judged against the filter's, not alone.
+  const bool surprise = explained && !Within(odometry_in_map, m, kSurpriseMm, kSurpriseDeg) &&
+                        filter.PoseLikelihood(odometry_in_map, scan) < kSurpriseRatio * filter.PoseLikelihood(m, scan);
+  surprise_steps_ = surprise ? surprise_steps_ + 1 : 0;
+  if (surprise_steps_ < kSurpriseSteps) return w;
+  // The laser says the robot is at m; where that lies from this run's start.
+  surprise_steps_ = 0;
+  ++reanchors_;
+  return frame_.Reanchor(Between(*anchor_, m));
+}
+
+std::optional<PlaceEstimate> AnchoredWallOdometry::Place() const {
+  if (!estimate_ || !map_) return std::nullopt;
+  return localisation::PlaceEstimateOf(*estimate_, *map_);
+}
+
+std::string AnchoredWallOdometry::Describe() const {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << "wall frame: odometry heading "
+      << (frame_.correction_deg() >= 0 ? "+" : "") << frame_.correction_deg() << " deg";
+  if (!frame_.aligned()) out << " (no wall seen yet)";
+  if (!localiser_) return out.str();
+  out << " | " << (anchor_ ? "anchored" : "not anchored yet") << ", " << reanchors_
+      << (reanchors_ == 1 ? " re-anchor" : " re-anchors");
+  if (estimate_) {
+    out << std::setprecision(0) << ", place (" << estimate_->pose.x_mm << ", " << estimate_->pose.y_mm << " mm, "
+        << estimate_->pose.theta_deg << " deg) +-" << estimate_->spread_mm << " mm " << estimate_->spread_deg
+        << " deg";
+  }
+  return out.str();
+}
+
+}  // namespace bayes_imitation
