@@ -1,6 +1,7 @@
 // place_bench: one decision per scan of the models issue 17 added - place,
 // config_place and trail (particle filter + policy), config_side (side_weighted's
-// cell x config's pose bin + policy) - target <= 50 us on one core, beside
+// cell x config's pose bin + policy, with place's filter beside the odometry
+// for its re-anchoring after a kidnap, and without it) - target <= 50 us on one core, beside
 // the config model's decision (its baseline: a look-up of the odometry's
 // pose bin) on the same scans and odometry in the same run. The map is built here from
 // scans ray-cast in a 4 m x 2 m box with a pillar, driven along a loop.
@@ -134,6 +135,26 @@ void BM_ConfigSideDecision(benchmark::State& state) {
   Decide(state, learner.features(), learner.table(), steps);
 }
 BENCHMARK(BM_ConfigSideDecision)->Unit(benchmark::kMicrosecond);
+
+// config_side's decision before it tracked the place (an older model file
+// without a map: the wall-aligned odometry alone), its baseline in the same run.
+void BM_ConfigSideDecisionOdometryOnly(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigSideFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, std::make_shared<const ConfigSideFeatureModel>(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigSideDecisionOdometryOnly)->Unit(benchmark::kMicrosecond);
+
+// config_side in the first second of every run (as config_place's run
+// start above): the filter spread over the taught starts, all 200 particles.
+void BM_ConfigSideDecisionRunStart(benchmark::State& state) {
+  static const std::vector<Step> steps = Loop();
+  Learner learner(std::make_shared<const ConfigSideFeatureModel>());
+  for (const Step& s : steps) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps, 10);
+}
+BENCHMARK(BM_ConfigSideDecisionRunStart)->Unit(benchmark::kMicrosecond);
 
 void BM_TrailDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();

@@ -134,22 +134,22 @@ std::shared_ptr<const PlaceMap> TaughtMap() {
 }
 
 // One run from (500, 700, 0) at 30 mm per 0.1 s step, its odometry zero
-// there; from step `kidnap_step` on the truth is 1200 mm further west than
-// the odometry says (put down there, the odometry not told).
+// there; from step `kidnap_step` on the truth is `moved_mm` further west
+// than the odometry says (put down there, the odometry not told).
 struct RunResult {
   int reanchors_before = 0, reanchors_after = 0;
   double worst_plain_mm = 0.0;  // before the kidnap: |W - WallAlignedOdometry's|
   Pose2D last_w, last_truth;
   int first_reanchor_step = -1;
 };
-RunResult Drive(int steps, int kidnap_step) {
+RunResult Drive(int steps, int kidnap_step, double moved_mm = 1200.0) {
   A frame(TaughtMap(), PlaceFeatureModel::RunFilterOptions(), 7);
   WallAlignedOdometry plain;
   const Pose2D start{500, 700, 0};
   RunResult r;
   for (int k = 0; k < steps; ++k) {
     const Pose2D odometry_truth{500.0 + 30.0 * k, 700, 0};  // where the odometry says
-    const Pose2D truth = k >= kidnap_step ? Pose2D{odometry_truth.x_mm - 1200.0, 700, 0} : odometry_truth;
+    const Pose2D truth = k >= kidnap_step ? Pose2D{odometry_truth.x_mm - moved_mm, 700, 0} : odometry_truth;
     StepContext c;
     c.odometry = Between(start, odometry_truth);
     c.run_time_s = 0.1 * k;
@@ -192,6 +192,20 @@ TEST(AnchoredWallOdometryTest, AKidnapIsFoundAndReanchored) {
   EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 100.0);
   EXPECT_NEAR(r.last_w.y_mm, 0.0, 100.0);
   EXPECT_NEAR(NormalizeDeg(r.last_w.theta_deg), 0.0, 5.0);
+}
+
+TEST(AnchoredWallOdometryTest, ALiftBackToTheStartIsReanchoredWithoutTheFilter) {
+  // Lifted at step 70 (the odometry at x = 2600) and put back at the start
+  // (500, 700, 0): the onset is step 70, where the start moved on by the
+  // odometry since (nothing yet) explains the scan; five such steps running
+  // re-anchor at step 74, to (30 (k - 70), 0, 0) at step k, exactly the
+  // truth relative to the start (the odometry has no error here).
+  const RunResult r = Drive(130, 70, 2100.0);
+  EXPECT_EQ(r.reanchors_before, 0);
+  EXPECT_EQ(r.first_reanchor_step, 74);
+  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 1.0);
+  EXPECT_NEAR(r.last_w.y_mm, 0.0, 1.0);
+  EXPECT_NEAR(NormalizeDeg(r.last_w.theta_deg), 0.0, 0.5);
 }
 
 TEST(AnchoredWallOdometryTest, WithoutAMapOnlyTheOdometryRuns) {

@@ -39,7 +39,8 @@ void AnchoredWallOdometry::StartRun() {
   localiser_ = std::make_unique<localisation::PlaceLocaliser>(map_, options_, seed_ + static_cast<uint64_t>(runs_++));
   estimate_.reset();
   anchor_.reset();
-  scans_ = confident_steps_ = surprise_steps_ = 0;
+  onset_w_.reset();
+  scans_ = confident_steps_ = surprise_steps_ = start_steps_ = 0;
 }
 
 std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepContext& context) {
@@ -49,6 +50,7 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
   if (new_run && map_ && !map_->nodes.empty()) StartRun();
   const std::optional<Pose2D> w = frame_.Update(scan, context);
   if (!w || !localiser_) return w;
+  if (scans_ == 0) start_w_ = *w;
   estimate_ = localiser_->Update(scan, context.odometry);
   if (!estimate_) return w;
   // While the filter still draws from the taught starts its estimate may
@@ -59,25 +61,64 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
   const bool explained = Confident(*estimate_) && filter.PoseLikelihood(m, scan) >= kFilterLikelihood;
   confident_steps_ = explained ? confident_steps_ + 1 : 0;
   if (!anchor_) {
-    if (confident_steps_ >= kAnchorSteps) anchor_ = Compose(m, Inverse(*w));
+    if (confident_steps_ >= kAnchorSteps) {
+      anchor_ = Compose(m, Inverse(*w));
+      reference_likelihood_ = filter.PoseLikelihood(m, scan);
+    }
     return w;
   }
   const Pose2D odometry_in_map = Compose(*anchor_, *w);
-  if (explained && Within(odometry_in_map, m, kAgreeMm, kAgreeDeg)) {
+  const double odometry_likelihood = filter.PoseLikelihood(odometry_in_map, scan);
+  // The onset of a surprise: the odometry's pose explains the scan much
+  // worse than it did so far (the robot was moved between the last step and
+  // this one, or something blocks the laser); over when it fits again.
+  if (odometry_likelihood >= kOnsetRatio * reference_likelihood_) {
+    reference_likelihood_ += kReferenceGain * (odometry_likelihood - reference_likelihood_);
+    onset_w_.reset();
+    start_steps_ = 0;
+  } else if (!onset_w_) {
+    onset_w_ = *w;
+  }
+  // Lifted and put back where the run began: the run's start moved on by
+  // the odometry since the onset explains the scan (no filter needed). One
+  // pose given by the start prior, so it needs less evidence than the
+  // filter's anywhere (kOnsetRatio, not kSurpriseRatio).
+  if (onset_w_) {
+    const Pose2D back = Compose(start_w_, Between(*onset_w_, *w));
+    const double back_likelihood = filter.PoseLikelihood(Compose(*anchor_, back), scan);
+    const bool at_start = back_likelihood >= kFilterLikelihood &&
+                          odometry_likelihood < kOnsetRatio * back_likelihood &&
+                          !Within(back, *w, kSurpriseMm, kSurpriseDeg);
+    start_steps_ = at_start ? start_steps_ + 1 : 0;
+    if (start_steps_ >= kSurpriseSteps) return Reanchor(back);
+  }
+  // The anchor follows the filter while both agree and the odometry fits
+  // (a filter moved with the odometry by a kidnap agrees with it too).
+  if (!onset_w_ && explained && Within(odometry_in_map, m, kAgreeMm, kAgreeDeg)) {
     anchor_ = Blend(*anchor_, Compose(m, Inverse(*w)), kFollowGain);
     surprise_steps_ = 0;
     return w;
   }
   // In a corridor a pose displaced along it still explains the side walls,
   // so the odometry's pose is judged against the filter's, not alone.
+  // Only where the map knows what the odometry's pose should see (a taught
+  // pose near it, driven the taught way), and only onto such a place: a robot
+  // that strays off what was taught sees walls the map lacks, and the filter
+  // may explain that scan better at a look-alike.
   const bool surprise = explained && !Within(odometry_in_map, m, kSurpriseMm, kSurpriseDeg) &&
-                        filter.PoseLikelihood(odometry_in_map, scan) < kSurpriseRatio * filter.PoseLikelihood(m, scan);
+                        odometry_likelihood < kSurpriseRatio * filter.PoseLikelihood(m, scan) &&
+                        map_->HasNodeNear(odometry_in_map) && map_->HasNodeNear(m);
   surprise_steps_ = surprise ? surprise_steps_ + 1 : 0;
   if (surprise_steps_ < kSurpriseSteps) return w;
   // The laser says the robot is at m; where that lies from this run's start.
-  surprise_steps_ = 0;
+  return Reanchor(Between(*anchor_, m));
+}
+
+Pose2D AnchoredWallOdometry::Reanchor(const Pose2D& pose) {
+  surprise_steps_ = start_steps_ = 0;
+  onset_w_.reset();
   ++reanchors_;
-  return frame_.Reanchor(Between(*anchor_, m));
+  return frame_.Reanchor(pose);
 }
 
 std::optional<PlaceEstimate> AnchoredWallOdometry::Place() const {

@@ -34,9 +34,17 @@ namespace bayes_imitation {
 // A o W, explains it much worse (likelihood < kSurpriseRatio x M's: in a
 // corridor a pose displaced along it still explains the side walls, so no
 // absolute threshold) and lies far from M
-// (> kSurpriseMm or > kSurpriseDeg). After kSurpriseSteps surprises running
+// (> kSurpriseMm or > kSurpriseDeg), both A o W and M on what was taught
+// (PlaceMap::HasNodeNear: a robot that strays off it sees walls the map
+// lacks). After kSurpriseSteps surprises running
 // W is re-anchored from the filter, W := A^-1 o M (a kidnap: the robot is
 // where the laser says, relative to where this run began), and A is kept.
+// Lifted and put back at the start (a person lifts the robot back to where
+// the run began): from the onset of a surprise (the odometry's pose explains
+// the scan less than kOnsetRatio x its running level, kept while it fits) the run's start
+// pose, moved on by the odometry since the onset, is a second hypothesis;
+// when it explains the scan (>= kFilterLikelihood) and the odometry's pose
+// less than kOnsetRatio x as well, kSurpriseSteps running, W is put there. It needs no filter, so it does not wait for the filter's recovery.
 // Without a map (an old model file) W is WallAlignedOdometry's and nothing
 // else runs.
 //
@@ -58,6 +66,8 @@ class AnchoredWallOdometry {
   static constexpr double kSurpriseMm = 500.0;
   static constexpr double kSurpriseDeg = 30.0;
   static constexpr int kSurpriseSteps = 5;
+  static constexpr double kOnsetRatio = 0.8;
+  static constexpr double kReferenceGain = 0.1;  // the odometry pose's running likelihood level
 
   // `map` may be null or empty: then only the wall-aligned odometry runs.
   AnchoredWallOdometry(std::shared_ptr<const localisation::PlaceMap> map, const localisation::FilterOptions& options,
@@ -88,6 +98,7 @@ class AnchoredWallOdometry {
 
  private:
   void StartRun();
+  Pose2D Reanchor(const Pose2D& pose);
 
   std::shared_ptr<const localisation::PlaceMap> map_;
   localisation::FilterOptions options_;
@@ -96,6 +107,10 @@ class AnchoredWallOdometry {
   std::unique_ptr<localisation::PlaceLocaliser> localiser_;
   std::optional<localisation::FilterEstimate> estimate_;
   std::optional<Pose2D> anchor_;
+  Pose2D start_w_;                  // W at the run's first step
+  std::optional<Pose2D> onset_w_;   // W at the onset of a surprise
+  double reference_likelihood_ = 0.0;
+  int start_steps_ = 0;
   std::optional<double> last_run_time_s_;
   int runs_ = 0;
   int scans_ = 0;
