@@ -17,6 +17,9 @@
 #include "bayes_imitation/core/features/config_side_feature_model.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
 #include "bayes_imitation/core/features/wall_compass.h"
+#include "bayes_imitation/core/io/model_file.h"
+#include "bayes_imitation/core/learning/cell_table.h"
+#include "bayes_imitation/core/learning/model.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
 
@@ -227,6 +230,30 @@ TEST(AnchoredWallOdometryTest, ConfigSideKeepsItsMapInTheModelText) {
   EXPECT_EQ(back->LearnedText(), text);
   EXPECT_TRUE(SameFeatureModel(plain, *back));  // the same cells and parameters
   EXPECT_THROW(plain.WithLearnedText("not a map"), std::invalid_argument);
+}
+
+TEST(AnchoredWallOdometryTest, ModelFilesWithAndWithoutAMapLoad) {
+  // A file without a map (as every config_side file before this change)
+  // loads as config_side with no map and runs on the odometry alone; one
+  // with a map gives it back unchanged.
+  const std::string plain_path = testing::TempDir() + "/config_side_no_map.yaml";
+  SaveModel(plain_path, Model(std::make_shared<ConfigSideFeatureModel>()));
+  const Model plain = LoadModel(plain_path);
+  EXPECT_EQ(plain.feature_model_name(), "config_side");
+  EXPECT_EQ(plain.features().LearnedText(), "");
+  const auto tracker = plain.features().NewTracker(plain.table, 3);
+  StepContext c;
+  c.odometry = Pose2D{0, 0, 0};
+  tracker->Update(ScanAt({500, 700, 0}), c);
+  EXPECT_FALSE(tracker->Place());
+
+  const std::string mapped_path = testing::TempDir() + "/config_side_map.yaml";
+  SaveModel(mapped_path, Model(std::make_shared<ConfigSideFeatureModel>(TaughtMap())));
+  const Model mapped = LoadModel(mapped_path);
+  EXPECT_EQ(mapped.features().LearnedText(), ConfigSideFeatureModel(TaughtMap()).LearnedText());
+  const auto located = mapped.features().NewTracker(mapped.table, 3);
+  located->Update(ScanAt({500, 700, 0}), c);
+  EXPECT_TRUE(located->Place());
 }
 
 }  // namespace
