@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -145,8 +146,8 @@ struct RunResult {
   Pose2D last_w, last_truth;
   int first_reanchor_step = -1;
 };
-RunResult Drive(int steps, int kidnap_step, double moved_mm = 1200.0) {
-  A frame(TaughtMap(), PlaceFeatureModel::RunFilterOptions(), 7);
+RunResult Drive(int steps, int kidnap_step, double moved_mm = 1200.0, A::TaughtWay taught_way = nullptr) {
+  A frame(TaughtMap(), PlaceFeatureModel::RunFilterOptions(), 7, std::move(taught_way));
   WallAlignedOdometry plain;
   const Pose2D start{500, 700, 0};
   RunResult r;
@@ -195,6 +196,18 @@ TEST(AnchoredWallOdometryTest, AKidnapIsFoundAndReanchored) {
   EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 100.0);
   EXPECT_NEAR(r.last_w.y_mm, 0.0, 100.0);
   EXPECT_NEAR(NormalizeDeg(r.last_w.theta_deg), 0.0, 5.0);
+}
+
+TEST(AnchoredWallOdometryTest, NoReanchorOntoAPoseOffTheTaughtWay) {
+  // The same kidnap, but the taught way of the run's frame is x >= 2000 mm
+  // only (as if teaching never drove the first 2 m there): the place the
+  // laser finds, 30 k - 1200 mm from the start at step k (900 at step 70),
+  // lies off it until step 107 (30 k - 1200 >= 2000), so nothing re-anchors
+  // before; then it does (by step 129, the last).
+  const RunResult r = Drive(130, 70, 1200.0, [](const Pose2D& w) { return w.x_mm >= 2000.0; });
+  EXPECT_EQ(r.reanchors_before, 0);
+  EXPECT_GE(r.first_reanchor_step, 107);
+  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 100.0);
 }
 
 TEST(AnchoredWallOdometryTest, ALiftBackToTheStartIsReanchoredWithoutTheFilter) {

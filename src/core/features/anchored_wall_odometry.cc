@@ -16,8 +16,11 @@ using localisation::Inverse;
 using localisation::NormalizeDeg;
 
 AnchoredWallOdometry::AnchoredWallOdometry(std::shared_ptr<const localisation::PlaceMap> map,
-                                           const localisation::FilterOptions& options, uint64_t seed)
-    : map_(std::move(map)), options_(options), seed_(seed) {}
+                                           const localisation::FilterOptions& options, uint64_t seed,
+                                           TaughtWay taught_way)
+    : map_(std::move(map)), options_(options), seed_(seed), taught_way_(std::move(taught_way)) {
+  if (!taught_way_) taught_way_ = [](const Pose2D&) { return true; };
+}
 
 bool AnchoredWallOdometry::Confident(const FilterEstimate& e) {
   // Written so that a NaN is never confident.
@@ -40,7 +43,9 @@ void AnchoredWallOdometry::StartRun() {
   estimate_.reset();
   anchor_.reset();
   onset_w_.reset();
-  scans_ = confident_steps_ = surprise_steps_ = start_steps_ = 0;
+  recovery_.reset();
+  last_odometry_.reset();
+  scans_ = confident_steps_ = surprise_steps_ = start_steps_ = onset_steps_ = recovery_steps_ = 0;
 }
 
 std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepContext& context) {
@@ -51,6 +56,9 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
   const std::optional<Pose2D> w = frame_.Update(scan, context);
   if (!w || !localiser_) return w;
   if (scans_ == 0) start_w_ = *w;
+  // The recovery filter moves by the same increments as the first one.
+  if (recovery_ && last_odometry_) recovery_->Predict(Between(*last_odometry_, *context.odometry));
+  last_odometry_ = context.odometry;
   estimate_ = localiser_->Update(scan, context.odometry);
   if (!estimate_) return w;
   // While the filter still draws from the taught starts its estimate may
@@ -75,10 +83,12 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
   if (odometry_likelihood >= kOnsetRatio * reference_likelihood_) {
     reference_likelihood_ += kReferenceGain * (odometry_likelihood - reference_likelihood_);
     onset_w_.reset();
-    start_steps_ = 0;
+    start_steps_ = onset_steps_ = recovery_steps_ = 0;
+    recovery_.reset();
   } else if (!onset_w_) {
     onset_w_ = *w;
   }
+  if (onset_w_) ++onset_steps_;
   // Lifted and put back where the run began: the run's start moved on by
   // the odometry since the onset explains the scan (no filter needed). One
   // pose given by the start prior, so it needs less evidence than the
@@ -99,24 +109,58 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
     surprise_steps_ = 0;
     return w;
   }
-  // In a corridor a pose displaced along it still explains the side walls,
-  // so the odometry's pose is judged against the filter's, not alone.
-  // Only where the map knows what the odometry's pose should see (a taught
-  // pose near it, driven the taught way), and only onto such a place: a robot
-  // that strays off what was taught sees walls the map lacks, and the filter
-  // may explain that scan better at a look-alike.
-  const bool surprise = explained && !Within(odometry_in_map, m, kSurpriseMm, kSurpriseDeg) &&
-                        odometry_likelihood < kSurpriseRatio * filter.PoseLikelihood(m, scan) &&
-                        map_->HasNodeNear(odometry_in_map) && map_->HasNodeNear(m);
-  surprise_steps_ = surprise ? surprise_steps_ + 1 : 0;
-  if (surprise_steps_ < kSurpriseSteps) return w;
+  if (Contradicts(*estimate_, filter.PoseLikelihood(m, scan), odometry_in_map, odometry_likelihood)) {
+    ++surprise_steps_;
+  } else {
+    surprise_steps_ = 0;
+  }
   // The laser says the robot is at m; where that lies from this run's start.
-  return Reanchor(Between(*anchor_, m));
+  if (surprise_steps_ >= kSurpriseSteps) return Reanchor(Between(*anchor_, m));
+  // The second filter, from the taught way, when the surprise lasts.
+  if (onset_w_ && !recovery_ && onset_steps_ >= kSurpriseSteps) StartRecovery(scan);
+  if (!recovery_) return w;
+  if (onset_steps_ > kSurpriseSteps) recovery_->Correct(scan, recovery_priors_);
+  const FilterEstimate r = recovery_->Estimate();
+  const bool recovered = Confident(r) && Contradicts(r, recovery_->PoseLikelihood(r.pose, scan), odometry_in_map,
+                                                     odometry_likelihood);
+  recovery_steps_ = recovered ? recovery_steps_ + 1 : 0;
+  if (recovery_steps_ >= kSurpriseSteps) return Reanchor(Between(*anchor_, r.pose));
+  return w;
+}
+
+bool AnchoredWallOdometry::Contradicts(const FilterEstimate& e, double likelihood, const Pose2D& odometry_in_map,
+                                       double odometry_likelihood) const {
+  // In a corridor a pose displaced along it still explains the side walls,
+  // so the odometry's pose is judged against the filter's, not alone. Only
+  // where the map knows what the odometry's pose should see (a taught pose
+  // near it, driven the taught way), and only onto such a place, on the
+  // taught way of this run's frame: a robot that strays off what was taught
+  // sees walls the map lacks, and a filter may explain that scan better at
+  // a look-alike or at the twin.
+  return Confident(e) && likelihood >= kFilterLikelihood && !Within(odometry_in_map, e.pose, kSurpriseMm, kSurpriseDeg) &&
+         odometry_likelihood < kSurpriseRatio * likelihood && map_->HasNodeNear(odometry_in_map) &&
+         map_->HasNodeNear(e.pose) && taught_way_(Between(*anchor_, e.pose));
+}
+
+void AnchoredWallOdometry::StartRecovery(const Scan& scan) {
+  // The taught poses that lie on the taught way in this run's frame (all of
+  // them when none does), each spread by the filter's prior sd.
+  recovery_priors_.clear();
+  for (const Pose2D& node : map_->nodes) {
+    if (taught_way_(Between(*anchor_, node))) recovery_priors_.push_back(node);
+  }
+  if (recovery_priors_.empty()) recovery_priors_ = map_->nodes;
+  recovery_ = std::make_unique<localisation::ParticleFilter>(&map_->field, options_,
+                                                             seed_ ^ (0x7265636f76ULL + static_cast<uint64_t>(runs_)));
+  recovery_->Reset(recovery_priors_, true);
+  recovery_->Correct(scan, recovery_priors_);
+  recovery_steps_ = 0;
 }
 
 Pose2D AnchoredWallOdometry::Reanchor(const Pose2D& pose) {
-  surprise_steps_ = start_steps_ = 0;
+  surprise_steps_ = start_steps_ = onset_steps_ = recovery_steps_ = 0;
   onset_w_.reset();
+  recovery_.reset();
   ++reanchors_;
   return frame_.Reanchor(pose);
 }

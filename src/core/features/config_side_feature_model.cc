@@ -6,11 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "bayes_imitation/core/features/anchored_wall_odometry.h"
 #include "bayes_imitation/core/features/feature_model_registry.h"
 #include "bayes_imitation/core/features/place_feature_model.h"
 #include "bayes_imitation/core/features/wall_compass.h"
+#include "bayes_imitation/core/learning/cell_table.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 
 namespace bayes_imitation {
@@ -40,8 +42,14 @@ std::string SquareText(int square) {
 // filter after a kidnap (AnchoredWallOdometry); its state in the state line.
 class WallFrameTracker : public CellTrackerInterface {
  public:
-  WallFrameTracker(const CS& model, std::shared_ptr<const localisation::PlaceMap> map, uint64_t seed)
-      : model_(model), frame_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed) {}
+  WallFrameTracker(const CS& model, const CellTable& table, std::shared_ptr<const localisation::PlaceMap> map,
+                   uint64_t seed)
+      : model_(model),
+        taught_(TaughtPoseBins(table)),
+        frame_(std::move(map), PlaceFeatureModel::RunFilterOptions(), seed, [this](const Pose2D& w) {
+          const std::optional<int> bin = CS::PoseBin(w);
+          return taught_.empty() || (bin && taught_[static_cast<size_t>(*bin)]);
+        }) {}
   std::optional<int> Update(const Scan& scan, const StepContext& context) override {
     return model_.CellAt(scan, frame_.Update(scan, context));
   }
@@ -49,7 +57,22 @@ class WallFrameTracker : public CellTrackerInterface {
   std::optional<PlaceEstimate> Place() const override { return frame_.Place(); }
 
  private:
+  // The pose bins (square x heading of the wall frame) the CPT has samples
+  // in, for any scan part: the taught way of a run's frame. Empty when
+  // nothing is learned (then every pose is on it).
+  static std::vector<bool> TaughtPoseBins(const CellTable& table) {
+    std::vector<bool> taught(CS::kPoseBins, false);
+    bool any = false;
+    for (int cell = 0; cell < table.CellCount(); ++cell) {
+      if (table.At(cell).translation_mm_s.n() == 0) continue;
+      taught[static_cast<size_t>(cell % CS::kPoseBins)] = true;
+      any = true;
+    }
+    return any ? taught : std::vector<bool>();
+  }
+
   const CS& model_;
+  std::vector<bool> taught_;  // before frame_, which reads it
   AnchoredWallOdometry frame_;
 };
 
@@ -139,10 +162,9 @@ std::unique_ptr<CellTrackerInterface> ConfigSideFeatureModel::NewTracker(const C
 
 std::unique_ptr<CellTrackerInterface> ConfigSideFeatureModel::NewTracker(const CellTable& table,
                                                                          uint64_t seed) const {
-  (void)table;
   // Apart from the policy's own generator, which draws from the same seed
   // (the same constant as place's tracker).
-  return std::make_unique<WallFrameTracker>(*this, map_, seed ^ 0x9e3779b97f4a7c15ULL);
+  return std::make_unique<WallFrameTracker>(*this, table, map_, seed ^ 0x9e3779b97f4a7c15ULL);
 }
 
 std::unique_ptr<FeatureLearnerInterface> ConfigSideFeatureModel::NewFeatureLearner() const {

@@ -2,9 +2,11 @@
 #define BAYES_IMITATION_CORE_FEATURES_ANCHORED_WALL_ODOMETRY_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bayes_imitation/core/features/place_estimate.h"
 #include "bayes_imitation/core/features/pose.h"
@@ -45,6 +47,14 @@ namespace bayes_imitation {
 // pose, moved on by the odometry since the onset, is a second hypothesis;
 // when it explains the scan (>= kFilterLikelihood) and the odometry's pose
 // less than kOnsetRatio x as well, kSurpriseSteps running, W is put there. It needs no filter, so it does not wait for the filter's recovery.
+// Kidnapped where the filter does not recover (it may lock onto a
+// look-alike or onto the 180-degree twin, where the map holds taught poses
+// facing that way: the mapper's registration errors): kSurpriseSteps after
+// the onset a second filter starts, spread over the taught poses that lie
+// on the taught way in this run's wall frame (`taught_way`, for config_side:
+// a pose bin the CPT has samples in, so the priors come from what the
+// operator drove, not from the map's errors), and re-anchors as the first
+// one does. Both re-anchor only onto a pose on the taught way.
 // Without a map (an old model file) W is WallAlignedOdometry's and nothing
 // else runs.
 //
@@ -69,9 +79,13 @@ class AnchoredWallOdometry {
   static constexpr double kOnsetRatio = 0.8;
   static constexpr double kReferenceGain = 0.1;  // the odometry pose's running likelihood level
 
+  // Whether a pose of this run's wall frame lies on the taught way.
+  using TaughtWay = std::function<bool(const Pose2D& w)>;
+
   // `map` may be null or empty: then only the wall-aligned odometry runs.
+  // Without `taught_way` every pose is on it.
   AnchoredWallOdometry(std::shared_ptr<const localisation::PlaceMap> map, const localisation::FilterOptions& options,
-                       uint64_t seed);
+                       uint64_t seed, TaughtWay taught_way = nullptr);
 
   // The step's pose in this run's wall frame; nullopt without odometry.
   std::optional<Pose2D> Update(const Scan& scan, const StepContext& context);
@@ -99,10 +113,16 @@ class AnchoredWallOdometry {
  private:
   void StartRun();
   Pose2D Reanchor(const Pose2D& pose);
+  void StartRecovery(const Scan& scan);
+  // Whether filter estimate e, explaining the scan, contradicts the
+  // odometry's pose in the map (the surprise of the header comment).
+  bool Contradicts(const localisation::FilterEstimate& e, double likelihood, const Pose2D& odometry_in_map,
+                   double odometry_likelihood) const;
 
   std::shared_ptr<const localisation::PlaceMap> map_;
   localisation::FilterOptions options_;
   uint64_t seed_;
+  TaughtWay taught_way_;
   WallAlignedOdometry frame_;
   std::unique_ptr<localisation::PlaceLocaliser> localiser_;
   std::optional<localisation::FilterEstimate> estimate_;
@@ -111,6 +131,11 @@ class AnchoredWallOdometry {
   std::optional<Pose2D> onset_w_;   // W at the onset of a surprise
   double reference_likelihood_ = 0.0;
   int start_steps_ = 0;
+  int onset_steps_ = 0;
+  std::optional<Pose2D> last_odometry_;
+  std::unique_ptr<localisation::ParticleFilter> recovery_;
+  std::vector<Pose2D> recovery_priors_;  // in the map
+  int recovery_steps_ = 0;
   std::optional<double> last_run_time_s_;
   int runs_ = 0;
   int scans_ = 0;
