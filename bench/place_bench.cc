@@ -156,6 +156,22 @@ void BM_ConfigSideDecisionRunStart(benchmark::State& state) {
 }
 BENCHMARK(BM_ConfigSideDecisionRunStart)->Unit(benchmark::kMicrosecond);
 
+// config_side over runs of 100 scans kidnapped at scan 50 (the scans from
+// 1 m back along the loop, the odometry not told): the surprise, both
+// filters while it lasts and the re-anchor, averaged over the run.
+void BM_ConfigSideDecisionKidnapped(benchmark::State& state) {
+  static const std::vector<Step> loop = Loop();
+  static const std::vector<Step> steps = [] {
+    std::vector<Step> s(loop.begin(), loop.begin() + 100);
+    for (size_t k = 50; k < s.size(); ++k) s[k].scan = loop[k - 33].scan;  // 33 steps of 30 mm: 1 m back
+    return s;
+  }();
+  Learner learner(std::make_shared<const ConfigSideFeatureModel>());
+  for (const Step& s : loop) learner.Add(s.scan, s.context, 300.0, 0.0);
+  Decide(state, learner.features(), learner.table(), steps);
+}
+BENCHMARK(BM_ConfigSideDecisionKidnapped)->Unit(benchmark::kMicrosecond);
+
 void BM_TrailDecision(benchmark::State& state) {
   static const std::vector<Step> steps = Loop();
   Learner learner(std::make_shared<const TrailFeatureModel>());
