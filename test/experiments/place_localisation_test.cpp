@@ -2,17 +2,20 @@
 // the odometry corrupted here as a real robot's is (zero at the run's start,
 // 2 % scale error, 1 deg/m heading drift): the map built from demonstrations
 // and the run-time filter must follow the truth.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "bayes_imitation/core/features/step_context.h"
+#include "bayes_imitation/core/io/model_file.h"
 #include "bayes_imitation/core/localisation/place_localiser.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
@@ -123,10 +126,14 @@ Pose2D VariedStart(const sim::WorldSpec& world, uint64_t seed) {
 
 // Builds a map from `runs` demonstrations (the first from q0, the others from
 // varied starts); returns the map and the mapping errors.
-localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors) {
-  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm);
+localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* errors,
+                                std::vector<localisation::PlaceMapper::KeyframeView>* keyframes = nullptr,
+                                bool register_runs = true, double kidnap_last_run_at_s = -1.0) {
+  localisation::PlaceMapper mapper(localisation::PlaceMap(), PlaceFeatureModel::kLaserXMm, 1, register_runs);
   for (int run = 0; run < runs; ++run) {
     const Pose2D start = run == 0 ? world.start_poses.front().second : VariedStart(world, 100 + run);
+    const double kidnap_at = run == runs - 1 ? kidnap_last_run_at_s : -1.0;
+    const Pose2D kidnap_to{2550.0, 300.0, 0.0};  // on the route under the first obstacle, heading along it
     Drive(world, start, 10 + run, [&](const Scan& scan, const StepContext& context, const Pose2D& truth, double) {
       const std::optional<Pose2D> place = mapper.Observe(scan, context);
       mapper.ObserveTruth(truth);
@@ -138,9 +145,171 @@ localisation::PlaceMap BuildMap(const sim::WorldSpec& world, int runs, Errors* e
                     truth.x_mm, truth.y_mm, truth.theta_deg, world_pose ? "" : "none", world_pose ? world_pose->x_mm : 0,
                     world_pose ? world_pose->y_mm : 0, world_pose ? world_pose->theta_deg : 0, mapper.filter().last_likelihood());
       }
-    });
+    }, kidnap_at, kidnap_to);
   }
-  return mapper.map();
+  if (keyframes) *keyframes = mapper.Keyframes();
+  if (register_runs) {
+    int odometry = 0, loops = 0;
+    for (const auto& c : mapper.graph().constraints()) {
+      if (!c.robust) ++odometry;
+      else if (c.to != c.from + 1) ++loops;
+    }
+    std::printf("graph: %zu keyframes, %d odometry constraints, %d matches within runs, %d between\n",
+                mapper.graph().poses().size(), odometry,
+                static_cast<int>(mapper.graph().constraints().size()) - odometry - loops, loops);
+  }
+  return mapper.OptimisedMap();
+}
+
+// The keyframes' errors against the truth (world = anchor o pose): median
+// mm, the share within 150 mm and 10 degrees, the share wrong (beyond 300 mm
+// or 30 degrees: a twin, a corridor's repeat), of the filter's placements
+// or of the optimised graph.
+struct KeyframeErrors {
+  double median_mm = 0.0, within = 0.0, wrong = 0.0;
+  int count = 0;
+};
+KeyframeErrors ErrorsOf(const std::vector<localisation::PlaceMapper::KeyframeView>& keyframes, const Pose2D& anchor,
+                        bool optimised) {
+  std::vector<double> mm;
+  KeyframeErrors e;
+  for (const auto& k : keyframes) {
+    if (!k.truth) continue;
+    const Pose2D w = Compose(anchor, optimised ? k.optimised : k.placed);
+    const double d = std::hypot(w.x_mm - k.truth->x_mm, w.y_mm - k.truth->y_mm);
+    const double h = std::fabs(NormalizeDeg(w.theta_deg - k.truth->theta_deg));
+    mm.push_back(d);
+    if (d <= 150.0 && h <= 10.0) e.within += 1.0;
+    if (d > 300.0 || h > 30.0) e.wrong += 1.0;
+  }
+  e.count = static_cast<int>(mm.size());
+  if (mm.empty()) return e;
+  std::sort(mm.begin(), mm.end());
+  e.median_mm = mm[mm.size() / 2];
+  e.within /= e.count;
+  e.wrong /= e.count;
+  return e;
+}
+
+// The learned map against the world: each occupied cell's centre, put in
+// the world by the map's anchor, and its distance to the nearest wall or
+// obstacle edge of the world file (an independent check: the world's
+// geometry, not the mapper's poses).
+struct CellTruth {
+  int cells = 0;
+  double within_50 = 0.0, within_100 = 0.0, ghost = 0.0;  // ghost: beyond 200 mm
+  double median_mm = 0.0;
+};
+double SegmentDistance(double px, double py, const sim::PointMm& a, const sim::PointMm& b) {
+  const double dx = b.x_mm - a.x_mm, dy = b.y_mm - a.y_mm;
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((px - a.x_mm) * dx + (py - a.y_mm) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - a.x_mm - t * dx, py - a.y_mm - t * dy);
+}
+CellTruth MapCellTruth(const sim::WorldSpec& world, const localisation::PlaceMap& map) {
+  std::vector<sim::Obstacle> all = world.obstacles;
+  for (const sim::Obstacle& o : sim::ArenaWalls(world)) all.push_back(o);
+  const localisation::GridGeometry& g = map.field.geometry();
+  std::vector<double> d;
+  for (const int32_t cell : map.field.occupied_cells()) {
+    const Pose2D local{g.origin_x_mm + (cell % g.width + 0.5) * g.resolution_mm,
+                       g.origin_y_mm + (cell / g.width + 0.5) * g.resolution_mm, 0.0};
+    const Pose2D w = Compose(*map.anchor, local);
+    double best = 1e9;
+    for (const sim::Obstacle& o : all) {
+      for (size_t i = 0; i < o.vertices.size(); ++i) {
+        best = std::min(best, SegmentDistance(w.x_mm, w.y_mm, o.vertices[i], o.vertices[(i + 1) % o.vertices.size()]));
+      }
+    }
+    d.push_back(best);
+  }
+  CellTruth t;
+  t.cells = static_cast<int>(d.size());
+  if (d.empty()) return t;
+  for (const double x : d) {
+    t.within_50 += x <= 50.0;
+    t.within_100 += x <= 100.0;
+    t.ghost += x > 200.0;
+  }
+  t.within_50 /= t.cells;
+  t.within_100 /= t.cells;
+  t.ghost /= t.cells;
+  std::sort(d.begin(), d.end());
+  t.median_mm = d[d.size() / 2];
+  return t;
+}
+
+// Diagnostic: MAP_TRUTH="WORLD_YAML MODEL_YAML..." prints each model's map
+// against the world (campaign models before and after a change).
+TEST(PlaceLocalisationTest, LearnedMapsAgainstTheWorldOnRequest) {
+  const char* spec = std::getenv("MAP_TRUTH");
+  if (!spec) GTEST_SKIP() << "set MAP_TRUTH=\"WORLD_YAML MODEL_YAML...\"";
+  std::istringstream in(spec);
+  std::string world_path, model_path;
+  in >> world_path;
+  const sim::WorldSpec world = sim::LoadWorld(world_path);
+  while (in >> model_path) {
+    const Model model = LoadModel(model_path);
+    const localisation::PlaceMap map = localisation::PlaceMap::FromText(model.features().LearnedText());
+    ASSERT_TRUE(map.anchor) << model_path;
+    const CellTruth t = MapCellTruth(world, map);
+    std::printf("%s: %d cells, median %.0f mm from a wall, %.1f %% within 50 mm, %.1f %% within 100 mm, %.1f %% beyond 200 mm\n",
+                model_path.c_str(), t.cells, t.median_mm, 100.0 * t.within_50, 100.0 * t.within_100, 100.0 * t.ghost);
+  }
+}
+
+// A taught run carried 1-2 m in its middle, the odometry not told (as a
+// takeover placed wrong, or a lift): its odometry goes on across the gap but
+// no longer agrees with where the run is, so the graph must not tie its
+// stretch after the re-localisation to the one before by it. The optimised
+// keyframes stay as near the truth as the filter placed them.
+TEST(PlaceLocalisationTest, ARunCarriedInItsMiddleDragsNoKeyframe) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Errors steps;
+  std::vector<localisation::PlaceMapper::KeyframeView> keyframes;
+  const localisation::PlaceMap map = BuildMap(world, 3, &steps, &keyframes, true, 12.0);
+  ASSERT_TRUE(map.anchor);
+  const KeyframeErrors placed = ErrorsOf(keyframes, *map.anchor, false);
+  const KeyframeErrors optimised = ErrorsOf(keyframes, *map.anchor, true);
+  std::printf("carried run: %d keyframes; placed %.1f %% within 150 mm / 10 deg, %.1f %% wrong; optimised %.1f %%, %.1f %%\n",
+              placed.count, 100.0 * placed.within, 100.0 * placed.wrong, 100.0 * optimised.within, 100.0 * optimised.wrong);
+  EXPECT_GE(optimised.within, 0.95);
+  EXPECT_LE(optimised.wrong, placed.wrong);
+}
+
+// The registration's effect on the map itself, in both point-symmetric
+// scenarios: the optimised keyframes lie nearer the truth than the filter
+// placed them, and no nearer without registration (the same drives).
+TEST(PlaceLocalisationTest, RegisteringTheRunsBringsTheMapNearerTheTruth) {
+  const int runs = std::getenv("PLACE_MAP_RUNS") ? std::atoi(std::getenv("PLACE_MAP_RUNS")) : 4;
+  for (const char* name : {"scenario1", "scenario2"}) {
+    const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
+    KeyframeErrors e[3];
+    localisation::PlaceMap maps[2];
+    for (const bool on : {false, true}) {
+      Errors steps;
+      std::vector<localisation::PlaceMapper::KeyframeView> keyframes;
+      const localisation::PlaceMap map = BuildMap(world, runs, &steps, &keyframes, on);
+      ASSERT_TRUE(map.anchor);
+      maps[on ? 1 : 0] = map;
+      if (!on) e[0] = ErrorsOf(keyframes, *map.anchor, false);
+      if (on) e[1] = ErrorsOf(keyframes, *map.anchor, false), e[2] = ErrorsOf(keyframes, *map.anchor, true);
+    }
+    const char* what[3] = {"unregistered", "registered, as placed", "registered, optimised"};
+    for (int i = 0; i < 3; ++i) {
+      std::printf("%s %d runs, %s: %d keyframes, median %.0f mm, %.1f %% within 150 mm / 10 deg, %.1f %% wrong\n",
+                  name, runs, what[i], e[i].count, e[i].median_mm, 100.0 * e[i].within, 100.0 * e[i].wrong);
+    }
+    EXPECT_LT(e[2].median_mm, e[0].median_mm) << name;
+    EXPECT_GE(e[2].within, e[0].within) << name;
+    // And the map's cells against the world's walls: no ghost walls.
+    EXPECT_EQ(MapCellTruth(world, maps[1]).ghost, 0.0) << name;
+    for (int i = 0; i < 2; ++i) {
+      const CellTruth t = MapCellTruth(world, maps[i]);
+      std::printf("%s %s map: %d cells, median %.0f mm from a wall, %.1f %% within 50 mm, %.1f %% beyond 200 mm\n", name,
+                  i ? "registered" : "unregistered", t.cells, t.median_mm, 100.0 * t.within_50, 100.0 * t.ghost);
+    }
+  }
 }
 
 TEST(PlaceLocalisationTest, MapFromDemonstrationsWithCorruptedOdometryFollowsTheTruth) {
