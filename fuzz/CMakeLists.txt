@@ -20,6 +20,8 @@ find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres REQUIRED)      # the core's map registration
+find_package(nanoflann REQUIRED)
 
 # Every UB report is a crash, so libFuzzer keeps the input.
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -47,7 +49,7 @@ file(GLOB_RECURSE ARCOS_EMULATOR_SOURCES CONFIGURE_DEPENDS ${REPO}/src/arcos/arc
 # initialisers, which a static archive would drop with unreferenced objects.
 add_library(fuzz_core SHARED ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${REPO}/include)
-target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Ceres::ceres nanoflann::nanoflann)
 
 add_library(fuzz_sim STATIC ${SIM_SOURCES})
 target_link_libraries(fuzz_sim PUBLIC fuzz_core box2d::box2d PRIVATE urdfdom::urdfdom_model)
@@ -102,7 +104,7 @@ if(SANITIZED_TESTS)
   endfunction()
   foreach(unit cell_table conflict explain feature_model_registry learn_from_source learner model_file paper_feature_model policy
           provenance scan_log scan_resampling welford extended_models phase_feature_model policy_extensions
-          side_weighted_feature_model drive_arbiter velocity_limiter session imitation_runtime)
+          side_weighted_feature_model drive_arbiter velocity_limiter session imitation_runtime registration)
     sanitized_test(core_${unit}_test core/${unit}_test.cpp fuzz_core)
   endforeach()
   foreach(unit diff_drive laser policy_loop robot_params simulator velocity_script world)
