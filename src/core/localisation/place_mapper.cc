@@ -21,7 +21,9 @@ FilterOptions MapperFilterOptions(double laser_x_mm) {
 }
 
 // Marks a scan's end points at `pose` in `field`; true when a cell was new.
-bool InsertScan(const std::vector<float>& ranges_mm, const Pose2D& pose, double laser_x_mm, LikelihoodField* field) {
+// Ranges: the scan's doubles (live) or the float copy kept for a rebuild.
+template <typename Ranges>
+bool InsertScan(const Ranges& ranges_mm, const Pose2D& pose, double laser_x_mm, LikelihoodField* field) {
   const double c = std::cos(DegToRad(pose.theta_deg)), s = std::sin(DegToRad(pose.theta_deg));
   bool changed = false;
   for (int b = 0; b < kScanBeams; ++b) {
@@ -201,11 +203,12 @@ void PlaceMapper::StartLocalising(const Scan& scan, const Pose2D& odometry, bool
 }
 
 void PlaceMapper::Insert(const Scan& scan, const Pose2D& pose) {
-  std::vector<float> ranges(scan.ranges_mm.begin(), scan.ranges_mm.end());
-  const bool changed = InsertScan(ranges, pose, laser_x_mm_, &map_->field);
+  const bool changed = InsertScan(scan.ranges_mm, pose, laser_x_mm_, &map_->field);
   // Kept on its keyframe so an optimisation can put it again.
   const Attachment at = AttachToKeyframe(pose);
-  if (register_runs_ && at.keyframe >= 0) map_scans_.push_back({at, std::move(ranges)});
+  if (register_runs_ && at.keyframe >= 0) {
+    map_scans_.push_back({at, std::vector<float>(scan.ranges_mm.begin(), scan.ranges_mm.end())});
+  }
   if (changed) ++version_;
 }
 

@@ -107,9 +107,19 @@ class PlaceMapper {
   };
 
   // `laser_x_mm`: the laser's position forward of the base's centre.
+  // Off by default: measured with RosAria-style odometry (3 teaching seeds x
+  // 50 trials, 40 minutes, the same run), the registered map lies nearer the
+  // world's walls (scenario 2: 90-93 % of its cells within 50 mm of a wall ->
+  // 96-99 %; the shifted variant's ghost cells 53 / 4 / 13 % -> 18 / 0 / 0 %)
+  // but trail reached the goal less (scenario 2 from q0 97 -> 70 %, varied
+  // 79 -> 50 %, localised 93 -> 84 %), and learning costs 9x (docs/models.md,
+  // "Measured: the runs registered"). Until that is understood the models
+  // learn the map as before; tests and place_bench register explicitly.
+  static constexpr bool kRegisterRuns = false;
+
   // `register_runs` false: the map as the filter placed it (no pose graph).
   explicit PlaceMapper(PlaceMap initial = PlaceMap(), double laser_x_mm = 0.0, uint64_t seed = 1,
-                       bool register_runs = true);
+                       bool register_runs = kRegisterRuns);
   PlaceMapper(const PlaceMapper&) = delete;
   PlaceMapper& operator=(const PlaceMapper&) = delete;
 
