@@ -175,7 +175,10 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
       sample.bumped = !sim.bumps().empty();
       sample.travelled_mm = sim.travelled_mm();
       sample.route_s_mm = tracker->best_s_mm();
-      if (keep) result.trajectory.push_back(pose);
+      if (keep) {
+        result.trajectory.push_back(pose);
+        result.steps.emplace_back();
+      }
       // After the first corner: a varied start's way onto the route is no zigzag.
       if (route.loop() && tracker->best_s_mm() >= first_corner_s + options.corner_margin_mm &&
           OnStraight(route, corners, tracker->s_mm(), options.corner_margin_mm)) {
@@ -207,6 +210,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         const std::optional<PlaceEstimate> place = session.policy()->Place();
         localisation.Add(t, place ? place->world : std::nullopt, pose);
         const PolicyDecision& decision = *step->decision;
+        if (keep) result.steps.back() = {true, decision};
         ++result.decisions;
         if (decision.scan_cell) ++result.cell_visits[*decision.scan_cell];
         if (decision.source != PolicyDecision::Source::kCell) ++result.fallback_decisions;

@@ -75,7 +75,9 @@ The world file must have a route (worlds/README.md).
                        RFC 4180: a field with a comma or quote is quoted)
   --label TEXT         label of the summary row (default: the model path)
   --trajectories N     with --trajectory-csv: poses of the first N trials
-  --trajectory-csv F   CSV trial,outcome,index,x_mm,y_mm,theta_deg
+  --trajectory-csv F   CSV trial,outcome,index,x_mm,y_mm,theta_deg and the policy's
+                       decision there: cell,source,used_cell (the coarse cell of
+                       backoff_level when it backed off),backoff_level,trans_mm_s,rot_deg_s
   --route-csv FILE     the operator's route (ground truth) as x_mm,y_mm waypoints
   --cells-csv FILE     per cell: the model's samples and the spread of its
                        actions, the trials' decisions in it (all and failed
@@ -170,11 +172,23 @@ int Main(const ParsedArgs& args) {
   if (auto path = args.Value("--trajectory-csv")) {
     std::ofstream csv(*path);
     if (!csv) throw std::runtime_error(*path + ": cannot write");
-    csv << "trial,outcome,index,x_mm,y_mm,theta_deg\n";
+    // The policy's decision at each pose (empty when it did not decide:
+    // the trial's last scan, or --operator): the cell that said stop.
+    csv << "trial,outcome,index,x_mm,y_mm,theta_deg,cell,source,used_cell,backoff_level,trans_mm_s,rot_deg_s\n";
     for (const auto& r : results) {
       for (size_t i = 0; i < r.trajectory.size(); ++i) {
         csv << r.trial << "," << experiments::ToString(r.outcome) << "," << i << "," << Fixed(r.trajectory[i].x_mm, 1)
-            << "," << Fixed(r.trajectory[i].y_mm, 1) << "," << Fixed(r.trajectory[i].theta_deg, 1) << "\n";
+            << "," << Fixed(r.trajectory[i].y_mm, 1) << "," << Fixed(r.trajectory[i].theta_deg, 1);
+        const experiments::StepTrace* step = i < r.steps.size() && r.steps[i].decided ? &r.steps[i] : nullptr;
+        if (!step) {
+          csv << ",,,,,,\n";
+          continue;
+        }
+        const PolicyDecision& d = step->decision;
+        const std::optional<int> used = d.used_cell ? d.used_cell : d.used_coarse_cell;
+        csv << "," << (d.scan_cell ? std::to_string(*d.scan_cell) : "") << "," << ToString(d.source) << ","
+            << (used ? std::to_string(*used) : "") << "," << d.backoff_level << "," << Fixed(d.trans_mm_s, 1) << ","
+            << Fixed(d.rot_deg_s, 1) << "\n";
       }
     }
   }

@@ -59,6 +59,13 @@ enum class Passage { kNone, kBelow, kAbove, kBoth };
 // "none", "below", "above", "both".
 std::string ToString(Passage passage);
 
+// The policy's decision at one kept pose (trajectory[i]): what it drew and
+// from where, so a stop can be traced to the cell that said stop.
+struct StepTrace {
+  bool decided = false;  // false: the trial ended on this scan, or the operator drove
+  PolicyDecision decision;
+};
+
 // One trial's result (ground truth, for the CSV).
 struct TrialResult {
   int trial = 0;
@@ -88,6 +95,7 @@ struct TrialResult {
   int64_t decisions = 0;
   int64_t fallback_decisions = 0;  // scan's cell unseen: nearest cell or stop
   std::vector<Pose2D> trajectory;  // only for the first keep_trajectories trials
+  std::vector<StepTrace> steps;    // beside trajectory, one per pose
   // Lift or kidnap: where the robot was put down and when (nullopt: never).
   std::optional<double> moved_at_s;
   std::optional<Pose2D> moved_to;
