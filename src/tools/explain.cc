@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bayes_imitation/core/explain/conflict.h"
 #include "bayes_imitation/core/explain/explain.h"
@@ -117,6 +118,7 @@ int Explain(const ParsedArgs& args) {
     return 0;
   }
   int cell = 0;
+  std::vector<int> near_cells;  // the tracker's at scan K (--log)
   if (cell_text) {
     const int64_t value = ParseInteger("--cell", *cell_text);
     if (value < 0 || value >= model.table.CellCount()) {
@@ -148,6 +150,7 @@ int Explain(const ParsedArgs& args) {
       }
     }
     if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
+    if (tracker) near_cells = tracker->NearCells();
     // The cell this record was learned into (for a mixture: its component).
     const std::optional<int> scan_cell =
         tracker ? tracked_cell
@@ -171,7 +174,25 @@ int Explain(const ParsedArgs& args) {
   }
   std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
-  if (model.features().Coarse() && model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples) {
+  const bool thin = model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples;
+  int near = -1;  // Policy::Decide's rule: the first near cell with enough samples
+  for (int c : near_cells) {
+    if (near < 0 && c >= 0 && c < model.table.CellCount() &&
+        model.table.At(c).translation_mm_s.n() >= defaults.backoff_min_samples) {
+      near = c;
+    }
+  }
+  if (model.features().Coarse() && thin && defaults.near_cells && near >= 0) {
+    std::printf("fewer than %d sample(s): the robot draws from near cell %d (the same view in the bin beside, "
+                "nearest first of the tracker's near cells at this scan):\n",
+                defaults.backoff_min_samples, near);
+    std::cout << ExplainCell(model, model.features(), near);
+    cell = near;
+  } else if (model.features().Coarse() && thin) {
+    if (defaults.near_cells && cell_text) {
+      std::cout << "(a robot in it first draws from a taught near cell, if its tracker names one: for a model "
+                   "with near cells, `explain --log LOG --scan K` shows which)\n";
+    }
     // Back-off: the robot draws from the merge of the coarse cell's fine
     // cells, level by level down the chain (Coarse(), Coarse()->Coarse(),
     // ...) until a level's cell has enough samples or the chain ends.

@@ -287,6 +287,65 @@ TEST(BackOffTest, AThinMiddleLevelBacksOffToTheTop) {
   EXPECT_EQ(empty.Decide(KeyScan(1)).source, PolicyDecision::Source::kStopUnseenCell);
 }
 
+// FineModel whose tracker names key 3 - k as the near cell of key k.
+class NearModel : public FineModel {
+ public:
+  class Tracker : public CellTrackerInterface {
+   public:
+    std::optional<int> Update(const Scan& scan, const StepContext&) override {
+      key_ = Key(scan);
+      return key_;
+    }
+    std::vector<int> NearCells() const override {
+      return key_ ? std::vector<int>{3 - *key_} : std::vector<int>{};
+    }
+
+   private:
+    std::optional<int> key_;
+  };
+  std::string Name() const override { return "near4"; }
+  std::unique_ptr<CellTrackerInterface> NewTracker(const CellTable&) const override {
+    return std::make_unique<Tracker>();
+  }
+};
+
+TEST(NearCellTest, AThinCellUsesATaughtNearCellBeforeBackingOff) {
+  // Fine 0: two of (200, 5); fine 1 and 3 unseen; fine 2: one of (300, 0).
+  CellTable t(4);
+  AddTimes(&t, 0, 2, 200.0, 5.0);
+  t.Add(2, 300.0, 0.0);
+  Policy policy(std::make_shared<NearModel>(), t, PolicyOptions());
+  // Key 3: unseen, its near cell 0 is taught: exactly (200, 5).
+  PolicyDecision d = policy.Decide(KeyScan(3));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kNearCell);
+  EXPECT_EQ(d.used_cell, 0);
+  EXPECT_EQ(d.backoff_level, 0);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 200.0);
+  EXPECT_DOUBLE_EQ(d.rot_deg_s, 5.0);
+  EXPECT_EQ(ToString(d.source), "near_cell");
+  // Key 1: unseen, near cell 2 taught: 300.
+  d = policy.Decide(KeyScan(1));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kNearCell);
+  EXPECT_EQ(d.used_cell, 2);
+  // Key 0: its own cell (taught) whatever the near cell.
+  d = policy.Decide(KeyScan(0));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
+  // Switched off, key 3 backs off: coarse cell 1 = fine 2 + 3, one of (300, 0).
+  PolicyOptions off;
+  off.near_cells = false;
+  Policy without(std::make_shared<NearModel>(), t, off);
+  d = without.Decide(KeyScan(3));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kBackOff);
+  EXPECT_EQ(d.used_coarse_cell, 1);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
+  // With --backoff 3 every fine cell is thin, near cells too: key 3 backs
+  // off to coarse 1 (1 sample, thin, the last level: used as it is seen).
+  PolicyOptions b3;
+  b3.backoff_min_samples = 3;
+  Policy thin(std::make_shared<NearModel>(), t, b3);
+  EXPECT_EQ(thin.Decide(KeyScan(3)).source, PolicyDecision::Source::kBackOff);
+}
+
 TEST(BackOffTest, RejectsMinSamplesBelowOne) {
   PolicyOptions options;
   options.backoff_min_samples = 0;

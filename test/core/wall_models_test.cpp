@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,9 @@ TEST(ConfigSideFeatureModelTest, TheRunsWallFrameKeysTheCells) {
   // Switched on turned 10 deg towards a wall: correction +10, pose (0, 0, 10): 38868 (above).
   EXPECT_EQ(tracker->Update(LeftWall(450, 10), c), 38868);
   EXPECT_EQ(tracker->Describe(), "wall frame: odometry heading +10.0 deg");
+  // (0, 0) is the middle of square 6 on both axes: 500 mm to the upper edges,
+  // a tie that goes to x: 336 + 52, 336 + 4, then the corner 336 + 56 (707 mm).
+  EXPECT_EQ(tracker->NearCells(), (std::vector<int>{38532 + 388, 38532 + 340, 38532 + 392}));
   // 1.5 s later (past settling) in open space (S = 137, no wall), the
   // odometry at (3000, 0, 0): the increment turned by the correction in
   // force, pose (2954.4, 520.9, 10): 496; 676 * 137 + 496 = 92612 + 496 = 93108.
@@ -109,6 +113,10 @@ TEST(ConfigSideFeatureModelTest, TheRunsWallFrameKeysTheCells) {
   c.run_time_s = 1.5;
   EXPECT_EQ(tracker->Update(Readings(), c), 93108);
   EXPECT_EQ(model.Cell(Readings(), c), 93104);
+  // Its near cells (NearPoseBins): x 2954.4 is 454.4 mm into square 9 (-1),
+  // y 520.9 is 20.9 mm into square 7 (-1): y's 492 (20.9 mm), x's 444
+  // (454.4 mm), the corner 440 (454.9 mm), each + 92612.
+  EXPECT_EQ(tracker->NearCells(), (std::vector<int>{93104, 93056, 93052}));
   // Learning keys the same cells (its own frame over the taught steps).
   const std::unique_ptr<FeatureLearnerInterface> learner = model.NewFeatureLearner();
   ASSERT_NE(learner, nullptr);
@@ -124,6 +132,25 @@ TEST(ConfigSideFeatureModelTest, TheRunsWallFrameKeysTheCells) {
   c = At(0, 0, 0);
   EXPECT_EQ(tracker->Update(Readings(), c), 92948);
   EXPECT_EQ(tracker->Describe(), "wall frame: odometry heading +0.0 deg (no wall seen yet)");
+}
+
+TEST(ConfigSideFeatureModelTest, NearPoseBinsByHand) {
+  using CS = ConfigSideFeatureModel;
+  // (1200, -300, 0): x 7.7 squares from the grid's start, 300 mm below the
+  // upper edge of square 7 (+1); y 6.2, 200 mm above the lower edge of square
+  // 6 (-1). Own 52 * 7 + 4 * 6 = 388: y's 384 (200 mm), x's 440 (300 mm),
+  // the corner 436 (sqrt(200^2 + 300^2) = 360.6 mm).
+  EXPECT_EQ(CS::NearPoseBins({1200, -300, 0}), (std::vector<int>{384, 440, 436}));
+  // (6200, 0, 90): square 12 is the last (its upper neighbour is off the
+  // grid); y 6.5 is the middle, which counts as nearer the upper edge (+1):
+  // own 52 * 12 + 4 * 6 + 1 = 649, only y's 653.
+  EXPECT_EQ(CS::NearPoseBins({6200, 0, 90}), (std::vector<int>{653}));
+  // (7000, 0, 0) is clamped into square 12 on x: no x neighbour, y's 648 + 4.
+  EXPECT_EQ(CS::NearPoseBins({7000, 0, 0}), (std::vector<int>{652}));
+  // The heading bin stays: (-2400, 1700, 180): x 4.1 (-1, 100 mm), y 8.2
+  // (-1, 200 mm), hb 2; own 208 + 32 + 2 = 242: x's 190, y's 238, corner 186.
+  EXPECT_EQ(CS::NearPoseBins({-2400, 1700, 180}), (std::vector<int>{190, 238, 186}));
+  EXPECT_TRUE(CS::NearPoseBins({std::nan(""), 0, 0}).empty());
 }
 
 TEST(ConfigSideFeatureModelTest, DescribeCell) {

@@ -141,6 +141,9 @@ std::string DecisionExplainer::Explain(const PolicyDecision& decision) const {
       return scan_cell + " thin, using coarse cell " + std::to_string(decision.used_coarse_cell.value_or(-1)) +
              (decision.backoff_level > 1 ? " of back-off level " + std::to_string(decision.backoff_level) : "") +
              " (the merge of its fine cells)";
+    case Source::kNearCell:
+      return scan_cell + " thin, using cell " + std::to_string(decision.used_cell.value_or(-1)) +
+             " (the same view beside it): " + TaughtBy(decision.used_cell.value_or(-1));
     case Source::kStopUnseenCell:
       return scan_cell + " unseen: stop, nothing taught it";
     case Source::kStopNoCell:

@@ -36,8 +36,16 @@ class WallFrameTracker : public CellTrackerInterface {
  public:
   explicit WallFrameTracker(const CS& model) : model_(model) {}
   std::optional<int> Update(const Scan& scan, const StepContext& context) override {
-    return model_.CellAt(scan, frame_.Update(scan, context));
+    const std::optional<Pose2D> pose = frame_.Update(scan, context);
+    const std::optional<int> cell = model_.CellAt(scan, pose);
+    near_.clear();
+    if (cell) {
+      const int side = *cell / CS::kPoseBins;
+      for (int bin : CS::NearPoseBins(*pose)) near_.push_back(CS::kPoseBins * side + bin);
+    }
+    return cell;
   }
+  std::vector<int> NearCells() const override { return near_; }
   std::string Describe() const override {
     std::ostringstream out;
     out << std::fixed << std::setprecision(1) << "wall frame: odometry heading "
@@ -49,6 +57,7 @@ class WallFrameTracker : public CellTrackerInterface {
  private:
   const CS& model_;
   WallAlignedOdometry frame_;
+  std::vector<int> near_;
 };
 
 // Learning: the same frame over the taught steps, in order. Nothing is
@@ -78,6 +87,42 @@ std::optional<int> ConfigSideFeatureModel::PoseBin(const Pose2D& pose) {
   const long step = std::lround(std::fmod(pose.theta_deg, 360.0) / (360.0 / kHeadings));
   const int hb = static_cast<int>((step % kHeadings + kHeadings) % kHeadings);
   return kSquares * kHeadings * SquareOf(pose.x_mm) + kHeadings * SquareOf(pose.y_mm) + hb;
+}
+
+std::vector<int> ConfigSideFeatureModel::NearPoseBins(const Pose2D& pose) {
+  const std::optional<int> own = PoseBin(pose);
+  if (!own) return {};
+  // Per axis: the square beside towards the nearer edge and the distance to it.
+  struct Side {
+    int step = 0;  // -1, +1; 0: none
+    double mm = 0.0;
+  };
+  const auto side_of = [](double v_mm) {
+    const double u = (v_mm + kOffsetMm) / kSquareMm;
+    Side side;
+    if (!(u >= 0.0 && u < kSquares)) return side;  // clamped into an edge square
+    const double f = u - std::floor(u);
+    const int square = static_cast<int>(std::floor(u));
+    side.step = f < 0.5 ? -1 : 1;
+    side.mm = (f < 0.5 ? f : 1.0 - f) * kSquareMm;
+    if (square + side.step < 0 || square + side.step >= kSquares) side.step = 0;
+    return side;
+  };
+  const Side x = side_of(pose.x_mm), y = side_of(pose.y_mm);
+  struct Near {
+    double mm;
+    int order, bin;
+  };
+  std::vector<Near> near;
+  const int bx = kSquares * kHeadings, by = kHeadings;
+  if (x.step != 0) near.push_back({x.mm, 0, *own + bx * x.step});
+  if (y.step != 0) near.push_back({y.mm, 1, *own + by * y.step});
+  if (x.step != 0 && y.step != 0) near.push_back({std::hypot(x.mm, y.mm), 2, *own + bx * x.step + by * y.step});
+  std::sort(near.begin(), near.end(),
+            [](const Near& a, const Near& b) { return a.mm != b.mm ? a.mm < b.mm : a.order < b.order; });
+  std::vector<int> bins;
+  for (const Near& n : near) bins.push_back(n.bin);
+  return bins;
 }
 
 std::optional<int> ConfigSideFeatureModel::CellAt(const Scan& scan, const std::optional<Pose2D>& pose) const {

@@ -199,6 +199,18 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
       decision.used_cell = cell;
       return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
     }
+    // Before the back-off forgets the place: the same view just beside it.
+    if (options_.near_cells) {
+      for (int near : tracker_->NearCells()) {
+        if (near < 0 || near >= table_.CellCount() ||
+            table_.At(near).translation_mm_s.n() < options_.backoff_min_samples) {
+          continue;
+        }
+        decision.source = PolicyDecision::Source::kNearCell;
+        decision.used_cell = near;
+        return Draw(decision, gaussians_[static_cast<size_t>(near)]);
+      }
+    }
     int level_cell = cell;
     const FeatureModelInterface* finer = model_.get();
     for (size_t k = 0; k < levels_.size(); ++k) {
@@ -246,6 +258,8 @@ std::string ToString(PolicyDecision::Source source) {
       return "stop_no_cell";
     case PolicyDecision::Source::kBackOff:
       return "backoff";
+    case PolicyDecision::Source::kNearCell:
+      return "near_cell";
   }
   return "unknown";
 }

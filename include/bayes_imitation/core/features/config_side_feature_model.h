@@ -43,6 +43,12 @@ class ConfigSideFeatureModel : public FeatureModelInterface {
 
   // 52 xb + 4 yb + hb of a pose in the wall frame; nullopt for a non-finite one.
   static std::optional<int> PoseBin(const Pose2D& pose);
+  // The pose bins of the squares beside the pose's own towards its nearer x
+  // edge, its nearer y edge and their common corner, nearest first (by the
+  // distance from the pose to that square; ties: x, y, corner), heading bin
+  // kept; squares off the grid (or a pose clamped into an edge square on
+  // that axis) are left out. The tracker's NearCells (docs/models.md).
+  static std::vector<int> NearPoseBins(const Pose2D& pose);
   // 676 S + PoseBin(pose); nullopt without a pose, a pose bin or an S.
   std::optional<int> CellAt(const Scan& scan, const std::optional<Pose2D>& pose) const;
 

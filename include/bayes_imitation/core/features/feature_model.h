@@ -134,6 +134,11 @@ class CellTrackerInterface {
   // has no estimate yet), so a missing cell is the place's doing, not the
   // scan's. Default: false.
   virtual bool PlaceUnknown() const { return false; }
+  // Cells of the last Update's step in the bins beside its own of a
+  // continuous parent (config_side's pose squares), nearest first: where the
+  // step's own cell was never taught, the policy draws from the first taught
+  // one before it backs off (docs/models.md, "Near cells"). Default: none.
+  virtual std::vector<int> NearCells() const { return {}; }
 };
 
 // One learning pass of a model that learns beside the CPT (NewFeatureLearner).

@@ -35,6 +35,10 @@ struct PolicyOptions {
   // at least this share of its group's samples.
   int mixture_min_samples = 3;
   double mixture_min_share = 0.10;
+  // Models with a coarse model: a thin fine cell first draws from the first
+  // seen one of the tracker's NearCells (config_side: the same view in the
+  // pose square beside, docs/models.md "Near cells"), then backs off.
+  bool near_cells = true;
 };
 
 // One control step of the policy: the velocities and why they were chosen.
@@ -45,6 +49,7 @@ struct PolicyDecision {
     kStopUnseenCell,  // scan's cell unseen and fallback stop (or no cell seen at all)
     kStopNoCell,      // the scan has no cell (fewer than half the readings valid)
     kBackOff,         // fine cell thin; drawn from its coarse cell (coarse_cell)
+    kNearCell,        // fine cell thin; drawn from a near cell (used_cell; the tracker's NearCells)
   };
   Source source = Source::kStopNoCell;
   std::optional<int> scan_cell;  // the scan's cell, if it has one
@@ -146,7 +151,7 @@ CellTable CoarseTable(const FeatureModelInterface& model, const CellTable& fine)
 // For any other feature model: cells by |cell' - cell|, ties to the smaller.
 std::vector<int> NearestCellOrder(const FeatureModelInterface& model, int cell);
 
-// "cell", "nearest_cell", "stop_unseen_cell", "stop_no_cell", "backoff".
+// "cell", "nearest_cell", "stop_unseen_cell", "stop_no_cell", "backoff", "near_cell".
 std::string ToString(PolicyDecision::Source source);
 // "stop" or "nearest"; throws std::invalid_argument naming the bad value.
 FallbackMode ParseFallbackMode(const std::string& name);
