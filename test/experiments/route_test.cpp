@@ -63,7 +63,7 @@ TEST(RouteTest, TooFewWaypointsAreRejected) {
 // turned along the route, at least 150 mm from every wall and obstacle.
 TEST(RouteTest, PaperRoutesRunFromStartToGoalClearOfTheWorld) {
   for (const std::string name : {"scenario1", "scenario2", "scenario3", "variants/scenario1_shifted",
-                                 "variants/scenario2_wide", "variants/scenario3_large"}) {
+                                 "variants/scenario2_wide", "variants/scenario3_large", "variants/scenario1_slalom"}) {
     SCOPED_TRACE(name);
     const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/" + name + ".yaml");
     const Route route = RouteForWorld(world);
