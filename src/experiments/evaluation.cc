@@ -101,6 +101,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   policy_options.max_rot_deg_s = world.robot.max_rot_deg_s;
   policy_options.fallback = options.fallback;
   policy_options.backoff_min_samples = options.backoff_min_samples;
+  policy_options.near_cells = options.near_cells;
   policy_options.seed = MixSeed(options.seed, 3 * k + 2);
   // The operator's baseline drives through the same session, without a policy.
   Session session(options.operator_drives ? nullptr : std::make_unique<Policy>(features, model.table, policy_options),

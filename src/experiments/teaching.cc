@@ -89,6 +89,7 @@ class TeachingSession {
       policy_options.max_rot_deg_s = world_.robot.max_rot_deg_s;
       policy_options.fallback = options_.fallback;
       policy_options.backoff_min_samples = options_.backoff_min_samples;
+      policy_options.near_cells = options_.near_cells;
       policy_options.seed = MixSeed(options_.seed, 1000003 + episode);
       // The feature model with what it learned so far beside the CPT (a map).
       policy = std::make_unique<Policy>(learner_.features(), learner_.table(), policy_options);

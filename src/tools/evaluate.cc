@@ -68,6 +68,9 @@ The world file must have a route (worlds/README.md).
 %ODOMETRY%  --backoff N          models with a coarse model (docs/models.md): a cell with
                        fewer than N samples draws from its coarse cell
                        (default 1: only unseen cells back off)
+  --no-near-cells      a thin cell backs off at once, without first trying the
+                       taught near cells its model names (docs/models.md, "Near
+                       cells"; config_side: the same view in the square beside)
   --operator           baseline: the scripted operator drives every trial (the
                        model only names the cells); the teacher must not fail
   --csv FILE           one row per trial
@@ -132,6 +135,7 @@ int Main(const ParsedArgs& args) {
     if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
   options.operator_drives = args.Has("--operator");
+  options.near_cells = !args.Has("--no-near-cells");
   if (auto v = args.Value("--trajectories")) options.keep_trajectories = ParseIntOption("--trajectories", *v, 1000000);
 
   const sim::WorldSpec world = sim::LoadWorld(FindWorldFile(world_arg));
@@ -284,7 +288,7 @@ int main(int argc, char** argv) {
                         "--noise", "--dropout", "--lift-at", "--fallback", "--backoff", "--csv", "--summary", "--label",
                         "--trajectories", "--trajectory-csv", "--cells-csv", "--route-csv", "--kidnap-at"};
   spec.value_options.insert(kOdometryOptions.begin(), kOdometryOptions.end());
-  spec.flag_options = {"--operator"};
+  spec.flag_options = {"--operator", "--no-near-cells"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, Main);
 }

@@ -56,6 +56,9 @@ DIR/model_<B>min.yaml for every budget B and DIR/teaching.csv.
 constexpr char kUsageTail[] = R"(  --backoff N            models with a coarse model: in the autonomous runs a cell
                          with fewer than N samples draws from its coarse cell (default 1:
                          only unseen cells)
+  --no-near-cells        in the autonomous runs a thin cell backs off at once, without
+                         first trying the taught near cells its model names
+                         (docs/models.md, "Near cells")
   --quiet                no progress lines
   --help                 this text
 )";
@@ -88,6 +91,7 @@ int Main(const ParsedArgs& args) {
     options.backoff_min_samples = ParseIntOption("--backoff", *v, 1000000000);
     if (options.backoff_min_samples < 1) throw UsageError("--backoff must be at least 1");
   }
+  options.near_cells = !args.Has("--no-near-cells");
   options.takeover = !args.Has("--no-takeover");
   if (auto v = args.Value("--varied-starts")) {
     options.varied_start_share = ParseDoubleOption("--varied-starts", *v);
@@ -148,7 +152,7 @@ int main(int argc, char** argv) {
                         "--operator-noise", "--reaction-delay", "--cruise", "--hold-at-goal", "--lost-no-progress",
                         "--lost-off-route", "--lost-touch", "--feature-model", "--backoff", "--varied-starts"};
   spec.value_options.insert(kOdometryOptions.begin(), kOdometryOptions.end());
-  spec.flag_options = {"--no-takeover", "--quiet"};
+  spec.flag_options = {"--no-takeover", "--quiet", "--no-near-cells"};
   spec.max_positional = 0;
   return RunTool(spec, argc, argv, [](const ParsedArgs& args) {
     if (!args.Value("--world")) throw UsageError("--world is required");

@@ -29,6 +29,7 @@ struct EvaluationOptions {
   sim::OdometryOptions odometry;  // default: perfect, world frame
   FallbackMode fallback = FallbackMode::kNearest;
   int backoff_min_samples = PolicyOptions().backoff_min_samples;  // docs/models.md
+  bool near_cells = PolicyOptions().near_cells;                    // docs/models.md, "Near cells"
   ClassifierOptions classifier;  // classifier.loop is set from the world's route
   double off_route_mm = 450.0;   // diagnostics: where a trajectory first left the route
   int keep_trajectories = 0;     // keep the poses of the first N trials (plots)

@@ -41,6 +41,7 @@ struct TeachingOptions {
   std::string feature_model = kDefaultFeatureModel;
   FallbackMode fallback = FallbackMode::kNearest;
   int backoff_min_samples = PolicyOptions().backoff_min_samples;  // docs/models.md
+  bool near_cells = PolicyOptions().near_cells;                    // docs/models.md, "Near cells"
   std::string log_path;  // if set: every operator-driven record as an ARIA-style log
 };
 
