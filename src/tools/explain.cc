@@ -1,4 +1,5 @@
 // explain: which teaching sessions taught a cell, and what.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -178,7 +179,7 @@ int Explain(const ParsedArgs& args) {
   int near = -1;  // Policy::Decide's rule: the first near cell with enough samples
   for (int c : near_cells) {
     if (near < 0 && c >= 0 && c < model.table.CellCount() &&
-        model.table.At(c).translation_mm_s.n() >= defaults.backoff_min_samples) {
+        model.table.At(c).translation_mm_s.n() >= std::max(defaults.backoff_min_samples, defaults.near_min_samples)) {
       near = c;
     }
   }

@@ -310,12 +310,13 @@ class NearModel : public FineModel {
 };
 
 TEST(NearCellTest, AThinCellUsesATaughtNearCellBeforeBackingOff) {
-  // Fine 0: two of (200, 5); fine 1 and 3 unseen; fine 2: one of (300, 0).
+  EXPECT_EQ(PolicyOptions().near_min_samples, 3);
+  // Fine 0: three of (200, 5); fine 1 and 3 unseen; fine 2: one of (300, 0).
   CellTable t(4);
-  AddTimes(&t, 0, 2, 200.0, 5.0);
+  AddTimes(&t, 0, 3, 200.0, 5.0);
   t.Add(2, 300.0, 0.0);
   Policy policy(std::make_shared<NearModel>(), t, PolicyOptions());
-  // Key 3: unseen, its near cell 0 is taught: exactly (200, 5).
+  // Key 3: unseen, its near cell 0 has 3 samples: exactly (200, 5).
   PolicyDecision d = policy.Decide(KeyScan(3));
   EXPECT_EQ(d.source, PolicyDecision::Source::kNearCell);
   EXPECT_EQ(d.used_cell, 0);
@@ -323,10 +324,20 @@ TEST(NearCellTest, AThinCellUsesATaughtNearCellBeforeBackingOff) {
   EXPECT_DOUBLE_EQ(d.trans_mm_s, 200.0);
   EXPECT_DOUBLE_EQ(d.rot_deg_s, 5.0);
   EXPECT_EQ(ToString(d.source), "near_cell");
-  // Key 1: unseen, near cell 2 taught: 300.
+  // Key 1: unseen, its near cell 2 has 1 < 3 samples: it backs off to
+  // coarse cell 0 = fine 0 + 1, three of (200, 5).
   d = policy.Decide(KeyScan(1));
+  EXPECT_EQ(d.source, PolicyDecision::Source::kBackOff);
+  EXPECT_EQ(d.used_coarse_cell, 0);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 200.0);
+  // With near_min_samples 1 near cell 2 decides: exactly 300.
+  PolicyOptions one;
+  one.near_min_samples = 1;
+  Policy any(std::make_shared<NearModel>(), t, one);
+  d = any.Decide(KeyScan(1));
   EXPECT_EQ(d.source, PolicyDecision::Source::kNearCell);
   EXPECT_EQ(d.used_cell, 2);
+  EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
   // Key 0: its own cell (taught) whatever the near cell.
   d = policy.Decide(KeyScan(0));
   EXPECT_EQ(d.source, PolicyDecision::Source::kCell);
@@ -338,10 +349,10 @@ TEST(NearCellTest, AThinCellUsesATaughtNearCellBeforeBackingOff) {
   EXPECT_EQ(d.source, PolicyDecision::Source::kBackOff);
   EXPECT_EQ(d.used_coarse_cell, 1);
   EXPECT_DOUBLE_EQ(d.trans_mm_s, 300.0);
-  // With --backoff 3 every fine cell is thin, near cells too: key 3 backs
+  // With --backoff 4 every fine cell is thin, near cells too: key 3 backs
   // off to coarse 1 (1 sample, thin, the last level: used as it is seen).
   PolicyOptions b3;
-  b3.backoff_min_samples = 3;
+  b3.backoff_min_samples = 4;
   Policy thin(std::make_shared<NearModel>(), t, b3);
   EXPECT_EQ(thin.Decide(KeyScan(3)).source, PolicyDecision::Source::kBackOff);
 }

@@ -203,7 +203,7 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
     if (options_.near_cells) {
       for (int near : tracker_->NearCells()) {
         if (near < 0 || near >= table_.CellCount() ||
-            table_.At(near).translation_mm_s.n() < options_.backoff_min_samples) {
+            table_.At(near).translation_mm_s.n() < std::max(options_.backoff_min_samples, options_.near_min_samples)) {
           continue;
         }
         decision.source = PolicyDecision::Source::kNearCell;

@@ -36,9 +36,12 @@ struct PolicyOptions {
   int mixture_min_samples = 3;
   double mixture_min_share = 0.10;
   // Models with a coarse model: a thin fine cell first draws from the first
-  // seen one of the tracker's NearCells (config_side: the same view in the
-  // pose square beside, docs/models.md "Near cells"), then backs off.
+  // of the tracker's NearCells (config_side: the same view in the pose square
+  // beside, docs/models.md "Near cells") with at least near_min_samples (and
+  // backoff_min_samples) samples, then backs off. A near cell is another
+  // place: one or two samples of it (a takeover's ramp) do not move the robot.
   bool near_cells = true;
+  int near_min_samples = 3;
 };
 
 // One control step of the policy: the velocities and why they were chosen.
