@@ -1,6 +1,7 @@
 # bayes_imitation_core: features, CPT, policy, logs, model files, one folder per
 # concern (src/core/X/ beside include/bayes_imitation/core/X/).
-# C++17 standard library, Eigen and yaml-cpp only: no catkin include or library.
+# C++17 standard library, Eigen, yaml-cpp, Ceres and nanoflann only (the last two
+# privately: the map's registration): no catkin include or library.
 # SHARED, never static: the feature models register themselves from static
 # initialisers, which a static archive would drop with the unreferenced objects.
 add_library(bayes_imitation_core SHARED
@@ -12,6 +13,7 @@ add_library(bayes_imitation_core SHARED
   features/config_place_feature_model.cc
   features/config_side_feature_model.cc
   features/wall_compass.cc
+  features/anchored_wall_odometry.cc
   features/localised_tracker.cc
   features/memory_feature_model.cc
   features/mixture_feature_model.cc
@@ -29,6 +31,8 @@ add_library(bayes_imitation_core SHARED
   localisation/place_localiser.cc
   localisation/place_map.cc
   localisation/place_mapper.cc
+  localisation/pose_graph.cc
+  localisation/scan_matcher.cc
   # learning/: the CPT (Welford accumulators per cell), learning and provenance
   learning/cell_table.cc
   learning/learn_from_source.cc
@@ -39,6 +43,7 @@ add_library(bayes_imitation_core SHARED
   learning/welford.cc
   # inference/: the policy: a decision from a scan and a model
   inference/policy.cc
+  inference/backoff_chain.cc
   # explain/: why a decision was taken, where teachers disagree
   explain/conflict.cc
   explain/explain.cc
@@ -58,7 +63,7 @@ add_library(bayes_imitation_core SHARED
   runtime/velocity_limiter.cc
 )
 target_include_directories(bayes_imitation_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(bayes_imitation_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Ceres::ceres nanoflann::nanoflann)
 
 install(TARGETS bayes_imitation_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
