@@ -101,6 +101,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   policy_options.max_rot_deg_s = world.robot.max_rot_deg_s;
   policy_options.fallback = options.fallback;
   policy_options.backoff_min_samples = options.backoff_min_samples;
+  policy_options.near_cells = options.near_cells;
   policy_options.seed = MixSeed(options.seed, 3 * k + 2);
   // The operator's baseline drives through the same session, without a policy.
   Session session(options.operator_drives ? nullptr : std::make_unique<Policy>(features, model.table, policy_options),
@@ -175,7 +176,10 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
       sample.bumped = !sim.bumps().empty();
       sample.travelled_mm = sim.travelled_mm();
       sample.route_s_mm = tracker->best_s_mm();
-      if (keep) result.trajectory.push_back(pose);
+      if (keep) {
+        result.trajectory.push_back(pose);
+        result.steps.emplace_back();
+      }
       // After the first corner: a varied start's way onto the route is no zigzag.
       if (route.loop() && tracker->best_s_mm() >= first_corner_s + options.corner_margin_mm &&
           OnStraight(route, corners, tracker->s_mm(), options.corner_margin_mm)) {
@@ -207,6 +211,7 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
         const std::optional<PlaceEstimate> place = session.policy()->Place();
         localisation.Add(t, place ? place->world : std::nullopt, pose);
         const PolicyDecision& decision = *step->decision;
+        if (keep) result.steps.back() = {true, decision};
         ++result.decisions;
         if (decision.scan_cell) ++result.cell_visits[*decision.scan_cell];
         if (decision.source != PolicyDecision::Source::kCell) ++result.fallback_decisions;

@@ -1,4 +1,5 @@
 // explain: which teaching sessions taught a cell, and what.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -119,6 +120,7 @@ int Explain(const ParsedArgs& args) {
     return 0;
   }
   int cell = 0;
+  std::vector<int> near_cells;  // the tracker's at scan K (--log)
   if (cell_text) {
     const int64_t value = ParseInteger("--cell", *cell_text);
     if (value < 0 || value >= model.table.CellCount()) {
@@ -150,6 +152,7 @@ int Explain(const ParsedArgs& args) {
       }
     }
     if (!found) throw std::runtime_error(*log + ": no record with scanIId: " + *scan_text);
+    if (tracker) near_cells = tracker->NearCells();
     // The cell this record was learned into (for a mixture: its component).
     const std::optional<int> scan_cell =
         tracker ? tracked_cell
@@ -173,6 +176,25 @@ int Explain(const ParsedArgs& args) {
   }
   std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
+  const bool thin = model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples;
+  int near = -1;  // Policy::Decide's rule: the first near cell with enough samples
+  for (int c : near_cells) {
+    if (near < 0 && c >= 0 && c < model.table.CellCount() &&
+        model.table.At(c).translation_mm_s.n() >= std::max(defaults.backoff_min_samples, defaults.near_min_samples)) {
+      near = c;
+    }
+  }
+  if (model.features().Coarse() && thin && defaults.near_cells && near >= 0) {
+    std::printf("fewer than %d sample(s): the robot draws from near cell %d (the same view in the bin beside, "
+                "nearest first of the tracker's near cells at this scan):\n",
+                defaults.backoff_min_samples, near);
+    std::cout << ExplainCell(model, model.features(), near);
+    cell = near;
+  }
+  if (model.features().Coarse() && thin && defaults.near_cells && cell_text) {
+    std::cout << "(a robot in it first draws from a taught near cell, if its tracker names one: for a model "
+                 "with near cells, `explain --log LOG --scan K` shows which)\n";
+  }
   // Back-off: the robot draws from the merge of the coarse cell's fine
   // cells, level by level down the chain until a level's cell has enough
   // samples or the chain ends: the policy's own walk (ResolveBackOff).

@@ -190,6 +190,18 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
       decision.used_cell = cell;
       return Draw(decision, gaussians_[static_cast<size_t>(cell)]);
     }
+    // Before the back-off forgets the place: the same view just beside it.
+    if (options_.near_cells) {
+      for (int near : tracker_->NearCells()) {
+        if (near < 0 || near >= table_.CellCount() ||
+            table_.At(near).translation_mm_s.n() < std::max(options_.backoff_min_samples, options_.near_min_samples)) {
+          continue;
+        }
+        decision.source = PolicyDecision::Source::kNearCell;
+        decision.used_cell = near;
+        return Draw(decision, gaussians_[static_cast<size_t>(near)]);
+      }
+    }
     decision.backoff_level = at.level;
     const std::vector<CellGaussians>& level_gaussians = level_gaussians_[static_cast<size_t>(at.level - 1)];
     if (static_cast<size_t>(at.level) < chain_.size()) {  // a level between with enough samples
@@ -230,6 +242,8 @@ std::string ToString(PolicyDecision::Source source) {
       return "stop_no_cell";
     case PolicyDecision::Source::kBackOff:
       return "backoff";
+    case PolicyDecision::Source::kNearCell:
+      return "near_cell";
   }
   return "unknown";
 }
