@@ -186,15 +186,17 @@ TEST(AnchoredWallOdometryTest, AKidnapIsFoundAndReanchored) {
   // Kidnapped at step 70 (the odometry at x = 2600, the truth at 1400);
   // the filter is anchored from step 40 (30 start scans + 10 confident).
   // After it the pose must follow the truth relative to the run's start,
-  // (truth.x - 500, 0, 0), within 100 mm and 5 deg; before it nothing moved.
+  // (truth.x - 500, 0, 0), within A::kConfidentMm (150 mm: the re-anchor takes
+  // the filter's estimate, confident within that spread) and 5 deg; before it
+  // nothing moved.
   const RunResult r = Drive(130, 70);
   EXPECT_EQ(r.reanchors_before, 0);
   EXPECT_EQ(r.worst_plain_mm, 0.0);
   EXPECT_GE(r.reanchors_after, 1);
   EXPECT_GE(r.first_reanchor_step, 70 + A::kSurpriseSteps - 1);
   EXPECT_LE(r.first_reanchor_step, 70 + 30) << "back within 3 s";
-  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 100.0);
-  EXPECT_NEAR(r.last_w.y_mm, 0.0, 100.0);
+  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, A::kConfidentMm);
+  EXPECT_NEAR(r.last_w.y_mm, 0.0, A::kConfidentMm);
   EXPECT_NEAR(NormalizeDeg(r.last_w.theta_deg), 0.0, 5.0);
 }
 
@@ -207,7 +209,7 @@ TEST(AnchoredWallOdometryTest, NoReanchorOntoAPoseOffTheTaughtWay) {
   const RunResult r = Drive(130, 70, 1200.0, [](const Pose2D& w) { return w.x_mm >= 2000.0; });
   EXPECT_EQ(r.reanchors_before, 0);
   EXPECT_GE(r.first_reanchor_step, 107);
-  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, 100.0);
+  EXPECT_NEAR(r.last_w.x_mm, r.last_truth.x_mm - 500.0, A::kConfidentMm);
 }
 
 TEST(AnchoredWallOdometryTest, ALiftBackToTheStartIsReanchoredWithoutTheFilter) {
