@@ -23,6 +23,7 @@
 #include "bayes_imitation/core/learning/model.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
+#include "ray_cast_walls.h"
 
 namespace bayes_imitation {
 namespace {
@@ -91,34 +92,14 @@ TEST(AnchoredWallOdometryTest, ReanchorOfTheWallFrameByHand) {
 
 // A 5 m x 2 m box with a 400 mm pillar near its east end (so neither a
 // 180-degree twin nor a look-alike along it), ray-cast by hand.
-struct Wall {
-  double x0, y0, x1, y1;
-};
-const std::vector<Wall>& Box() {
-  static const std::vector<Wall> walls = {
+const std::vector<testing_util::WallSegment>& Box() {
+  static const std::vector<testing_util::WallSegment> walls = {
       {0, 0, 5000, 0}, {5000, 0, 5000, 2000}, {5000, 2000, 0, 2000}, {0, 2000, 0, 0},
       {3600, 1200, 4000, 1200}, {4000, 1200, 4000, 1600}, {4000, 1600, 3600, 1600}, {3600, 1600, 3600, 1200}};
   return walls;
 }
 Scan ScanAt(const Pose2D& robot) {
-  Scan scan;
-  const double lx = robot.x_mm + std::cos(DegToRad(robot.theta_deg)) * PlaceFeatureModel::kLaserXMm;
-  const double ly = robot.y_mm + std::sin(DegToRad(robot.theta_deg)) * PlaceFeatureModel::kLaserXMm;
-  for (int b = 0; b < kScanBeams; ++b) {
-    const double a = DegToRad(robot.theta_deg + BeamAngleDeg(b));
-    const double dx = std::cos(a), dy = std::sin(a);
-    double best = kMaxRangeMm;
-    for (const Wall& w : Box()) {  // lx + t d = p0 + u (p1 - p0)
-      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
-      const double den = dx * ey - dy * ex;
-      if (std::fabs(den) < 1e-12) continue;
-      const double t = ((w.x0 - lx) * ey - (w.y0 - ly) * ex) / den;
-      const double u = ((w.x0 - lx) * dy - (w.y0 - ly) * dx) / den;
-      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-    }
-    scan.ranges_mm[static_cast<size_t>(b)] = best;
-  }
-  return scan;
+  return testing_util::RayCastScan(Scan(), Box(), robot, PlaceFeatureModel::kLaserXMm);
 }
 
 // The taught map: one run along y = 700 from x = 500 to 4500 facing east,

@@ -25,6 +25,7 @@
 #include "bayes_imitation/core/localisation/place_map.h"
 #include "bayes_imitation/core/localisation/place_mapper.h"
 #include "bayes_imitation/core/localisation/pose_math.h"
+#include "ray_cast_walls.h"
 
 namespace bayes_imitation {
 namespace localisation {
@@ -294,35 +295,14 @@ TEST(LocalisationTest, MapTextRoundTripAndErrors) {
 
 // A 4 m x 2 m box with a 400 mm pillar off its centre (so it has no 180-degree
 // twin), ray-cast by hand: the distance to the first wall along each beam.
-struct Segment {
-  double x0, y0, x1, y1;
-};
-const std::vector<Segment>& BoxWorld() {
-  static const std::vector<Segment> walls = {
+const std::vector<testing_util::WallSegment>& BoxWorld() {
+  static const std::vector<testing_util::WallSegment> walls = {
       {0, 0, 4000, 0}, {4000, 0, 4000, 2000}, {4000, 2000, 0, 2000}, {0, 2000, 0, 0},
       {2600, 1200, 3000, 1200}, {3000, 1200, 3000, 1600}, {3000, 1600, 2600, 1600}, {2600, 1600, 2600, 1200}};
   return walls;
 }
 Scan CastScan(const Pose2D& robot, double laser_x_mm) {
-  Scan scan = EmptyScan();
-  const double c = std::cos(DegToRad(robot.theta_deg)), s = std::sin(DegToRad(robot.theta_deg));
-  const double ox = robot.x_mm + c * laser_x_mm, oy = robot.y_mm + s * laser_x_mm;
-  for (int b = 0; b < kScanBeams; ++b) {
-    const double a = DegToRad(robot.theta_deg + BeamAngleDeg(b));
-    const double dx = std::cos(a), dy = std::sin(a);
-    double best = kMaxRangeMm;
-    for (const Segment& w : BoxWorld()) {
-      // o + t d = p0 + u (p1 - p0)
-      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
-      const double den = dx * ey - dy * ex;
-      if (std::fabs(den) < 1e-12) continue;
-      const double t = ((w.x0 - ox) * ey - (w.y0 - oy) * ex) / den;
-      const double u = ((w.x0 - ox) * dy - (w.y0 - oy) * dx) / den;
-      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-    }
-    scan.ranges_mm[static_cast<size_t>(b)] = best;
-  }
-  return scan;
+  return testing_util::RayCastScan(EmptyScan(), BoxWorld(), robot, laser_x_mm);
 }
 
 TEST(LocalisationTest, MapOfABoxWorldAndASecondRunWhoseOdometryStartsElsewhere) {
