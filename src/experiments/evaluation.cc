@@ -14,6 +14,7 @@
 #include "bayes_imitation/core/features/feature_model.h"
 #include "bayes_imitation/core/runtime/session.h"
 #include "bayes_imitation/core/learning/welford.h"
+#include "bayes_imitation/core/localisation/pose_math.h"
 #include "bayes_imitation/experiments/clearance.h"
 #include "bayes_imitation/experiments/route.h"
 #include "bayes_imitation/experiments/seeds.h"
@@ -80,7 +81,8 @@ Pose2D KidnapPose(const sim::Simulator& sim, const Route& route, double heading_
 
 TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
                      const std::shared_ptr<const FeatureModelInterface>& features, const Route& route,
-                     const ClearanceMap& clearance, const std::vector<int>& goal_cells,
+                     const ClearanceMap& clearance, const std::vector<GoalView>& goal_views,
+                     const std::vector<int>& world_goal_cells,
                      const EvaluationOptions& options, int k) {
   sim::SimOptions sim_options;
   sim_options.seed = MixSeed(options.seed, 3 * k);
@@ -228,6 +230,11 @@ TrialResult RunTrial(const sim::WorldSpec& world, const Model& model,
   result.end = sim.TruePose();
   result.travelled_mm = sim.travelled_mm();
   result.first_obstacle = above && below ? Passage::kBoth : above ? Passage::kAbove : below ? Passage::kBelow : Passage::kNone;
+  // Start-origin odometry reads the goal in this run's own frame (no lift or
+  // kidnap, error-free), so its cells are this run's; world odometry shares them.
+  const std::vector<int> goal_cells = options.odometry.origin == sim::OdometryOrigin::kStart
+                                          ? GoalCells(goal_views, *features, result.start)
+                                          : world_goal_cells;
   result.end_cell_is_goal_cell =
       result.end_cell && std::binary_search(goal_cells.begin(), goal_cells.end(), *result.end_cell);
   if (route.loop()) {
@@ -256,7 +263,8 @@ std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model&
   if (options.trials < 0) throw std::invalid_argument("trials must not be negative");
   const Route route = RouteForWorld(world);
   const ClearanceMap clearance(world);
-  const std::vector<int> goal_cells = route.loop() ? std::vector<int>() : GoalCells(world, *features);
+  const std::vector<GoalView> goal_views = route.loop() ? std::vector<GoalView>() : GoalViews(world);
+  const std::vector<int> world_goal_cells = GoalCells(goal_views, *features, Pose2D{});
   std::vector<TrialResult> results(options.trials);
   std::atomic<int> next{0};
   std::mutex error_mutex;
@@ -264,7 +272,7 @@ std::vector<TrialResult> RunEvaluation(const sim::WorldSpec& world, const Model&
   const auto worker = [&]() {
     for (int k = next++; k < options.trials; k = next++) {
       try {
-        results[k] = RunTrial(world, model, features, route, clearance, goal_cells, options, k);
+        results[k] = RunTrial(world, model, features, route, clearance, goal_views, world_goal_cells, options, k);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -289,11 +297,11 @@ std::string ToString(Passage passage) {
   return "?";
 }
 
-std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterface& features) {
+std::vector<GoalView> GoalViews(const sim::WorldSpec& world) {
   sim::SimOptions options;
   options.noise_stddev_mm = 0.0;
   options.dropout_probability = 0.0;
-  std::vector<int> cells;
+  std::vector<GoalView> views;
   for (int dx = -100; dx <= 100; dx += 50) {
     for (int dy = -100; dy <= 100; dy += 50) {
       for (int dt = -10; dt <= 10; dt += 5) {
@@ -302,16 +310,29 @@ std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterf
         if (!sim.PlaceRobot(pose)) continue;
         const int64_t before = sim.scan_count();
         while (sim.scan_count() == before) sim.Step();
-        StepContext context;  // a model that needs odometry bins the goal's own pose
-        context.odometry = pose;
-        const std::optional<int> cell = features.Cell(*sim.LatestScan(), context);
-        if (cell) cells.push_back(*cell);
+        views.push_back({pose, *sim.LatestScan()});
       }
     }
+  }
+  return views;
+}
+
+std::vector<int> GoalCells(const std::vector<GoalView>& views, const FeatureModelInterface& features,
+                           const Pose2D& odometry_origin) {
+  std::vector<int> cells;
+  for (const GoalView& view : views) {
+    StepContext context;  // a model that needs odometry bins the goal's pose as the odometry reads it
+    context.odometry = localisation::Between(odometry_origin, view.pose);
+    const std::optional<int> cell = features.Cell(view.scan, context);
+    if (cell) cells.push_back(*cell);
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   return cells;
+}
+
+std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterface& features) {
+  return GoalCells(GoalViews(world), features, Pose2D{});
 }
 
 EvaluationSummary Summarize(const std::vector<TrialResult>& results) {

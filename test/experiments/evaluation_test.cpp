@@ -126,6 +126,28 @@ TEST(EvaluationTest, GoalCellsOfScenario1ByHand) {
   }
 }
 
+// With odometry that starts at zero where each run starts (as RosAria's), a
+// pose-keyed model's goal cells are read in that run's frame: the operator
+// stopping at scenario 1's goal from varied starts (where the
+// goal's world pose falls in other pose bins than the goal seen from the
+// start) stops in one of them.
+TEST(EvaluationTest, GoalCellsFollowStartOriginOdometry) {
+  const sim::WorldSpec world = sim::LoadWorld(kSource + "/worlds/scenario1.yaml");
+  Model model = Model::Named("config");  // names the cells only
+  model.table = CellTable(model.features().CellCount());
+  EvaluationOptions options;
+  options.trials = 4;
+  options.operator_drives = true;
+  options.varied_starts = true;
+  options.seed = 7;
+  options.odometry.origin = sim::OdometryOrigin::kStart;
+  for (const TrialResult& r : RunEvaluation(world, model, options)) {
+    SCOPED_TRACE(r.trial);
+    ASSERT_EQ(r.outcome, TrialOutcome::kGoalReached) << r.detail;
+    EXPECT_TRUE(r.end_cell_is_goal_cell) << (r.end_cell ? *r.end_cell : -1);
+  }
+}
+
 // The teacher, judged by the evaluation itself: from q0 and from varied
 // starts it reaches every goal and stops in the goal pose's cell, goes below
 // the first obstacle (the lower corridor of scenario 2), and laps scenario 3

@@ -138,6 +138,18 @@ EvaluationSummary Summarize(const std::vector<TrialResult>& results);
 // robot that stops "at the goal" stops. Ascending, without repeats.
 std::vector<int> GoalCells(const sim::WorldSpec& world, const FeatureModelInterface& features);
 
+// The noise-free scans of those poses, taken once per evaluation.
+struct GoalView {
+  Pose2D pose;  // world frame
+  Scan scan;
+};
+std::vector<GoalView> GoalViews(const sim::WorldSpec& world);
+// Their cells with the odometry read in the frame whose origin is
+// `odometry_origin` (Pose2D{}: the world's; a run's start pose for
+// start-origin odometry).
+std::vector<int> GoalCells(const std::vector<GoalView>& views, const FeatureModelInterface& features,
+                           const Pose2D& odometry_origin);
+
 }  // namespace experiments
 }  // namespace bayes_imitation
 
