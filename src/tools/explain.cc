@@ -177,13 +177,9 @@ int Explain(const ParsedArgs& args) {
   std::cout << ExplainCell(model, model.features(), cell);
   const PolicyOptions defaults;
   const bool thin = model.table.At(cell).translation_mm_s.n() < defaults.backoff_min_samples;
-  int near = -1;  // Policy::Decide's rule: the first near cell with enough samples
-  for (int c : near_cells) {
-    if (near < 0 && c >= 0 && c < model.table.CellCount() &&
-        model.table.At(c).translation_mm_s.n() >= std::max(defaults.backoff_min_samples, defaults.near_min_samples)) {
-      near = c;
-    }
-  }
+  // Policy::Decide's rule: the first near cell with enough samples.
+  const int near = FirstTaughtNearCell(model.table, near_cells,
+                                       std::max(defaults.backoff_min_samples, defaults.near_min_samples));
   if (model.features().Coarse() && thin && defaults.near_cells && near >= 0) {
     std::printf("fewer than %d sample(s): the robot draws from near cell %d (the same view in the bin beside, "
                 "nearest first of the tracker's near cells at this scan):\n",

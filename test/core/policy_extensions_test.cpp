@@ -358,6 +358,18 @@ TEST(NearCellTest, AThinCellUsesATaughtNearCellBeforeBackingOff) {
   EXPECT_EQ(thin.Decide(KeyScan(3)).source, PolicyDecision::Source::kBackOff);
 }
 
+// The shared near-cell rule (policy and explain), by hand: the first listed
+// cell inside the table with at least min_samples; -1 and 7 are outside.
+TEST(NearCellTest, FirstTaughtNearCellByHand) {
+  CellTable t(4);
+  AddTimes(&t, 0, 2, 200.0, 5.0);
+  t.Add(2, 300.0, 0.0);
+  EXPECT_EQ(FirstTaughtNearCell(t, {-1, 7, 2, 0}, 1), 2);
+  EXPECT_EQ(FirstTaughtNearCell(t, {-1, 7, 2, 0}, 2), 0);
+  EXPECT_EQ(FirstTaughtNearCell(t, {-1, 7, 2, 0}, 3), -1);
+  EXPECT_EQ(FirstTaughtNearCell(t, {}, 1), -1);
+}
+
 // The shared walk (policy and explain): the chain's tables by hand and which
 // level each key resolves to, with the thin levels walked past.
 TEST(BackOffTest, TheChainAndItsWalkByHand) {

@@ -34,4 +34,11 @@ BackOffStep ResolveBackOff(const FeatureModelInterface& model, const CellTable& 
   return {0, cell};  // not reached: the loop returns at the last level
 }
 
+int FirstTaughtNearCell(const CellTable& table, const std::vector<int>& near_cells, int min_samples) {
+  for (int near : near_cells) {
+    if (near >= 0 && near < table.CellCount() && table.At(near).translation_mm_s.n() >= min_samples) return near;
+  }
+  return -1;
+}
+
 }  // namespace bayes_imitation

@@ -192,11 +192,9 @@ PolicyDecision Policy::Decide(const Scan& scan, const StepContext& context) {
     }
     // Before the back-off forgets the place: the same view just beside it.
     if (options_.near_cells) {
-      for (int near : tracker_->NearCells()) {
-        if (near < 0 || near >= table_.CellCount() ||
-            table_.At(near).translation_mm_s.n() < std::max(options_.backoff_min_samples, options_.near_min_samples)) {
-          continue;
-        }
+      const int near = FirstTaughtNearCell(table_, tracker_->NearCells(),
+                                           std::max(options_.backoff_min_samples, options_.near_min_samples));
+      if (near >= 0) {
         decision.source = PolicyDecision::Source::kNearCell;
         decision.used_cell = near;
         return Draw(decision, gaussians_[static_cast<size_t>(near)]);

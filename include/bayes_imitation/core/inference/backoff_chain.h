@@ -39,6 +39,11 @@ BackOffStep ResolveBackOff(const FeatureModelInterface& model, const CellTable& 
                            const std::vector<BackOffLevel>& chain, int cell, int min_samples,
                            std::vector<BackOffStep>* passed = nullptr);
 
+// The near cell a thin cell draws from before its back-off (docs/models.md
+// "Near cells"): the first of the tracker's `near_cells` (nearest first) in
+// the table with at least `min_samples`; -1 when none is.
+int FirstTaughtNearCell(const CellTable& table, const std::vector<int>& near_cells, int min_samples);
+
 }  // namespace bayes_imitation
 
 #endif  // BAYES_IMITATION_CORE_INFERENCE_BACKOFF_CHAIN_H_
