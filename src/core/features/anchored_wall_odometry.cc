@@ -66,12 +66,13 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
   if (++scans_ <= localisation::PlaceLocaliser::kStartScans) return w;
   const localisation::ParticleFilter& filter = localiser_->filter();
   const Pose2D& m = estimate_->pose;
-  const bool explained = Confident(*estimate_) && filter.PoseLikelihood(m, scan) >= kFilterLikelihood;
+  const double m_likelihood = filter.PoseLikelihood(m, scan);  // used up to three times below
+  const bool explained = Confident(*estimate_) && m_likelihood >= kFilterLikelihood;
   confident_steps_ = explained ? confident_steps_ + 1 : 0;
   if (!anchor_) {
     if (confident_steps_ >= kAnchorSteps) {
       anchor_ = Compose(m, Inverse(*w));
-      reference_likelihood_ = filter.PoseLikelihood(m, scan);
+      reference_likelihood_ = m_likelihood;
     }
     return w;
   }
@@ -109,7 +110,7 @@ std::optional<Pose2D> AnchoredWallOdometry::Update(const Scan& scan, const StepC
     surprise_steps_ = 0;
     return w;
   }
-  if (Contradicts(*estimate_, filter.PoseLikelihood(m, scan), odometry_in_map, odometry_likelihood)) {
+  if (Contradicts(*estimate_, m_likelihood, odometry_in_map, odometry_likelihood)) {
     ++surprise_steps_;
   } else {
     surprise_steps_ = 0;
